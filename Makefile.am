@@ -1,0 +1,96 @@
+# libdsmc: one non-recursive Makefile (library, plugins, examples, tests).
+ACLOCAL_AMFLAGS = -I m4
+AM_CPPFLAGS = -I$(top_srcdir)/libdsmc -DDSMC_PLUGIN_DIR='"$(pkglibdir)"'
+AM_CFLAGS = -std=gnu11 $(WARN_CFLAGS) $(GSL_CFLAGS) $(SANITIZE_CFLAGS)
+AM_LDFLAGS = $(SANITIZE_CFLAGS)
+
+# ---- the library ----
+lib_LTLIBRARIES = libdsmc/libdsmc.la
+include_HEADERS = libdsmc/dsmc.h libdsmc/dsmc-plugin.h libdsmc/dsmc-theory.h
+libdsmc_libdsmc_la_SOURCES = \
+	libdsmc/internal.h \
+	libdsmc/errors.c \
+	libdsmc/rng.c \
+	libdsmc/loader.c \
+	libdsmc/scene.c \
+	libdsmc/sim.c \
+	libdsmc/observe.c \
+	libdsmc/hist.c \
+	libdsmc/run.c \
+	$(THEORY_SOURCES)
+THEORY_SOURCES = libdsmc/theory.c
+libdsmc_libdsmc_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS)
+libdsmc_libdsmc_la_LIBADD = $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lm
+# -version-info current:revision:age (libtool rules); only dsmc_* is exported
+libdsmc_libdsmc_la_LDFLAGS = -version-info 0:0:0 -no-undefined \
+	-export-symbols-regex '^dsmc_[a-z]'
+pkgconfigdir = $(libdir)/pkgconfig
+pkgconfig_DATA = libdsmc.pc
+
+# ---- plugins: libtool modules, also preloadable ----
+PLUGIN_LDFLAGS = -module -avoid-version -no-undefined $(AM_LDFLAGS)
+PLUGIN_LIBS = $(GSL_LIBS) -lm
+BUILTIN_PLUGINS = plugins/hard.la plugins/maxwell.la plugins/soft.la plugins/custom.la
+pkglib_LTLIBRARIES = $(BUILTIN_PLUGINS)
+plugins_hard_la_SOURCES = plugins/hard.c
+plugins_hard_la_LDFLAGS = $(PLUGIN_LDFLAGS)
+plugins_hard_la_LIBADD = $(PLUGIN_LIBS)
+plugins_maxwell_la_SOURCES = plugins/maxwell.c
+plugins_maxwell_la_LDFLAGS = $(PLUGIN_LDFLAGS)
+plugins_maxwell_la_LIBADD = $(PLUGIN_LIBS)
+plugins_soft_la_SOURCES = plugins/soft.c
+plugins_soft_la_LDFLAGS = $(PLUGIN_LDFLAGS)
+plugins_soft_la_LIBADD = $(PLUGIN_LIBS)
+plugins_custom_la_SOURCES = plugins/custom.c
+plugins_custom_la_LDFLAGS = $(PLUGIN_LDFLAGS)
+plugins_custom_la_LIBADD = $(PLUGIN_LIBS)
+
+# ---- the driver (built-in plugins preloaded) ----
+bin_PROGRAMS = examples/dsmc
+examples_dsmc_SOURCES = examples/dsmc.c examples/dsmc-theory.c examples/dsmc-theory-cmd.h
+examples_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) -lm
+examples_dsmc_LDFLAGS = $(AM_LDFLAGS) -dlpreopen plugins/hard.la -dlpreopen plugins/maxwell.la \
+	-dlpreopen plugins/soft.la -dlpreopen plugins/custom.la
+EXTRA_examples_dsmc_DEPENDENCIES = $(BUILTIN_PLUGINS)
+
+EXTRA_DIST = quickstart README.md doc examples/scenes examples/plot-demo.gp
+
+# ---- tests (TAP) ----
+LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+AM_TESTS_ENVIRONMENT = \
+	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins:$(abs_top_builddir)/tests/plugins'; \
+	export DSMC_PLUGIN_PATH; \
+	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES;
+# every test and benchmark program links the library
+LDADD = libdsmc/libdsmc.la $(GSL_LIBS) -lm
+DSMC_TESTS = \
+	tests/test-collision-rule \
+	$(THEORY_TESTS)
+THEORY_TESTS = tests/test-theory
+check_PROGRAMS = $(DSMC_TESTS)
+TESTS = $(DSMC_TESTS)
+noinst_HEADERS = tests/tap.h tests/testutil.h
+
+# Test plugins: broken on purpose (loader tests) or instrumented.
+TEST_PLUGIN_LDFLAGS = -module -avoid-version -no-undefined -rpath /nowhere $(AM_LDFLAGS)
+check_LTLIBRARIES = tests/plugins/badabi.la tests/plugins/shortdesc.la \
+	tests/plugins/nosymbol.la tests/plugins/nocollide.la tests/plugins/counting.la
+tests_plugins_badabi_la_SOURCES = tests/plugins/badabi.c
+tests_plugins_badabi_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_shortdesc_la_SOURCES = tests/plugins/shortdesc.c
+tests_plugins_shortdesc_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_nosymbol_la_SOURCES = tests/plugins/nosymbol.c
+tests_plugins_nosymbol_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_nocollide_la_SOURCES = tests/plugins/nocollide.c
+tests_plugins_nocollide_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_counting_la_SOURCES = tests/plugins/counting.c
+tests_plugins_counting_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_counting_la_LIBADD = $(PLUGIN_LIBS)
+
+# ---- benchmarks (make bench; not part of check) ----
+EXTRA_PROGRAMS = tests/bench/bench-kernels
+tests_bench_bench_kernels_SOURCES = tests/bench/bench-kernels.c
+bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
+	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
+CLEANFILES = $(EXTRA_PROGRAMS)
+.PHONY: bench

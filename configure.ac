@@ -1,0 +1,34 @@
+AC_PREREQ([2.69])
+AC_INIT([libdsmc], [0.1.0], [], [libdsmc])
+AC_CONFIG_SRCDIR([libdsmc/dsmc.h])
+AC_CONFIG_AUX_DIR([build-aux])
+AC_CONFIG_MACRO_DIR([m4])
+AC_CONFIG_HEADERS([config.h])
+AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
+AM_PROG_AR
+AC_PROG_CC
+AC_REQUIRE_AUX_FILE([tap-driver.sh])
+LT_INIT([dlopen])
+LT_LIB_DLLOAD
+
+dnl The system libltdl (Debian: libltdl-dev), not a bundled copy.
+AC_CHECK_HEADER([ltdl.h], [], [AC_MSG_ERROR([ltdl.h not found: install libltdl-dev])])
+AC_CHECK_LIB([ltdl], [lt_dlinit], [LTDL_LIBS=-lltdl],
+             [AC_MSG_ERROR([libltdl not found: install libltdl-dev])])
+AC_SUBST([LTDL_LIBS])
+
+PKG_CHECK_MODULES([GSL], [gsl])
+PKG_CHECK_MODULES([INIH], [inih])
+
+AC_CHECK_LIB([m], [pow])
+
+AC_ARG_ENABLE([sanitizers],
+  [AS_HELP_STRING([--enable-sanitizers], [build with ASan and UBSan])],
+  [SANITIZE_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer"], [SANITIZE_CFLAGS=])
+AC_SUBST([SANITIZE_CFLAGS])
+
+WARN_CFLAGS="-Wall -Wextra -Wno-unused-parameter"
+AC_SUBST([WARN_CFLAGS])
+
+AC_CONFIG_FILES([Makefile libdsmc.pc])
+AC_OUTPUT

@@ -1,0 +1,82 @@
+/* The speed distribution f(c) on logarithmic bins, normalised as a
+ * d-dimensional density: f = count / (snapshots N V_bin), with V_bin the
+ * volume of the spherical shell, so that the integral of f over d^d c is 1. */
+#include "internal.h"
+
+#include <gsl/gsl_histogram.h>
+#include <gsl/gsl_sf_gamma.h>
+#include <stdlib.h>
+
+struct dsmc_hist {
+  int dim;
+  gsl_histogram *h;
+  double snapshots, samples;
+  double log_unit_ball; /* ln of the volume of the unit d-ball */
+};
+
+int dsmc_hist_new(int dim, double cmin, double cmax, int bins_per_decade, dsmc_hist **out) {
+  if (!out || dim < 1 || !(cmin > 0) || !(cmax > cmin) || bins_per_decade < 1 ||
+      !isfinite(cmax))
+    return DSMC_EINVAL;
+  size_t nb = (size_t)ceil(log10(cmax / cmin) * bins_per_decade);
+  if (nb < 1) nb = 1;
+  if (nb > 100000) return DSMC_ERANGE;
+  dsmc_hist *h = calloc(1, sizeof *h);
+  if (!h) return DSMC_ENOMEM;
+  h->dim = dim;
+  h->h = gsl_histogram_alloc(nb);
+  double *edges = malloc((nb + 1) * sizeof *edges);
+  if (!h->h || !edges) {
+    free(edges);
+    dsmc_hist_free(h);
+    return DSMC_ENOMEM;
+  }
+  for (size_t k = 0; k <= nb; k++) edges[k] = cmin * pow(cmax / cmin, (double)k / nb);
+  gsl_histogram_set_ranges(h->h, edges, nb + 1);
+  free(edges);
+  h->log_unit_ball = 0.5 * dim * log(M_PI) - gsl_sf_lngamma(0.5 * dim + 1);
+  *out = h;
+  return 0;
+}
+
+void dsmc_hist_free(dsmc_hist *h) {
+  if (!h) return;
+  if (h->h) gsl_histogram_free(h->h);
+  free(h);
+}
+
+int dsmc_hist_accumulate(dsmc_hist *h, const dsmc_sim *sim) {
+  if (!h || !sim || sim->d != h->dim) return DSMC_EINVAL;
+  const int d = sim->d;
+  double v2 = 0;
+  for (size_t i = 0; i < sim->n * (size_t)d; i++) v2 += sim->v[i] * sim->v[i];
+  double inv_v0_2 = (double)sim->n * d / (2 * v2);
+  for (size_t i = 0; i < sim->n; i++) {
+    double c2 = 0;
+    for (int k = 0; k < d; k++) c2 += sim->v[i * d + k] * sim->v[i * d + k];
+    gsl_histogram_increment(h->h, sqrt(c2 * inv_v0_2)); /* out of range: ignored */
+  }
+  h->snapshots += 1;
+  h->samples += (double)sim->n;
+  ((dsmc_sim *)sim)->work.hist_evals++;
+  return 0;
+}
+
+size_t dsmc_hist_bins(const dsmc_hist *h) { return h ? gsl_histogram_bins(h->h) : 0; }
+double dsmc_hist_snapshots(const dsmc_hist *h) { return h ? h->snapshots : 0; }
+
+int dsmc_hist_bin(const dsmc_hist *h, size_t k, double *lo, double *hi, double *f, double *err,
+                  double *count) {
+  if (!h || k >= gsl_histogram_bins(h->h)) return DSMC_EINVAL;
+  double a, b;
+  gsl_histogram_get_range(h->h, k, &a, &b);
+  double n = gsl_histogram_get(h->h, k);
+  double vol = exp(h->log_unit_ball) * (pow(b, h->dim) - pow(a, h->dim));
+  double norm = h->samples > 0 ? 1 / (h->samples * vol) : 0;
+  if (lo) *lo = a;
+  if (hi) *hi = b;
+  if (f) *f = n * norm;
+  if (err) *err = sqrt(n) * norm; /* Poisson; snapshots are correlated, see doc */
+  if (count) *count = n;
+  return 0;
+}

@@ -1,0 +1,132 @@
+/* Internal declarations shared by the library's files; not installed. */
+#ifndef DSMC_INTERNAL_H
+#define DSMC_INTERNAL_H
+
+#include "dsmc-plugin.h"
+#include "dsmc.h"
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#define DSMC_ERRLEN 512
+
+/* ---- errors ---- */
+/* Formats a message into buf (DSMC_ERRLEN) and returns status. */
+int dsmc__fail(char *buf, int status, const char *fmt, ...) __attribute__((format(printf, 3, 4)));
+
+
+/* ---- plugin loader ---- */
+typedef struct dsmc_loaded_plugin {
+  const dsmc_plugin *desc;
+  void *handle; /* lt_dlhandle */
+  size_t nparams;
+} dsmc_loaded_plugin;
+/* Finds and validates a plugin of the given kind (0: any).  err gets a message
+ * that names the plugin and the problem. */
+int dsmc__plugin_open(const char *name, int kind, dsmc_loaded_plugin *out, char *err);
+void dsmc__plugin_close(dsmc_loaded_plugin *p);
+int dsmc__param_index(const dsmc_loaded_plugin *p, const char *key);
+
+/* ---- scene ---- */
+typedef struct dsmc_scene_entry {
+  char *section;
+  char *key;
+  char *value;
+  char *where; /* "file:line" or "(set)" */
+} dsmc_scene_entry;
+
+typedef struct dsmc_scene_plugin {
+  int kind;            /* DSMC_PLUGIN_KERNEL / FORCING */
+  char *name;
+  char *section;       /* "kernel hard" */
+  char *where;
+  dsmc_loaded_plugin lp;
+  double *params;      /* nparams values; NAN where unset and no default */
+  unsigned char *given;
+} dsmc_scene_plugin;
+
+struct dsmc_scene {
+  dsmc_scene_entry *entries; /* system/run/observe keys */
+  size_t nentries, capentries;
+  dsmc_scene_plugin *plugins;
+  size_t nplugins;
+  char err[DSMC_ERRLEN];
+  int validated;
+  /* validated values */
+  int dim;
+  size_t particles;
+  uint64_t seed;
+  int init_kind; /* 0 maxwell, 1 uniform shell, 2 uniform cube */
+  double alpha;
+};
+
+/* Typed getters used by sim/run after validation; each returns status and
+ * writes a message naming key and origin on failure. */
+int dsmc__scene_double(const dsmc_scene *sc, const char *section, const char *key, double def,
+                       double lo, double hi, double *out, char *err);
+const dsmc_scene_entry *dsmc__scene_find(const dsmc_scene *sc, const char *section,
+                                         const char *key);
+int dsmc__scene_flag(const dsmc_scene *sc, const char *section, const char *key, int *out,
+                     char *err);
+const char *dsmc__engine_key_help(const char *section, const char *key);
+/* Parses a whitespace/comma separated list of numbers. */
+int dsmc__parse_list(const char *text, double **out, size_t *n);
+
+/* ---- sim ---- */
+typedef struct dsmc_forcing_inst {
+  const dsmc_plugin *desc;
+  const char *name;
+  void *state;
+  gsl_rng *rng;
+} dsmc_forcing_inst;
+
+/* What the scene's [run] and [observe] ask for, fixed at create. */
+typedef struct dsmc_plan {
+  int by_collisions;   /* run length unit: 1 collisions per particle, 0 time */
+  double length, every;
+  double *moments;
+  size_t nmoments;
+  double *pair_moments;
+  size_t npair_moments;
+  size_t pairs;
+  int a2, histogram;
+  double hist_from, hist_min, hist_max;
+  int hist_bins;
+} dsmc_plan;
+
+struct dsmc_sim {
+  int d;
+  size_t n;
+  double *v;          /* internal velocities, n x d */
+  double log_scale;   /* physical v = exp(log_scale) v */
+  double log_time;    /* ln of physical time */
+  double alpha, p;
+  /* kernel */
+  dsmc_loaded_plugin kernel_lp;
+  const dsmc_plugin *kernel;
+  void *kernel_state;
+  dsmc_kernel_info kinfo;
+  gsl_rng *kernel_rng;
+  /* forcings */
+  dsmc_loaded_plugin *forcing_lp;
+  dsmc_forcing_inst *forcings;
+  size_t nforcings;
+  double dt;          /* splitting step (physical), forcings only */
+  /* the step, chosen once at create: pure collisions or Strang splitting */
+  int (*advance)(dsmc_sim *sim, double duration, double until_collisions);
+  gsl_rng *obs_rng;   /* observation stream (pair sampling) */
+  /* counters */
+  double ncoll, ncand;
+  double energy_lost, energy_injected;
+  dsmc_work work;
+  dsmc_plan plan;
+  char err[DSMC_ERRLEN];
+};
+
+/* Brings the internal velocities to zero momentum and <v^2> = d/2, moving
+ * the scale into log_scale; returns max |v| after rescaling. */
+double dsmc__sim_normalise(dsmc_sim *sim);
+double dsmc__log_add(double a, double b);
+
+#endif

@@ -1,0 +1,223 @@
+/* The plugin loader: finds a plugin's descriptor among the preloaded symbol
+ * lists first, then as a libtool module on $DSMC_PLUGIN_PATH and the
+ * installed plugin directory, and checks its ABI before anything uses it. */
+#include "internal.h"
+
+#include <ltdl.h>
+#include <stdlib.h>
+#include <string.h>
+
+#ifndef DSMC_PLUGIN_DIR
+#define DSMC_PLUGIN_DIR "/usr/local/lib/dsmc"
+#endif
+
+#define DSMC_MAX_PRELOAD 8
+static const lt_dlsymlist *preload_lists[DSMC_MAX_PRELOAD];
+static int npreload = 0;
+static int ltdl_ready = 0;
+
+int dsmc_plugins_preload(const void *lt_symlist) {
+  if (!lt_symlist) return DSMC_EINVAL;
+  for (int k = 0; k < npreload; k++)
+    if (preload_lists[k] == lt_symlist) return 0;
+  if (npreload == DSMC_MAX_PRELOAD) return DSMC_ENOMEM;
+  preload_lists[npreload++] = lt_symlist;
+  return 0;
+}
+
+static const char SUFFIX[] = "_LTX_dsmc_plugin";
+
+static const dsmc_plugin *find_preloaded(const char *name) {
+  size_t len = strlen(name);
+  for (int k = 0; k < npreload; k++)
+    for (const lt_dlsymlist *s = preload_lists[k]; s->name; s++)
+      if (s->address && strncmp(s->name, name, len) == 0 && strcmp(s->name + len, SUFFIX) == 0)
+        return s->address;
+  return NULL;
+}
+
+static int ltdl_init(char *err) {
+  if (!ltdl_ready) {
+    if (lt_dlinit() != 0) return dsmc__fail(err, DSMC_ENOPLUGIN, "libltdl: %s", lt_dlerror());
+    ltdl_ready = 1;
+  }
+  return 0;
+}
+
+/* $DSMC_PLUGIN_PATH, then the installed directory. */
+static const char *search_path(char *buf, size_t len) {
+  const char *env = getenv("DSMC_PLUGIN_PATH");
+  if (env && *env) snprintf(buf, len, "%s:%s", env, DSMC_PLUGIN_DIR);
+  else snprintf(buf, len, "%s", DSMC_PLUGIN_DIR);
+  return buf;
+}
+
+static int valid_name(const char *name) {
+  if (!*name) return 0;
+  for (const char *c = name; *c; c++)
+    if (!((*c >= 'a' && *c <= 'z') || (*c >= 'A' && *c <= 'Z') || (*c >= '0' && *c <= '9') ||
+          *c == '_'))
+      return 0;
+  return 1;
+}
+
+static const char *kind_name(int kind) {
+  return kind == DSMC_PLUGIN_KERNEL ? "kernel" : kind == DSMC_PLUGIN_FORCING ? "forcing" : "?";
+}
+
+/* The ABI contract: version, size, kind, required callbacks, parameter table. */
+static int check_descriptor(const char *name, const dsmc_plugin *d, int kind, char *err) {
+  if (d->abi_version != DSMC_ABI_VERSION)
+    return dsmc__fail(err, DSMC_EABI, "plugin '%s': abi_version is %u, this libdsmc needs %u",
+                      name, d->abi_version, DSMC_ABI_VERSION);
+  if (d->struct_size < sizeof(dsmc_plugin))
+    return dsmc__fail(err, DSMC_EABI,
+                      "plugin '%s': descriptor struct_size is %u bytes, at least %zu needed", name,
+                      d->struct_size, sizeof(dsmc_plugin));
+  if (d->kind != DSMC_PLUGIN_KERNEL && d->kind != DSMC_PLUGIN_FORCING)
+    return dsmc__fail(err, DSMC_EABI, "plugin '%s': unknown kind %d", name, d->kind);
+  if (kind && d->kind != kind)
+    return dsmc__fail(err, DSMC_EABI, "plugin '%s' is a %s, not a %s", name, kind_name(d->kind),
+                      kind_name(kind));
+  if (!d->name || !d->summary || !d->params)
+    return dsmc__fail(err, DSMC_EABI, "plugin '%s': descriptor field %s is NULL", name,
+                      !d->name ? "name" : !d->summary ? "summary" : "params");
+  if (!d->init) return dsmc__fail(err, DSMC_EABI, "plugin '%s': callback init is NULL", name);
+  if (d->kind == DSMC_PLUGIN_KERNEL && !d->collide)
+    return dsmc__fail(err, DSMC_EABI, "plugin '%s': kernel callback collide is NULL", name);
+  if (d->kind == DSMC_PLUGIN_FORCING && !d->advance)
+    return dsmc__fail(err, DSMC_EABI, "plugin '%s': forcing callback advance is NULL", name);
+  for (const dsmc_param_spec *p = d->params; p->name; p++)
+    if (!(p->min <= p->max) || !p->help)
+      return dsmc__fail(err, DSMC_EABI, "plugin '%s': parameter '%s' has a bad range or no help",
+                        name, p->name);
+  return 0;
+}
+
+int dsmc__plugin_open(const char *name, int kind, dsmc_loaded_plugin *out, char *err) {
+  memset(out, 0, sizeof *out);
+  if (!valid_name(name))
+    return dsmc__fail(err, DSMC_ENOPLUGIN,
+                      "'%s' is not a plugin name (letters, digits and _ only)", name);
+  const dsmc_plugin *desc = find_preloaded(name);
+  lt_dlhandle h = NULL;
+  if (!desc) {
+    int st = ltdl_init(err);
+    if (st) return st;
+    char path[4096];
+    lt_dlsetsearchpath(search_path(path, sizeof path));
+    h = lt_dlopenext(name);
+    if (!h)
+      return dsmc__fail(err, DSMC_ENOPLUGIN, "plugin '%s' not found (searched preloaded, %s): %s",
+                        name, path, lt_dlerror());
+    desc = lt_dlsym(h, "dsmc_plugin");
+    if (!desc) {
+      lt_dlclose(h);
+      return dsmc__fail(err, DSMC_EABI, "plugin '%s': no symbol %s%s (not a libdsmc plugin?)",
+                        name, name, SUFFIX);
+    }
+  }
+  int st = check_descriptor(name, desc, kind, err);
+  if (st) {
+    if (h) lt_dlclose(h);
+    return st;
+  }
+  out->desc = desc;
+  out->handle = h;
+  for (const dsmc_param_spec *p = desc->params; p->name; p++) out->nparams++;
+  return 0;
+}
+
+void dsmc__plugin_close(dsmc_loaded_plugin *p) {
+  if (p && p->handle) lt_dlclose(p->handle);
+  if (p) memset(p, 0, sizeof *p);
+}
+
+int dsmc__param_index(const dsmc_loaded_plugin *p, const char *key) {
+  for (size_t k = 0; k < p->nparams; k++)
+    if (strcmp(p->desc->params[k].name, key) == 0) return (int)k;
+  return -1;
+}
+
+/* ---- listing ---- */
+static void print_plugin(const dsmc_plugin *d, FILE *out) {
+  fprintf(out, "%s (%s): %s\n", d->name, kind_name(d->kind), d->summary);
+  if (d->kind == DSMC_PLUGIN_KERNEL)
+    fprintf(out, "    %-8s %-10s [%g, %g]  %s\n", "alpha", "1", 0.0, 1.0,
+            "restitution coefficient (every kernel)");
+  for (const dsmc_param_spec *p = d->params; p->name; p++) {
+    char def[32];
+    if (isnan(p->def)) snprintf(def, sizeof def, "(unset)");
+    else snprintf(def, sizeof def, "%g", p->def);
+    fprintf(out, "    %-8s %-10s [%g, %g]  %s\n", p->name, def, p->min, p->max, p->help);
+  }
+}
+
+int dsmc_plugin_help(const char *name, FILE *out, char *err, size_t errlen) {
+  char buf[DSMC_ERRLEN];
+  dsmc_loaded_plugin lp;
+  int st = dsmc__plugin_open(name, 0, &lp, buf);
+  if (st) {
+    if (err && errlen) snprintf(err, errlen, "%s", buf);
+    return st;
+  }
+  print_plugin(lp.desc, out);
+  dsmc__plugin_close(&lp);
+  return 0;
+}
+
+typedef struct list_ctx {
+  FILE *out;
+  char names[256][64];
+  int nnames;
+} list_ctx;
+
+static int seen(list_ctx *c, const char *name) {
+  for (int k = 0; k < c->nnames; k++)
+    if (strcmp(c->names[k], name) == 0) return 1;
+  if (c->nnames < 256) snprintf(c->names[c->nnames++], 64, "%s", name);
+  return 0;
+}
+
+static void list_one(list_ctx *c, const char *name) {
+  char err[DSMC_ERRLEN];
+  dsmc_loaded_plugin lp;
+  if (seen(c, name)) return;
+  if (dsmc__plugin_open(name, 0, &lp, err) == 0) {
+    print_plugin(lp.desc, c->out);
+    dsmc__plugin_close(&lp);
+  }
+}
+
+static int list_file(const char *filename, void *data) {
+  /* filename comes without extension; keep the base name */
+  const char *base = strrchr(filename, '/');
+  base = base ? base + 1 : filename;
+  char name[64];
+  snprintf(name, sizeof name, "%s", base);
+  if (valid_name(name)) list_one(data, name);
+  return 0;
+}
+
+int dsmc_plugins_list(FILE *out) {
+  list_ctx *c = calloc(1, sizeof *c);
+  char err[DSMC_ERRLEN];
+  if (!c) return DSMC_ENOMEM;
+  c->out = out;
+  for (int k = 0; k < npreload; k++)
+    for (const lt_dlsymlist *s = preload_lists[k]; s->name; s++) {
+      size_t len = strlen(s->name), sl = strlen(SUFFIX);
+      if (s->address && len > sl && len - sl < 64 && strcmp(s->name + len - sl, SUFFIX) == 0) {
+        char name[64];
+        memcpy(name, s->name, len - sl);
+        name[len - sl] = 0;
+        list_one(c, name);
+      }
+    }
+  if (ltdl_init(err) == 0) {
+    char path[4096];
+    lt_dlforeachfile(search_path(path, sizeof path), list_file, c);
+  }
+  free(c);
+  return 0;
+}

@@ -1,0 +1,105 @@
+/* Observables of the scaled state c = v / v0: moments, a2, pair moments,
+ * and copies of the velocities.  Each is computed only when called. */
+#include "internal.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+/* Internal velocities have <v^2> = d/2 after normalisation, but a step may
+ * end between normalisations: scale by the actual v0 of the array. */
+static double internal_v0(const dsmc_sim *sim) {
+  double v2 = 0;
+  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) v2 += sim->v[i] * sim->v[i];
+  return sqrt(2 * v2 / ((double)sim->n * sim->d));
+}
+
+int dsmc_sim_moments(const dsmc_sim *sim, const double *s, size_t n, double *out) {
+  if (!sim || (n && (!s || !out))) return DSMC_EINVAL;
+  for (size_t k = 0; k < n; k++)
+    if (!(s[k] > -sim->d)) return DSMC_ERANGE;
+  double inv_v0_2 = 1 / (internal_v0(sim) * internal_v0(sim));
+  const int d = sim->d;
+  for (size_t k = 0; k < n; k++) out[k] = 0;
+  for (size_t i = 0; i < sim->n; i++) {
+    double c2 = 0;
+    for (int j = 0; j < d; j++) c2 += sim->v[i * d + j] * sim->v[i * d + j];
+    c2 *= inv_v0_2;
+    for (size_t k = 0; k < n; k++) out[k] += s[k] == 2 ? c2 : s[k] == 4 ? c2 * c2 : pow(c2, 0.5 * s[k]);
+  }
+  for (size_t k = 0; k < n; k++) out[k] /= (double)sim->n;
+  ((dsmc_sim *)sim)->work.moment_evals++;
+  return 0;
+}
+
+int dsmc_sim_a2(const dsmc_sim *sim, double *a2) {
+  if (!sim || !a2) return DSMC_EINVAL;
+  const double s[2] = {2, 4};
+  double m[2];
+  int st = dsmc_sim_moments(sim, s, 2, m);
+  if (st) return st;
+  *a2 = sim->d / (sim->d + 2.0) * m[1] / (m[0] * m[0]) - 1;
+  return 0;
+}
+
+int dsmc_sim_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t pairs, double *out,
+                          double *err) {
+  if (!sim || (n && (!s || !out)) || pairs < 2) return DSMC_EINVAL;
+  for (size_t k = 0; k < n; k++)
+    if (!(s[k] > -sim->d)) return DSMC_ERANGE;
+  double *sum = calloc(2 * n + 1, sizeof *sum), *sum2 = sum + n;
+  if (!sum) return DSMC_ENOMEM;
+  const int d = sim->d;
+  double v0 = internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
+  for (size_t m = 0; m < pairs; m++) {
+    size_t i = dsmc_rng_index(sim->obs_rng, sim->n);
+    size_t j = dsmc_rng_index(sim->obs_rng, sim->n - 1);
+    j += (j >= i);
+    double g2 = 0;
+    for (int c = 0; c < d; c++) {
+      double g = sim->v[i * d + c] - sim->v[j * d + c];
+      g2 += g * g;
+    }
+    g2 *= inv_v0_2;
+    for (size_t k = 0; k < n; k++) {
+      double x = pow(g2, 0.5 * s[k]);
+      sum[k] += x;
+      sum2[k] += x * x;
+    }
+  }
+  for (size_t k = 0; k < n; k++) {
+    double mean = sum[k] / (double)pairs;
+    out[k] = mean;
+    if (err) {
+      double var = (sum2[k] / (double)pairs - mean * mean) * pairs / (pairs - 1.0);
+      err[k] = sqrt(fmax(var, 0) / (double)pairs);
+    }
+  }
+  free(sum);
+  sim->work.pair_evals++;
+  return 0;
+}
+
+int dsmc_sim_velocities(const dsmc_sim *sim, double *c, size_t len) {
+  if (!sim || !c || len < sim->n * (size_t)sim->d) return DSMC_EINVAL;
+  double f = 1 / internal_v0(sim);
+  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) c[i] = sim->v[i] * f;
+  return 0;
+}
+
+int dsmc_sim_set_velocities(dsmc_sim *sim, const double *v, size_t len) {
+  if (!sim || !v || len != sim->n * (size_t)sim->d)
+    return sim ? dsmc__fail(sim->err, DSMC_EINVAL,
+                            "set_velocities: need exactly N x d = %zu values",
+                            sim->n * (size_t)sim->d)
+               : DSMC_EINVAL;
+  for (size_t i = 0; i < len; i++)
+    if (!isfinite(v[i]))
+      return dsmc__fail(sim->err, DSMC_EINVAL, "set_velocities: value %zu is not finite", i);
+  memcpy(sim->v, v, len * sizeof *v);
+  sim->log_scale = 0;
+  double vmax = dsmc__sim_normalise(sim);
+  if (!(vmax > 0))
+    return dsmc__fail(sim->err, DSMC_EINVAL,
+                      "set_velocities: all velocities equal (no thermal motion)");
+  return 0;
+}

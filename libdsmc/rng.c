@@ -1,0 +1,58 @@
+/* dsmc's random number generator: xoshiro256++ (Blackman & Vigna) exposed
+ * as a gsl_rng_type, so gsl_ran_* works on it, while dsmc-plugin.h reads the
+ * same state inline on the hot path.  Streams are made independent by the
+ * generator's jump function (2^128 steps apart). */
+#include "internal.h"
+
+#include <string.h>
+
+static uint64_t splitmix64(uint64_t *x) {
+  uint64_t z = (*x += 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+static void xoshiro_set(void *vstate, unsigned long seed) {
+  dsmc_xoshiro_state *st = vstate;
+  uint64_t x = seed;
+  for (int k = 0; k < 4; k++) st->s[k] = splitmix64(&x);
+}
+
+static unsigned long xoshiro_get(void *vstate) {
+  gsl_rng r = {.type = NULL, .state = vstate};
+  return (unsigned long)(dsmc_rng_u64(&r) >> 32);
+}
+
+static double xoshiro_get_double(void *vstate) {
+  gsl_rng r = {.type = NULL, .state = vstate};
+  return dsmc_rng_u01(&r);
+}
+
+static const gsl_rng_type xoshiro_type = {
+    "dsmc-xoshiro256++", 0xffffffffUL, 0, sizeof(dsmc_xoshiro_state),
+    &xoshiro_set,        &xoshiro_get, &xoshiro_get_double};
+
+const gsl_rng_type *dsmc_rng_type(void) { return &xoshiro_type; }
+
+static void xoshiro_jump(dsmc_xoshiro_state *st) {
+  static const uint64_t JUMP[] = {0x180ec6d33cfd0aba, 0xd5a61266f0c9392c, 0xa9582618e03fc9aa,
+                                  0x39abdc4529b1661c};
+  uint64_t s[4] = {0, 0, 0, 0};
+  gsl_rng r = {.type = NULL, .state = st};
+  for (int i = 0; i < 4; i++)
+    for (int b = 0; b < 64; b++) {
+      if (JUMP[i] & (UINT64_C(1) << b))
+        for (int k = 0; k < 4; k++) s[k] ^= st->s[k];
+      dsmc_rng_u64(&r);
+    }
+  memcpy(st->s, s, sizeof s);
+}
+
+gsl_rng *dsmc_rng_stream(uint64_t seed, unsigned stream) {
+  gsl_rng *r = gsl_rng_alloc(&xoshiro_type);
+  if (!r) return NULL;
+  gsl_rng_set(r, (unsigned long)seed);
+  for (unsigned k = 0; k < stream; k++) xoshiro_jump(r->state);
+  return r;
+}

@@ -1,0 +1,378 @@
+/* The simulation: creation from a validated scene and the step pipeline.
+ *
+ * Collisions run in batches on internal velocities kept at v0 = 1 and zero
+ * momentum; the physical scale lives in log_scale and physical time in
+ * log_time, so free cooling over any number of collisions neither underflows
+ * nor loses precision.  With forcings the step is Strang splitting,
+ * F(dt/2) C(dt) F(dt/2); without, there is no dt at all and collisions run
+ * as the exact jump process. */
+#include "internal.h"
+
+#include <gsl/gsl_errno.h>
+#include <gsl/gsl_sf_gamma.h>
+#include <stdlib.h>
+#include <string.h>
+
+double dsmc__log_add(double a, double b) {
+  if (a == -INFINITY) return b;
+  if (b == -INFINITY) return a;
+  double m = a > b ? a : b;
+  return m + log1p(exp(-fabs(a - b)));
+}
+
+double dsmc__sim_normalise(dsmc_sim *sim) {
+  const int d = sim->d;
+  const size_t n = sim->n;
+  double *v = sim->v, mean[DSMC_MAX_DIM] = {0}, v2 = 0, vmax2 = 0;
+  for (size_t i = 0; i < n; i++)
+    for (int k = 0; k < d; k++) mean[k] += v[i * d + k];
+  for (int k = 0; k < d; k++) mean[k] /= (double)n;
+  for (size_t i = 0; i < n; i++)
+    for (int k = 0; k < d; k++) {
+      v[i * d + k] -= mean[k];
+      v2 += v[i * d + k] * v[i * d + k];
+    }
+  v2 /= (double)n;
+  if (!(v2 > 0) || !isfinite(v2)) return v2 == 0 ? 0 : NAN;
+  /* internal <v^2> = d/2, i.e. v0 = 1 */
+  double f = sqrt(0.5 * d / v2);
+  for (size_t i = 0; i < n * (size_t)d; i++) v[i] *= f;
+  for (size_t i = 0; i < n; i++) {
+    double s = 0;
+    for (int k = 0; k < d; k++) s += v[i * d + k] * v[i * d + k];
+    if (s > vmax2) vmax2 = s;
+  }
+  sim->log_scale -= log(f);
+  return sqrt(vmax2);
+}
+
+/* One collision batch: at most `max_coll` collisions and `dt_phys` of
+ * physical time (either may be infinite).  Returns the physical time used. */
+static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, double *used) {
+  double vmax = dsmc__sim_normalise(sim);
+  if (!isfinite(vmax))
+    return dsmc__fail(sim->err, DSMC_ENUMERIC,
+                      "non-finite velocities after %.6g collisions per particle (kernel '%s')",
+                      2 * sim->ncoll / sim->n, sim->kernel->name);
+  if (vmax == 0)
+    return dsmc__fail(sim->err, DSMC_ENUMERIC,
+                      "all velocities are zero: the gas has stopped (alpha = %g), nothing can "
+                      "collide",
+                      sim->alpha);
+  /* internal time runs faster by s^nu: a pair's physical rate is s^nu times
+   * its internal rate */
+  const double log_rate_factor = sim->kinfo.nu * sim->log_scale;
+  dsmc_collide_job job = {.v = sim->v,
+                          .n = sim->n,
+                          .dim = sim->d,
+                          .p = sim->p,
+                          .tau_max = isfinite(dt_phys) ? exp(log(dt_phys) + log_rate_factor)
+                                                       : INFINITY,
+                          .max_coll = max_coll,
+                          .vmax = vmax,
+                          .rng = sim->kernel_rng};
+  int st = sim->kernel->collide(sim->kernel_state, &job);
+  sim->work.batches++;
+  if (st)
+    return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC, "kernel '%s' failed (status %d)",
+                      sim->kernel->name, st);
+  sim->ncoll += (double)job.ncoll;
+  sim->ncand += (double)job.ncand;
+  double s2 = exp(2 * sim->log_scale);
+  sim->energy_lost += 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n * s2;
+  if (job.tau >= job.tau_max) { /* the whole budget: exact, whatever the scale */
+    *used = dt_phys;
+    sim->log_time = dsmc__log_add(sim->log_time, log(dt_phys));
+  } else {
+    double log_used = log(job.tau) - log_rate_factor;
+    *used = exp(log_used);
+    sim->log_time = dsmc__log_add(sim->log_time, log_used);
+  }
+  return 0;
+}
+
+/* Collisions only: the exact jump process for a physical duration or up to
+ * a collision count (collisions per particle, absolute). */
+static int collide_for(dsmc_sim *sim, double duration, double until_cpp) {
+  /* batches of about one collision per particle keep the majorant fresh */
+  uint64_t batch = sim->n / 2 > 0 ? sim->n / 2 : 1;
+  for (;;) {
+    double todo_coll = isfinite(until_cpp) ? until_cpp * sim->n / 2 - sim->ncoll : INFINITY;
+    if (todo_coll < 0.5 || !(duration > 0)) return 0;
+    uint64_t m = todo_coll < (double)batch ? (uint64_t)(todo_coll + 0.5) : batch;
+    double used = 0;
+    int st = collide_batch(sim, duration, m, &used);
+    if (st) return st;
+    duration -= used;
+    if (!isfinite(until_cpp) && duration <= 0) return 0;
+  }
+}
+
+static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
+  dsmc_forcing_job job = {.v = sim->v,
+                          .n = sim->n,
+                          .dim = sim->d,
+                          .log_scale = sim->log_scale,
+                          .dt = dt,
+                          .rng = f->rng};
+  int st = f->desc->advance(f->state, &job);
+  sim->work.forcing_calls++;
+  if (st) return st;
+  if (!isfinite(job.log_scale) || !isfinite(job.dv2))
+    return dsmc__fail(sim->err, DSMC_ENUMERIC,
+                      "forcing '%s' produced a non-finite state at t = %g (dt = %g)", f->name,
+                      exp(sim->log_time), dt);
+  sim->log_scale = job.log_scale;
+  sim->energy_injected += job.dv2;
+  return 0;
+}
+
+static int forcings_half(dsmc_sim *sim, double h, int reverse) {
+  for (size_t k = 0; k < sim->nforcings; k++) {
+    dsmc_forcing_inst *f = &sim->forcings[reverse ? sim->nforcings - 1 - k : k];
+    int st = forcing_substep(sim, f, h);
+    if (st) {
+      if (st < 0 && !sim->err[0])
+        dsmc__fail(sim->err, st, "forcing '%s' failed: %s", f->name, dsmc_strerror(st));
+      return st;
+    }
+  }
+  return 0;
+}
+
+/* The largest dt the forcings allow now (their stability limits). */
+static double forcing_dt_limit(dsmc_sim *sim) {
+  double lim = INFINITY;
+  for (size_t k = 0; k < sim->nforcings; k++) {
+    dsmc_forcing_inst *f = &sim->forcings[k];
+    if (!f->desc->max_dt) continue;
+    dsmc_forcing_job job = {.v = sim->v, .n = sim->n, .dim = sim->d,
+                            .log_scale = sim->log_scale, .rng = f->rng};
+    double m = f->desc->max_dt(f->state, &job);
+    if (m < lim) lim = m;
+  }
+  return lim;
+}
+
+/* Strang splitting: F(dt/2) C(dt) F(dt/2), steps of the scene's dt, shortened
+ * to the forcings' stability limit and to land exactly on `duration`. */
+static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
+  for (;;) {
+    if (isfinite(until_cpp) ? 2 * sim->ncoll / sim->n >= until_cpp : !(duration > 0)) return 0;
+    double dt = sim->dt;
+    if (dt > duration) dt = duration;
+    double lim = forcing_dt_limit(sim);
+    if (!(lim > 0))
+      return dsmc__fail(sim->err, DSMC_ENUMERIC,
+                        "a forcing allows no time step at all at t = %g (its flow blows up)",
+                        exp(sim->log_time));
+    if (dt > lim) dt = lim;
+    int st = forcings_half(sim, 0.5 * dt, 0);
+    if (!st) st = collide_for(sim, dt, INFINITY);
+    if (!st) st = forcings_half(sim, 0.5 * dt, 1);
+    if (st) return st;
+    duration -= dt;
+    if (!isfinite(dsmc__sim_normalise(sim)))
+      return dsmc__fail(sim->err, DSMC_ENUMERIC, "non-finite velocities at t = %g",
+                        exp(sim->log_time));
+  }
+}
+
+int dsmc_sim_step(dsmc_sim *sim, double duration) {
+  if (!sim) return DSMC_EINVAL;
+  if (!(duration >= 0) || !isfinite(duration))
+    return dsmc__fail(sim->err, DSMC_EINVAL, "step: duration %g must be finite and >= 0",
+                      duration);
+  return sim->advance(sim, duration, INFINITY);
+}
+
+int dsmc_sim_step_collisions(dsmc_sim *sim, double per_particle) {
+  if (!sim) return DSMC_EINVAL;
+  if (!(per_particle >= 0) || !isfinite(per_particle))
+    return dsmc__fail(sim->err, DSMC_EINVAL,
+                      "step: collisions per particle %g must be finite and >= 0", per_particle);
+  double target = 2 * sim->ncoll / sim->n + per_particle;
+  return sim->advance(sim, INFINITY, target);
+}
+
+/* ---- creation ---- */
+static void draw_initial(dsmc_sim *sim, gsl_rng *r, int kind) {
+  const int d = sim->d;
+  for (size_t i = 0; i < sim->n; i++) {
+    double *vi = sim->v + i * d;
+    if (kind == 1) dsmc_unit(r, d, vi);
+    else
+      for (int k = 0; k < d; k++)
+        vi[k] = kind == 0 ? gsl_ran_gaussian_ziggurat(r, 1.0) : 2 * dsmc_rng_u01(r) - 1;
+  }
+}
+
+static int plan_from_scene(dsmc_sim *sim, const dsmc_scene *sc) {
+  dsmc_plan *pl = &sim->plan;
+  double x;
+  char *err = sim->err;
+  int st = 0;
+  pl->by_collisions = dsmc__scene_find(sc, "run", "collisions") != NULL;
+  st = dsmc__scene_double(sc, "run", pl->by_collisions ? "collisions" : "duration", NAN, 0, 1e300,
+                          &pl->length, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "every", pl->length / 100, 1e-300, 1e300, &pl->every, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "pairs", 1e5, 1, 1e12, &x, err);
+  pl->pairs = (size_t)x;
+  if (!st) st = dsmc__scene_flag(sc, "observe", "a2", &pl->a2, err);
+  if (!st) st = dsmc__scene_flag(sc, "observe", "histogram", &pl->histogram, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &pl->hist_from, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "hist_min", 1e-3, 1e-300, 1e300, &pl->hist_min, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "hist_max", 100, 1e-300, 1e300, &pl->hist_max, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "hist_bins", 20, 1, 1000, &x, err);
+  pl->hist_bins = (int)x;
+  if (st) return st;
+  const char *m = dsmc_scene_get(sc, "observe", "moments");
+  if (m && (st = dsmc__parse_list(m, &pl->moments, &pl->nmoments))) return st;
+  m = dsmc_scene_get(sc, "observe", "pair_moments");
+  if (m && (st = dsmc__parse_list(m, &pl->pair_moments, &pl->npair_moments))) return st;
+  if (dsmc_scene_plugin_count(sc, "forcing") &&
+      (st = dsmc__scene_double(sc, "run", "dt", NAN, 1e-300, 1e300, &sim->dt, err)))
+    return st;
+  return 0;
+}
+
+static int init_plugin(dsmc_sim *sim, const dsmc_scene_plugin *sp, dsmc_loaded_plugin *lp,
+                       void **state) {
+  char perr[DSMC_ERRLEN] = "";
+  int st = dsmc__plugin_open(sp->name, sp->kind, lp, perr);
+  if (st) return dsmc__fail(sim->err, st, "%s", perr);
+  dsmc_plugin_ctx ctx = {.dim = sim->d,
+                         .particles = sim->n,
+                         .params = sp->params,
+                         .alpha = sim->alpha,
+                         .kinfo = sp->kind == DSMC_PLUGIN_KERNEL ? &sim->kinfo : NULL,
+                         .err = perr,
+                         .errlen = sizeof perr};
+  st = lp->desc->init(&ctx, state);
+  if (st)
+    return dsmc__fail(sim->err, st < 0 ? st : DSMC_EINVAL, "%s: plugin '%s': %s", sp->where,
+                      sp->name, perr[0] ? perr : dsmc_strerror(st));
+  return 0;
+}
+
+static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
+  int st;
+  if (!sc->validated && (st = dsmc_scene_validate(sc)))
+    return dsmc__fail(sim->err, st, "%s", sc->err);
+  sim->d = sc->dim;
+  sim->n = sc->particles;
+  sim->alpha = sc->alpha;
+  sim->p = 0.5 * (1 + sc->alpha);
+  sim->log_time = -INFINITY;
+  if ((st = plan_from_scene(sim, sc))) return st;
+  sim->v = malloc(sim->n * (size_t)sim->d * sizeof *sim->v);
+  if (!sim->v)
+    return dsmc__fail(sim->err, DSMC_ENOMEM, "cannot allocate %zu particles in d = %d", sim->n,
+                      sim->d);
+  /* independent streams: 0 initial state, 1 kernel, 2 observation, 3+ forcings */
+  gsl_rng *init_rng = dsmc_rng_stream(sc->seed, 0);
+  sim->kernel_rng = dsmc_rng_stream(sc->seed, 1);
+  sim->obs_rng = dsmc_rng_stream(sc->seed, 2);
+  if (!init_rng || !sim->kernel_rng || !sim->obs_rng) {
+    gsl_rng_free(init_rng);
+    return DSMC_ENOMEM;
+  }
+  draw_initial(sim, init_rng, sc->init_kind);
+  gsl_rng_free(init_rng);
+  dsmc__sim_normalise(sim);
+  sim->log_scale = 0; /* physical v0 = 1 at t = 0 */
+
+  size_t nf = dsmc_scene_plugin_count(sc, "forcing");
+  sim->forcing_lp = calloc(nf + 1, sizeof *sim->forcing_lp);
+  sim->forcings = calloc(nf + 1, sizeof *sim->forcings);
+  if (!sim->forcing_lp || !sim->forcings) return DSMC_ENOMEM;
+  for (size_t k = 0; k < sc->nplugins; k++) {
+    const dsmc_scene_plugin *sp = &sc->plugins[k];
+    if (sp->kind == DSMC_PLUGIN_KERNEL) {
+      sim->kinfo = (dsmc_kernel_info){.nu = 0, .sigma = 0, .gcut = 0};
+      if ((st = init_plugin(sim, sp, &sim->kernel_lp, &sim->kernel_state))) return st;
+      sim->kernel = sim->kernel_lp.desc;
+      if (!isfinite(sim->kinfo.nu) || !(sim->kinfo.sigma > -1))
+        return dsmc__fail(sim->err, DSMC_EABI, "kernel '%s' reported nu = %g, sigma = %g",
+                          sp->name, sim->kinfo.nu, sim->kinfo.sigma);
+    } else {
+      size_t i = sim->nforcings;
+      dsmc_forcing_inst *f = &sim->forcings[i];
+      if ((st = init_plugin(sim, sp, &sim->forcing_lp[i], &f->state))) return st;
+      sim->nforcings++;
+      f->desc = sim->forcing_lp[i].desc;
+      f->name = f->desc->name;
+      f->rng = dsmc_rng_stream(sc->seed, 3 + (unsigned)i);
+      if (!f->rng) return DSMC_ENOMEM;
+    }
+  }
+  sim->advance = sim->nforcings ? strang_for : collide_for;
+  return 0;
+}
+
+int dsmc_sim_create(dsmc_scene *sc, dsmc_sim **out) {
+  if (!sc || !out) return DSMC_EINVAL;
+  *out = NULL;
+  dsmc_sim *sim = calloc(1, sizeof *sim);
+  if (!sim) return DSMC_ENOMEM;
+  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  int st = sim_create(sc, sim);
+  gsl_set_error_handler(old);
+  if (st) {
+    /* keep the message in the scene, where the caller can read it */
+    snprintf(sc->err, DSMC_ERRLEN, "%s", sim->err[0] ? sim->err : dsmc_strerror(st));
+    dsmc_sim_free(sim);
+    return st;
+  }
+  *out = sim;
+  return 0;
+}
+
+void dsmc_sim_free(dsmc_sim *sim) {
+  if (!sim) return;
+  if (sim->kernel && sim->kernel->destroy && sim->kernel_state)
+    sim->kernel->destroy(sim->kernel_state);
+  for (size_t k = 0; k < sim->nforcings; k++) {
+    dsmc_forcing_inst *f = &sim->forcings[k];
+    if (f->desc->destroy && f->state) f->desc->destroy(f->state);
+    gsl_rng_free(f->rng);
+    dsmc__plugin_close(&sim->forcing_lp[k]);
+  }
+  dsmc__plugin_close(&sim->kernel_lp);
+  free(sim->forcings);
+  free(sim->forcing_lp);
+  if (sim->kernel_rng) gsl_rng_free(sim->kernel_rng);
+  if (sim->obs_rng) gsl_rng_free(sim->obs_rng);
+  free(sim->plan.moments);
+  free(sim->plan.pair_moments);
+  free(sim->v);
+  free(sim);
+}
+
+const char *dsmc_sim_errmsg(const dsmc_sim *sim) { return sim ? sim->err : "no sim"; }
+
+int dsmc_sim_state(const dsmc_sim *sim, dsmc_state *st) {
+  if (!sim || !st) return DSMC_EINVAL;
+  double v2 = 0;
+  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) v2 += sim->v[i] * sim->v[i];
+  v2 /= (double)sim->n;
+  double log_v0 = sim->log_scale + 0.5 * log(2 * v2 / sim->d);
+  *st = (dsmc_state){.dim = sim->d,
+                     .particles = sim->n,
+                     .time = exp(sim->log_time),
+                     .log_time = sim->log_time,
+                     .collisions = 2 * sim->ncoll / (double)sim->n,
+                     .temperature = 0.5 * exp(2 * log_v0),
+                     .log_v0 = log_v0,
+                     .candidates = sim->ncand,
+                     .accepted = sim->ncoll,
+                     .energy_lost = sim->energy_lost,
+                     .energy_injected = sim->energy_injected};
+  return 0;
+}
+
+int dsmc_sim_work(const dsmc_sim *sim, dsmc_work *w) {
+  if (!sim || !w) return DSMC_EINVAL;
+  *w = sim->work;
+  return 0;
+}
