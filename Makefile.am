@@ -17,8 +17,10 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/observe.c \
 	libdsmc/hist.c \
 	libdsmc/run.c \
+	libdsmc/monitor.c \
 	$(THEORY_SOURCES)
-THEORY_SOURCES = libdsmc/theory.c
+THEORY_SOURCES = libdsmc/theory.c libdsmc/theory-lambda.c libdsmc/theory-roots.c \
+	libdsmc/theory-tails.c libdsmc/theory-maxwell.c
 libdsmc_libdsmc_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS)
 libdsmc_libdsmc_la_LIBADD = $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lm
 # -version-info current:revision:age (libtool rules); only dsmc_* is exported
@@ -30,7 +32,8 @@ pkgconfig_DATA = libdsmc.pc
 # ---- plugins: libtool modules, also preloadable ----
 PLUGIN_LDFLAGS = -module -avoid-version -no-undefined $(AM_LDFLAGS)
 PLUGIN_LIBS = $(GSL_LIBS) -lm
-BUILTIN_PLUGINS = plugins/hard.la plugins/maxwell.la plugins/soft.la plugins/custom.la
+BUILTIN_PLUGINS = plugins/hard.la plugins/maxwell.la plugins/soft.la plugins/custom.la \
+	plugins/wn.la plugins/nf.la plugins/gaussian.la plugins/source.la
 pkglib_LTLIBRARIES = $(BUILTIN_PLUGINS)
 plugins_hard_la_SOURCES = plugins/hard.c
 plugins_hard_la_LDFLAGS = $(PLUGIN_LDFLAGS)
@@ -44,13 +47,27 @@ plugins_soft_la_LIBADD = $(PLUGIN_LIBS)
 plugins_custom_la_SOURCES = plugins/custom.c
 plugins_custom_la_LDFLAGS = $(PLUGIN_LDFLAGS)
 plugins_custom_la_LIBADD = $(PLUGIN_LIBS)
+plugins_wn_la_SOURCES = plugins/wn.c
+plugins_wn_la_LDFLAGS = $(PLUGIN_LDFLAGS)
+plugins_wn_la_LIBADD = $(PLUGIN_LIBS)
+plugins_nf_la_SOURCES = plugins/nf.c
+plugins_nf_la_LDFLAGS = $(PLUGIN_LDFLAGS)
+plugins_nf_la_LIBADD = $(PLUGIN_LIBS)
+plugins_gaussian_la_SOURCES = plugins/gaussian.c
+plugins_gaussian_la_LDFLAGS = $(PLUGIN_LDFLAGS)
+plugins_gaussian_la_LIBADD = $(PLUGIN_LIBS)
+plugins_source_la_SOURCES = plugins/source.c
+plugins_source_la_LDFLAGS = $(PLUGIN_LDFLAGS)
+plugins_source_la_LIBADD = $(PLUGIN_LIBS)
 
 # ---- the driver (built-in plugins preloaded) ----
 bin_PROGRAMS = examples/dsmc
 examples_dsmc_SOURCES = examples/dsmc.c examples/dsmc-theory.c examples/dsmc-theory-cmd.h
 examples_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) -lm
 examples_dsmc_LDFLAGS = $(AM_LDFLAGS) -dlpreopen plugins/hard.la -dlpreopen plugins/maxwell.la \
-	-dlpreopen plugins/soft.la -dlpreopen plugins/custom.la
+	-dlpreopen plugins/soft.la -dlpreopen plugins/custom.la \
+	-dlpreopen plugins/wn.la -dlpreopen plugins/nf.la -dlpreopen plugins/gaussian.la \
+	-dlpreopen plugins/source.la
 EXTRA_examples_dsmc_DEPENDENCIES = $(BUILTIN_PLUGINS)
 
 EXTRA_DIST = quickstart README.md doc examples/scenes examples/plot-demo.gp
@@ -65,11 +82,16 @@ AM_TESTS_ENVIRONMENT = \
 LDADD = libdsmc/libdsmc.la $(GSL_LIBS) -lm
 DSMC_TESTS = \
 	tests/test-collision-rule \
+	$(FORCING_TESTS) \
 	$(THEORY_TESTS)
 THEORY_TESTS = tests/test-theory
+FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
+	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
+	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
+	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
 TESTS = $(DSMC_TESTS)
-noinst_HEADERS = tests/tap.h tests/testutil.h
+noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.
 TEST_PLUGIN_LDFLAGS = -module -avoid-version -no-undefined -rpath /nowhere $(AM_LDFLAGS)

@@ -1,3 +1,258 @@
-/* placeholder */
+/* `dsmc theory SCENE`: the seed's predictions for a scene, beside the list of
+ * those that do not apply and why.  Everything is computed by the theory
+ * module (libdsmc/dsmc-theory.h, doc/theory.md); this file only reads the
+ * scene and prints.
+ *
+ * Moments that the tail formulas need (<<g^(nu+2)>>, <c^(theta+1)>,
+ * Gamma(theta)) are only known from a run; here they are replaced by their
+ * Maxwellian values, and labelled so.  For a comparison with a simulation,
+ * use the measured values (dsmc_sim_pair_moments, dsmc_sim_moments). */
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "dsmc-theory-cmd.h"
-int dsmc_theory_command(const dsmc_scene *sc, FILE *out) { (void)sc; fprintf(out, "theory: not yet available\n"); return 1; }
+
+typedef struct model {
+  int d;
+  const char *kernel;
+  double alpha, nu, sigma;
+} model;
+
+/* <c^k> for the Maxwellian pi^(-d/2) exp(-c^2): Gamma((d+k)/2) / Gamma(d/2). */
+static double maxwell_c_moment(int d, double k) {
+  return exp(lgamma(0.5 * (d + k)) - lgamma(0.5 * d));
+}
+/* For two independent Maxwellian speeds g = sqrt(2) |c| in distribution. */
+static double maxwell_g_moment(int d, double k) { return pow(2.0, 0.5 * k) * maxwell_c_moment(d, k); }
+
+static int param(const dsmc_scene *sc, const char *kind, size_t i, const char *key, double def,
+                 double *x) {
+  if (dsmc_scene_plugin_param(sc, kind, i, key, x) || isnan(*x)) *x = def;
+  return 0;
+}
+
+/* nu and sigma of the built-in kernels; -1 if the kernel is not known. */
+static int read_model(const dsmc_scene *sc, model *m, FILE *out) {
+  const char *dim = dsmc_scene_get(sc, "system", "dim");
+  char *end;
+  long d = dim ? strtol(dim, &end, 10) : 0;
+  if (!dim || *end || d < 1 || d > 1000) {
+    fprintf(out, "theory: [system] dim is missing or not a positive integer\n");
+    return DSMC_EINVAL;
+  }
+  m->d = (int)d;
+  m->kernel = dsmc_scene_plugin_name(sc, "kernel", 0);
+  if (!m->kernel) {
+    fprintf(out, "theory: the scene has no [kernel NAME] section\n");
+    return DSMC_EINVAL;
+  }
+  param(sc, "kernel", 0, "alpha", 1.0, &m->alpha);
+  if (!strcmp(m->kernel, "hard")) {
+    m->nu = m->sigma = 1.0;
+  } else if (!strcmp(m->kernel, "maxwell")) {
+    m->nu = 0.0;
+    param(sc, "kernel", 0, "sigma", 0.0, &m->sigma);
+  } else if (!strcmp(m->kernel, "soft")) {
+    double a;
+    param(sc, "kernel", 0, "nu", NAN, &m->nu);
+    if (isnan(m->nu)) { /* elastic soft spheres U ~ r^-a: nu = 1 - 2(d-1)/a (seed) */
+      param(sc, "kernel", 0, "a", NAN, &a);
+      if (isnan(a)) {
+        fprintf(out, "theory: kernel soft needs a or nu\n");
+        return DSMC_EINVAL;
+      }
+      m->nu = 1.0 - 2.0 * (m->d - 1) / a;
+    }
+    m->sigma = m->nu;
+  } else if (!strcmp(m->kernel, "custom")) {
+    param(sc, "kernel", 0, "nu", 1.0, &m->nu);
+    param(sc, "kernel", 0, "sigma", 1.0, &m->sigma);
+  } else {
+    /* a user kernel: its nu and sigma are whatever it calls them */
+    if (dsmc_scene_plugin_param(sc, "kernel", 0, "nu", &m->nu) ||
+        dsmc_scene_plugin_param(sc, "kernel", 0, "sigma", &m->sigma)) {
+      fprintf(out, "theory: kernel '%s' has no nu and sigma parameters; nothing to predict\n",
+              m->kernel);
+      return DSMC_EINVAL;
+    }
+  }
+  if (dsmc_theory_check_model(m->d, m->sigma, m->alpha)) {
+    fprintf(out, "theory: d = %d, sigma = %g, alpha = %g is outside the model (sigma > -1)\n",
+            m->d, m->sigma, m->alpha);
+    return DSMC_EINVAL;
+  }
+  return 0;
+}
+
+static void print_root(FILE *out, const char *what, int st, const dsmc_theory_root *r,
+                       const char *law) {
+  if (st) {
+    fprintf(out, "  %s: no power law: %s\n", what, dsmc_theory_root_reason(r->why));
+    return;
+  }
+  fprintf(out, "  %s: s* = %.10g, %s ~ c^-%.10g   [seed Eq. TE; |G(s*)| = %.1e]\n", what, r->s,
+          law, r->a, fabs(r->residual));
+}
+
+static void print_tail(FILE *out, const model *m, const dsmc_theory_tail *t, int st,
+                       const char *moments, int wn) {
+  if (st == DSMC_ERANGE && m->alpha == 1.0) {
+    fprintf(out, "  elastic collisions: the steady state is Maxwellian; no tail predictions\n");
+    return;
+  }
+  if (st) return;
+  fprintf(out, "  ln f(c) ~ -beta c^b + beta' c^b' + chi ln c   [seed Eq. f-asympt]\n");
+  fprintf(out, "  b = %.10g\n", t->b);
+  fprintf(out, "  beta b = %.6g, beta = %.6g   [seed Eq. beta%s; %s]\n", t->beta_b, t->beta,
+          t->regime == DSMC_THEORY_SIGMA_1 ? "" : " extended to sigma != 1 (doc/theory.md)",
+          moments);
+  if (t->beta_prime_zero) fprintf(out, "  beta' = 0\n");
+  else fprintf(out, "  b' = b (1 - sigma)/2 = %.10g, beta' != 0 (~ beta K_sigma, not given by the seed)\n",
+               t->b_prime);
+  const char *src = t->regime == DSMC_THEORY_SIGMA_1 ? "seed Eq. chi"
+                    : t->regime == DSMC_THEORY_SIGMA_ABOVE_1 ? "seed, sigma > 1"
+                                                             : "seed, sigma < 1";
+  fprintf(out, "  chi = %.10g   [%s]\n", t->chi, src);
+  double alt;
+  if (wn && t->regime == DSMC_THEORY_SIGMA_1 && m->d > 1 &&
+      !dsmc_theory_chi_wn_alt(m->d, m->alpha, m->nu, &alt))
+    fprintf(out, "  chi = %.10g by an independent analysis (open point, physics.md): measure it\n", alt);
+}
+
+static void maxwell_moments(FILE *out, const model *m, int wn) {
+  dsmc_theory_maxwell mx;
+  if (m->nu != 0.0) {
+    fprintf(out, "  exact <c^4>: does not apply (nu = %g; the moment equations close only for nu = 0)\n",
+            m->nu);
+    return;
+  }
+  if (dsmc_theory_maxwell_moments(m->d, m->sigma, m->alpha, &mx)) {
+    fprintf(out, "  exact <c^4>: not defined (d = 1, alpha = 1: collisions change nothing)\n");
+    return;
+  }
+  if (wn) fprintf(out, "  exact <c^4>/<c^2>^2 = %.10g, a2 = %.10g   [Maxwell moment equations]\n",
+                  mx.R_wn, mx.a2_wn);
+  else if (mx.hcs_finite)
+    fprintf(out, "  exact <c^4>/<c^2>^2 = %.10g, a2 = %.10g   [Maxwell moment equations]\n",
+            mx.R_hcs, mx.a2_hcs);
+  else fprintf(out, "  exact <c^4>: infinite (A - 2 lambda_2 <= 0): the cooling state has a fat tail\n");
+}
+
+/* White noise. */
+static void predict_wn(FILE *out, const model *m) {
+  double b;
+  dsmc_theory_stability c;
+  dsmc_theory_b_wn(m->nu, &b);
+  dsmc_theory_classify(b, &c);
+  fprintf(out, "  b_WN = 1 + nu/2 = %.10g: %s   [seed Eq. v0]\n", b,
+          c == DSMC_THEORY_STABLE ? "stable" : c == DSMC_THEORY_MARGINAL ? "marginal" : "unstable");
+  if (c == DSMC_THEORY_STABLE) {
+    dsmc_theory_tail t;
+    double g = maxwell_g_moment(m->d, m->nu + 2);
+    char note[128];
+    snprintf(note, sizeof note, "Maxwellian <<g^(nu+2)>> = %.6g; use the measured value", g);
+    print_tail(out, m, &t, dsmc_theory_tail_wn(m->d, m->sigma, m->alpha, m->nu, g, &t), note, 1);
+    fprintf(out, "  power law: does not apply (b > 0)\n");
+  } else if (c == DSMC_THEORY_MARGINAL) {
+    dsmc_theory_root r;
+    int st = dsmc_theory_root_wn(m->d, m->sigma, m->alpha, &r);
+    print_root(out, "power law", st, &r, "f(c)");
+    fprintf(out, "  stretched exponential: does not apply (b = 0)\n");
+  } else {
+    fprintf(out, "  no steady state: the scaled distribution does not converge (b < 0)\n");
+  }
+  maxwell_moments(out, m, 1);
+}
+
+/* Negative friction with exponent theta (theta = 1: the Gaussian thermostat,
+ * the scaling state of free cooling). */
+static void predict_nf(FILE *out, const model *m, double theta) {
+  double b;
+  dsmc_theory_stability c;
+  dsmc_theory_b_nf(m->nu, theta, &b);
+  dsmc_theory_classify(b, &c);
+  fprintf(out, "  b_NF = 1 + nu - theta = %.10g (theta = %g): %s   [seed Eq. v0]\n", b, theta,
+          c == DSMC_THEORY_STABLE ? "stable" : c == DSMC_THEORY_MARGINAL ? "marginal" : "unstable");
+  if (c == DSMC_THEORY_STABLE) {
+    dsmc_theory_tail t;
+    double g = maxwell_g_moment(m->d, m->nu + 2), cm = maxwell_c_moment(m->d, theta + 1);
+    char note[160];
+    snprintf(note, sizeof note,
+             "Maxwellian <<g^(nu+2)>> = %.6g, <c^(theta+1)> = %.6g; use measured values", g, cm);
+    print_tail(out, m, &t,
+               dsmc_theory_tail_nf(m->d, m->sigma, m->alpha, m->nu, theta, g, cm, &t), note, 0);
+    fprintf(out, "  power law: does not apply (b > 0)\n");
+  } else if (c == DSMC_THEORY_MARGINAL) {
+    /* Gamma(1) = 1 exactly; otherwise only a run knows it */
+    double gam = theta == 1.0 ? 1.0
+                              : maxwell_g_moment(m->d, theta + 1) / (2 * maxwell_c_moment(m->d, theta + 1));
+    dsmc_theory_root r;
+    int st = dsmc_theory_root_nf(m->d, m->sigma, m->alpha, theta, gam, &r);
+    if (theta != 1.0)
+      fprintf(out, "  Gamma(theta) = %.6g (Maxwellian estimate; measure <<g^(theta+1)>>/(2<c^(theta+1)>))\n", gam);
+    print_root(out, "power law", st, &r, "f(c)");
+    fprintf(out, "  stretched exponential: does not apply (b = 0)\n");
+  } else {
+    fprintf(out, "  no steady state: the scaled distribution does not converge (b < 0)\n");
+  }
+  if (theta == 1.0) maxwell_moments(out, m, 0);
+  else fprintf(out, "  exact <c^4>: does not apply (known for WN and theta = 1 only)\n");
+}
+
+static void predict_source(FILE *out, const model *m) {
+  dsmc_theory_root r;
+  int st = dsmc_theory_root_source(m->d, m->sigma, m->alpha, m->nu, &r);
+  if (st) fprintf(out, "  cascade tail: none: %s\n", dsmc_theory_root_reason(r.why));
+  else fprintf(out, "  cascade tail h(c) ~ c^-%.10g between bulk and source (lambda_s* = 0, s* = %.10g)\n",
+               r.a, r.s);
+  fprintf(out, "  stability exponent, stretched exponential, exact <c^4>: do not apply\n");
+}
+
+int dsmc_theory_command(const dsmc_scene *sc, FILE *out) {
+  model m;
+  if (!sc || !out) return DSMC_EINVAL;
+  int st = read_model(sc, &m, out);
+  if (st) return st;
+  double p = 0.5 * (1 + m.alpha), q = 0.5 * (1 - m.alpha), l2, l4;
+  fprintf(out, "model: d = %d, kernel '%s': nu = %g, sigma = %g, alpha = %g (p = %g, q = %g)\n",
+          m.d, m.kernel, m.nu, m.sigma, m.alpha, p, q);
+  if ((st = dsmc_theory_lambda2(m.d, m.sigma, m.alpha, &l2)) ||
+      (st = dsmc_theory_lambda(m.d, m.sigma, m.alpha, 4, &l4))) {
+    fprintf(out, "theory: lambda_s failed: %s\n", dsmc_strerror(st));
+    return st;
+  }
+  fprintf(out, "  lambda_2 = 2 p q beta_(sigma+2) = %.10g (energy loss rate), lambda_4 = %.10g\n", l2,
+          l4);
+
+  size_t nf = dsmc_scene_plugin_count(sc, "forcing");
+  if (nf == 0) {
+    fprintf(out, "no forcing: free cooling; its scaling state is that of the Gaussian thermostat\n");
+    predict_nf(out, &m, 1.0);
+    return 0;
+  }
+  if (nf > 1)
+    fprintf(out, "note: %zu forcings; the seed's predictions are for one forcing at a time, "
+                 "each is shown alone\n", nf);
+  for (size_t i = 0; i < nf; i++) {
+    const char *name = dsmc_scene_plugin_name(sc, "forcing", i);
+    if (!strcmp(name, "wn")) {
+      fprintf(out, "forcing 'wn' (white noise):\n");
+      predict_wn(out, &m);
+    } else if (!strcmp(name, "nf")) {
+      double theta;
+      param(sc, "forcing", i, "theta", 1.0, &theta);
+      fprintf(out, "forcing 'nf' (negative friction):\n");
+      predict_nf(out, &m, theta);
+    } else if (!strcmp(name, "gaussian")) {
+      fprintf(out, "forcing 'gaussian' (Gaussian thermostat = NF with theta = 1, the cooling state):\n");
+      predict_nf(out, &m, 1.0);
+    } else if (!strcmp(name, "source")) {
+      fprintf(out, "forcing 'source' (energy source at high speed):\n");
+      predict_source(out, &m);
+    } else {
+      fprintf(out, "forcing '%s': not one the seed treats; no predictions\n", name);
+    }
+  }
+  return 0;
+}

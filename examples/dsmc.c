@@ -94,6 +94,9 @@ static int cmd_run(const char *path, int argc, char **argv) {
     printf("%s: %.6g collisions per particle, t = %.6g, T = %.6g, %.3g accepted of %.3g "
            "candidates; output in %s/\n",
            path, s.collisions, s.time, s.temperature, s.accepted, s.candidates, outdir);
+    dsmc_stability sb;
+    char sbuf[256];
+    if (!dsmc_sim_stability(sim, &sb)) printf("stability: %s\n", dsmc_stability_format(&sb, sbuf, sizeof sbuf));
   }
   dsmc_sim_free(sim);
   return st ? 1 : 0;

@@ -325,10 +325,15 @@ static inline double dsmc_majorant(double nu, double vmax, double gcut) {
 }
 
 /* Draws the number of candidates of a Poisson process of rate `rate` over a
- * window `w`, and when the loop stops early at candidate k of K, the exact
- * time of that candidate (k-th order statistic of K uniforms). */
+ * window `w`, and when the loop stops at candidate k of K (k <= K), the exact
+ * time of that candidate (k-th order statistic of K uniforms).  This must be
+ * drawn also for k == K: restarting from the stopping candidate's time is
+ * exact only if the rest of the window is always discarded; jumping to the
+ * window's end when k == K would keep the knowledge "no further candidate
+ * in this window" only in that case and bias the clock (time runs ~1% slow
+ * per stop at batches of N/2 collisions, measured by test-maxwell-cooling). */
 static inline double dsmc_time_of_kth_(gsl_rng *r, uint64_t k, uint64_t K, double w) {
-  if (k >= K) return w;
+  if (k > K || K == 0) return w;
   return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
 }
 
@@ -409,7 +414,7 @@ dsmc_collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
       if (stop) break;
     }
     job->ncand += k;
-    if (stop && k < K) {
+    if (stop) {
       job->tau += dsmc_time_of_kth_(r, k, K, w);
     } else {
       job->tau += w;

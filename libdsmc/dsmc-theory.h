@@ -50,7 +50,7 @@ typedef enum dsmc_theory_method {
  *   lambda_s = beta_sigma [1 - 2F1(-s/2, (sigma+1)/2; (sigma+d)/2 | 1 - q^2)]
  *              - p^s beta_(s+sigma),
  * with lambda_0 = 0 (the formula itself tends to -beta_sigma as s -> 0+).
- * Accurate to about 1e-12 max(1, |lambda_s|) for every d, sigma > -1,
+ * Accurate to a few 1e-12 max(1, |lambda_s|) for every d, sigma > -1,
  * 0 <= alpha <= 1 and s (checked up to s = 1000; see doc/theory.md).
  * DSMC_EINVAL for s < 0, DSMC_ENUMERIC if no method succeeds. */
 int dsmc_theory_lambda(int d, double sigma, double alpha, double s, double *lambda);
@@ -143,7 +143,8 @@ int dsmc_theory_te_nf(int d, double sigma, double alpha, double gamma_theta, dou
 
 /* Brackets grow by doubling up to this s; beyond it DSMC_ENUMERIC with
  * why = DSMC_THEORY_ROOT_LIMIT.  s* grows like 1/q (NF) or 1/sqrt(q) (WN)
- * as alpha -> 1: the limit is reached only for 1 - alpha below ~1e-5. */
+ * as alpha -> 1 (NF: s* ~ 2 (sigma+d) / ((sigma+1)(1-alpha))), so the limit
+ * is reached only for 1 - alpha below about 2 (sigma+d)/((sigma+1) 1e6). */
 #define DSMC_THEORY_S_MAX 1e6
 
 typedef enum dsmc_theory_root_why {

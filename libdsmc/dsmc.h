@@ -173,6 +173,44 @@ int dsmc_plugins_list(FILE *out);
 /* Prints one plugin's summary and parameter table. */
 int dsmc_plugin_help(const char *name, FILE *out, char *err, size_t errlen);
 
+/* ---- stability monitor ----------------------------------------------------
+ * The sim keeps a decimated history of (collisions per particle, ln t,
+ * ln v0), sampled after every Strang step (forced runs) or collision batch
+ * (free cooling), at most DSMC_MONITOR_SAMPLES samples spread over the whole
+ * run.  dsmc_sim_stability() fits ln v0 against collisions per particle over
+ * the later half of that history:
+ *   STEADY        ln v0 changes by less than 0.05 (or by less than 4 of its
+ *                 block-estimated standard errors) across the window;
+ *   HEATING / COOLING  it drifts: the temperature grows or decays without
+ *                 bound.  runaway = 0: at a constant rate per collision (a
+ *                 scaling state: free cooling, or the marginal b = 0);
+ *                 runaway = 1: the rate per collision is growing (finite-time
+ *                 blow-up, the seed's b < 0 heating branch);
+ *   UNDETERMINED  fewer than 16 samples.
+ * A sim whose step failed (e.g. DSMC_EUNSTABLE from a runaway forcing) keeps
+ * its history, so the verdict can be read afterwards. */
+#define DSMC_MONITOR_SAMPLES 512
+enum {
+  DSMC_STABILITY_UNDETERMINED = 0,
+  DSMC_STABILITY_STEADY = 1,
+  DSMC_STABILITY_COOLING = 2, /* cooling without bound */
+  DSMC_STABILITY_HEATING = 3  /* heating without bound */
+};
+typedef struct dsmc_stability {
+  int verdict;          /* DSMC_STABILITY_* */
+  int runaway;          /* 1: |d ln v0 / d collision| grows (b < 0 blow-up) */
+  size_t samples;       /* samples in the history */
+  double window;        /* collisions per particle spanned by the fit window */
+  double change;        /* ln v0 change across the window (fit) */
+  double change_err;    /* its standard error (batch means over 8 blocks) */
+  double rate;          /* d ln v0 / d(collisions per particle), whole window */
+  double rate_early;    /* the same over the first half of the window */
+  double rate_late;     /* and over the second half */
+} dsmc_stability;
+int dsmc_sim_stability(const dsmc_sim *sim, dsmc_stability *out);
+/* "steady", "cooling without bound", ...: a one-line summary into buf. */
+const char *dsmc_stability_format(const dsmc_stability *s, char *buf, size_t len);
+
 #include <dsmc-theory.h>
 
 #ifdef __cplusplus

@@ -95,6 +95,17 @@ typedef struct dsmc_plan {
   int hist_bins;
 } dsmc_plan;
 
+/* Decimated history of the run for the stability monitor (monitor.c):
+ * every stride-th record call is kept; when full, every other sample is
+ * dropped and stride doubles.  `last` is always the latest call. */
+typedef struct dsmc_monitor {
+  double coll[DSMC_MONITOR_SAMPLES], log_t[DSMC_MONITOR_SAMPLES], log_v0[DSMC_MONITOR_SAMPLES];
+  size_t count;
+  uint64_t stride, calls;
+  double last_coll, last_log_t, last_log_v0;
+} dsmc_monitor;
+void dsmc__monitor_record(dsmc_sim *sim, double log_v0);
+
 struct dsmc_sim {
   int d;
   size_t n;
@@ -121,6 +132,7 @@ struct dsmc_sim {
   double energy_lost, energy_injected;
   dsmc_work work;
   dsmc_plan plan;
+  dsmc_monitor mon;   /* stability monitor history */
   char err[DSMC_ERRLEN];
 };
 

@@ -42,8 +42,17 @@ static void out_abandon(out_file *o) {
   }
 }
 
+/* mkdir -p */
 static int make_dir(const char *dir, char *err) {
-  if (mkdir(dir, 0777) == 0 || errno == EEXIST) {
+  char path[4096];
+  snprintf(path, sizeof path, "%s", dir);
+  for (char *s = path + 1; *s; s++)
+    if (*s == '/') {
+      *s = 0;
+      mkdir(path, 0777);
+      *s = '/';
+    }
+  if (mkdir(path, 0777) == 0 || errno == EEXIST) {
     struct stat sb;
     if (stat(dir, &sb) == 0 && S_ISDIR(sb.st_mode)) return 0;
   }

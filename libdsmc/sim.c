@@ -88,6 +88,12 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
     *used = exp(log_used);
     sim->log_time = dsmc__log_add(sim->log_time, log_used);
   }
+  /* free cooling: one monitor sample per batch; internal <v^2> after the
+   * batch is d/2 - 2pq sum (g.n)^2 / N exactly (no extra pass over v) */
+  if (!sim->nforcings) {
+    double u2 = 0.5 * sim->d - 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
+    if (u2 > 0) dsmc__monitor_record(sim, sim->log_scale + 0.5 * log(2 * u2 / sim->d));
+  }
   return 0;
 }
 
@@ -175,6 +181,7 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
     if (!isfinite(dsmc__sim_normalise(sim)))
       return dsmc__fail(sim->err, DSMC_ENUMERIC, "non-finite velocities at t = %g",
                         exp(sim->log_time));
+    dsmc__monitor_record(sim, sim->log_scale); /* v0 = 1 internally after normalise */
   }
 }
 

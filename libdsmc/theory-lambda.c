@@ -122,7 +122,8 @@ int dsmc_theory_lambda_ex(int d, double sigma, double alpha, double s, double *l
     *lambda = 0.0;
     how = DSMC_THEORY_ZERO;
   } else if (d == 1) {
-    *lambda = 1.0 - pow(p, s) - pow(q, s);
+    /* 1 - p^s as -expm1(s log1p(-q)): exact to rounding as alpha -> 1 */
+    *lambda = -expm1(s * log1p(-q)) - pow(q, s);
     how = DSMC_THEORY_CLOSED_FORM;
   } else {
     gsl_error_handler_t *old = gsl_set_error_handler_off();
@@ -133,10 +134,15 @@ int dsmc_theory_lambda_ex(int d, double sigma, double alpha, double s, double *l
       double beta_sigma = exp(lb_sigma);
       double gain = exp(s * log(p) + lb_gain); /* p^s beta_(s+sigma); 0 when it underflows */
       if (q == 0.0) {
-        /* Gauss: 2F1(a,b;c|1) = G(c) G(c-a-b) / (G(c-a) G(c-b)), c-a-b = (d-1+s)/2 > 0 */
-        double c = 0.5 * (sigma + d), a = -0.5 * s, b = 0.5 * (sigma + 1.0);
-        double lnf = gsl_sf_lngamma(c) + gsl_sf_lngamma(c - a - b) - gsl_sf_lngamma(c - a) -
-                     gsl_sf_lngamma(c - b);
+        /* Gauss: 2F1(a,b;c|1) = G(c) G(c-a-b) / (G(c-a) G(c-b)) with c-a-b = (d-1+s)/2 > 0,
+         * = B(c-a-b, b) / B(b, c-b).  As Beta functions: lngamma differences of
+         * size s ln s would cancel (and gsl_sf_lnpoch is off by 1e-9 here). */
+        double b = 0.5 * (sigma + 1.0);
+        gsl_sf_result l1, l2;
+        st = gsl_sf_lnbeta_e(0.5 * (d - 1 + s), b, &l1);
+        if (!st) st = gsl_sf_lnbeta_e(b, 0.5 * (d - 1), &l2);
+        if (st) st = DSMC_ENUMERIC;
+        double lnf = l1.val - l2.val;
         *lambda = beta_sigma * -expm1(lnf) - gain;
         how = DSMC_THEORY_GAUSS_SUM;
       } else {
@@ -231,7 +237,7 @@ int dsmc_theory_lambda_quad(int d, double sigma, double alpha, double s, double 
   if (st) return st;
   double p = 0.5 * (1.0 + alpha), q = 0.5 * (1.0 - alpha);
   if (s == 0.0 || d == 1) { /* no integral to do: the 0-sphere is two points */
-    *lambda = s == 0.0 ? 0.0 : 1.0 - pow(p, s) - pow(q, s);
+    *lambda = s == 0.0 ? 0.0 : -expm1(s * log1p(-q)) - pow(q, s);
     if (abserr) *abserr = 0.0;
     return 0;
   }

@@ -2,7 +2,6 @@
  * stability exponents of seed Eq. (v0).  See doc/theory.md. */
 #include <math.h>
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_math.h>
 #include <gsl/gsl_sf_gamma.h>
 
 #include "dsmc.h"
@@ -24,15 +23,15 @@ int dsmc_theory_beta(int d, double s, double *beta) {
     *beta = 0.0;
     return 0;
   }
-  /* logarithms: Gamma((s+d)/2) overflows long before beta_s underflows */
+  /* beta_s = B((s+1)/2, (d-1)/2) / B(1/2, (d-1)/2): GSL's lnbeta is accurate
+   * for large s, where a difference of lngammas would cancel */
   gsl_error_handler_t *old = gsl_set_error_handler_off();
-  gsl_sf_result g1, g2, g3;
-  int st = gsl_sf_lngamma_e(0.5 * d, &g1);
-  if (!st) st = gsl_sf_lngamma_e(0.5 * (s + 1.0), &g2);
-  if (!st) st = gsl_sf_lngamma_e(0.5 * (s + d), &g3);
+  gsl_sf_result num, den;
+  int st = gsl_sf_lnbeta_e(0.5 * (s + 1.0), 0.5 * (d - 1), &num);
+  if (!st) st = gsl_sf_lnbeta_e(0.5, 0.5 * (d - 1), &den);
   gsl_set_error_handler(old);
   if (st) return DSMC_ENUMERIC;
-  *beta = exp(g1.val + g2.val - g3.val - 0.5 * log(M_PI));
+  *beta = exp(num.val - den.val);
   return 0;
 }
 

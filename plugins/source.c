@@ -1,0 +1,102 @@
+/* Energy source at infinity (after Ben-Naim and Machta; seed, last part).
+ *
+ * Exact rule: events form a Poisson process of rate `rate` per particle per
+ * unit physical time (total rate rate x N).  Over a sub-step dt the number
+ * of events is drawn exactly, K ~ Poisson(rate N dt); each event picks a
+ * particle uniformly and replaces its velocity by V e, e a uniform random
+ * direction (d = 1: e = +-1).  The momentum this creates (V e - v_old) is
+ * then removed from all particles equally (centre of mass reset to zero),
+ * and dv2 reports the realised change of physical <v^2>, on average
+ * rate (V^2 - <v^2>) dt.
+ *
+ * V is in physical units (the engine's unit is the initial thermal speed,
+ * v0 = 1 at t = 0), so the gas reaches a true steady state in which the
+ * injection balances the collisional loss: for Maxwell molecules
+ * <v^2> -> rate V^2 / (rate + lambda_2 N/(N-1)).  V must stay above the bulk:
+ * init rejects V <= 1, and a sub-step fails with DSMC_EINVAL if the thermal
+ * speed has grown past V.
+ * relative = 1 instead takes V in units of the current v0: the dynamics is
+ * then scale free and the temperature grows or decays exponentially unless
+ * the injection happens to balance the loss; that drift acts like a
+ * friction on the scaled tail and shifts its exponent, so the absolute mode
+ * is the one that gives the seed's h ~ c^-(s*+d+nu). */
+#include <dsmc-plugin.h>
+
+static const dsmc_param_spec params[] = {
+    {"rate", 1e-3, 1e-300, 1e300, "events per particle per unit physical time (> 0)"},
+    {"V", 30.0, 1.0, 1e150, "speed given at an event: physical (relative = 0) or in units of v0"},
+    {"relative", 0.0, 0.0, 1.0, "0: V physical (steady state); 1: V in units of the current v0"},
+    DSMC_PARAM_END};
+
+typedef struct source_state {
+  double rate, V;
+  int relative;
+} source_state;
+
+static int source_init(const dsmc_plugin_ctx *ctx, void **state) {
+  double rate = ctx->params[0], V = ctx->params[1], rel = ctx->params[2];
+  if (!(rate > 0) || !isfinite(rate)) {
+    snprintf(ctx->err, ctx->errlen, "rate = %g must be finite and > 0", rate);
+    return DSMC_ERANGE;
+  }
+  if (!(V > 1) || !isfinite(V)) {
+    snprintf(ctx->err, ctx->errlen,
+             "V = %g is not above the bulk: the injection speed must exceed the thermal speed "
+             "(v0 = 1 at t = 0%s), and a source at infinity wants V >> 1",
+             V, rel != 0 ? ", and V is in units of v0" : "");
+    return DSMC_ERANGE;
+  }
+  if (rel != 0 && rel != 1) {
+    snprintf(ctx->err, ctx->errlen, "relative = %g must be 0 or 1", rel);
+    return DSMC_ERANGE;
+  }
+  source_state *s = malloc(sizeof *s);
+  if (!s) return DSMC_ENOMEM;
+  *s = (source_state){rate, V, rel != 0};
+  *state = s;
+  return 0;
+}
+
+static int source_advance(void *state, dsmc_forcing_job *job) {
+  const source_state *s = state;
+  const int d = job->dim;
+  const size_t n = job->n;
+  double *v = job->v;
+  double before = 0, after = 0, mean[DSMC_MAX_DIM] = {0};
+  for (size_t i = 0; i < n * (size_t)d; i++) before += v[i] * v[i];
+  before /= (double)n;
+  /* internal thermal speed and V in internal units */
+  double u0 = sqrt(2 * before / d);
+  double Vi = s->relative ? s->V * u0 : s->V * exp(-job->log_scale);
+  if (!(Vi > u0)) return DSMC_EINVAL; /* the bulk has overtaken the source */
+  unsigned int K = gsl_ran_poisson(job->rng, s->rate * (double)n * job->dt);
+  for (unsigned int e = 0; e < K; e++) {
+    size_t i = dsmc_rng_index(job->rng, n);
+    double dir[DSMC_MAX_DIM];
+    if (d == 1) dir[0] = (dsmc_rng_u64(job->rng) >> 63) ? 1.0 : -1.0;
+    else dsmc_unit(job->rng, d, dir);
+    for (int k = 0; k < d; k++) v[i * d + k] = Vi * dir[k];
+  }
+  if (K == 0) {
+    job->dv2 = 0;
+    return 0;
+  }
+  for (size_t i = 0; i < n * (size_t)d; i++) mean[i % (size_t)d] += v[i];
+  for (int k = 0; k < d; k++) mean[k] /= (double)n;
+  for (size_t i = 0; i < n * (size_t)d; i++) {
+    v[i] -= mean[i % (size_t)d];
+    after += v[i] * v[i];
+  }
+  after /= (double)n;
+  job->dv2 = (after - before) * exp(2 * job->log_scale);
+  return isfinite(job->dv2) ? 0 : DSMC_ENUMERIC;
+}
+
+DSMC_PLUGIN(source) = {DSMC_PLUGIN_HEADER,
+                       .kind = DSMC_PLUGIN_FORCING,
+                       .name = "source",
+                       .summary = "energy source at infinity: Poisson events set a particle's speed to V",
+                       .params = params,
+                       .init = source_init,
+                       .destroy = free,
+                       .advance = source_advance};
