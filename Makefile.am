@@ -82,9 +82,13 @@ AM_TESTS_ENVIRONMENT = \
 LDADD = libdsmc/libdsmc.la $(GSL_LIBS) -lm
 DSMC_TESTS = \
 	tests/test-collision-rule \
+	$(CORE_TESTS) \
 	$(FORCING_TESTS) \
 	$(THEORY_TESTS)
 THEORY_TESTS = tests/test-theory
+CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
+	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-determinism \
+	tests/test-pipeline tests/test-kernels-nu
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \

@@ -85,7 +85,10 @@ typedef struct dsmc_collide_job {
   double p;          /* (1 + alpha) / 2 */
   double tau_max;    /* internal-time budget of this batch */
   uint64_t max_coll; /* stop after this many accepted collisions */
-  double vmax;       /* max_i |v_i| at batch start (engine computes it) */
+  double vmax;       /* upper bound of max_i |v_i| (engine computes it; kernels
+                      * raise it when a collision exceeds it) */
+  double v0;         /* current internal thermal speed sqrt(2<v^2>/d), close to 1:
+                      * the unit of the cut-off gcut */
   gsl_rng *rng;      /* the kernel's own stream (dsmc's xoshiro256++ type) */
   /* out (the kernel adds to them) */
   double tau;        /* internal time elapsed */
@@ -337,6 +340,12 @@ static inline double dsmc_time_of_kth_(gsl_rng *r, uint64_t k, uint64_t K, doubl
   return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
 }
 
+/* A row of d doubles may straddle two cache lines: fetch both ends. */
+static inline void dsmc_prefetch_row_(const double *row, int d) {
+  __builtin_prefetch(row, 1);
+  __builtin_prefetch(row + d - 1, 1);
+}
+
 /* The candidate loop of the Kac/Bird process, exact in continuous time.
  * Candidates form a Poisson process of rate N M / 2 (M = majorant of
  * g^nu); each is a uniform distinct pair, accepted with g^nu / M.  Time is
@@ -350,22 +359,41 @@ static inline __attribute__((always_inline)) int
 dsmc_collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
                       const double sigma, const double gcut, const double beta_sigma) {
   gsl_rng *r = job->rng;
-  double *v = job->v;
+  double *restrict v = job->v;
   const size_t n = job->n;
   const double p = job->p;
   double vmax = job->vmax;
-  const double gcut2 = gcut * gcut;
+  const double gcut_v = gcut * job->v0; /* gcut is in units of the current v0 */
+  const double gcut2 = gcut_v * gcut_v;
+  /* counters in locals: stores through job would alias v */
+  double tau = job->tau, gn2_sum = 0;
+  uint64_t ncoll = job->ncoll, ncand = 0;
+  const uint64_t max_coll = job->max_coll;
+  const double tau_max = job->tau_max;
+  /* candidate pairs are drawn DSMC_PREFETCH ahead and their rows prefetched,
+   * so that the cache misses of large N overlap; pairs are uniform and
+   * independent of the state, so drawing them early changes nothing */
+  enum { DSMC_PREFETCH = 32 };
+  size_t ring_i[DSMC_PREFETCH], ring_j[DSMC_PREFETCH];
   if (n < 2) {
     job->tau += job->tau_max;
     return 0;
   }
-  while (job->tau < job->tau_max && job->ncoll < job->max_coll) {
-    double M = dsmc_majorant(nu, vmax, gcut);
+  for (int k = 0; k < DSMC_PREFETCH; k++) {
+    size_t i = dsmc_rng_index(r, n), j = dsmc_rng_index(r, n - 1);
+    ring_i[k] = i;
+    ring_j[k] = j + (j >= i);
+    dsmc_prefetch_row_(v + ring_i[k] * (size_t)d, d);
+    dsmc_prefetch_row_(v + ring_j[k] * (size_t)d, d);
+  }
+  unsigned slot = 0;
+  while (tau < tau_max && ncoll < max_coll) {
+    double M = dsmc_majorant(nu, vmax, gcut_v);
     double rate = 0.5 * (double)n * beta_sigma * M; /* candidates per unit tau */
-    double remaining = job->tau_max - job->tau;
+    double remaining = tau_max - tau;
     if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
       if (isinf(remaining)) return DSMC_ENUMERIC;
-      job->tau = job->tau_max;
+      tau = tau_max;
       break;
     }
     /* window: about n/2 candidates, or the rest of the budget */
@@ -380,24 +408,36 @@ dsmc_collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
     int stop = 0;
     while (k < K) {
       k++;
-      size_t i = dsmc_rng_index(r, n);
-      size_t j = dsmc_rng_index(r, n - 1);
-      j += (j >= i);
+      size_t i = ring_i[slot], j = ring_j[slot];
+      {
+        size_t ni = dsmc_rng_index(r, n), nj = dsmc_rng_index(r, n - 1);
+        nj += (nj >= ni);
+        ring_i[slot] = ni;
+        ring_j[slot] = nj;
+        dsmc_prefetch_row_(v + ni * (size_t)d, d);
+        dsmc_prefetch_row_(v + nj * (size_t)d, d);
+        slot = (slot + 1) % DSMC_PREFETCH;
+      }
       double *v1 = v + i * (size_t)d, *v2 = v + j * (size_t)d;
       double g[DSMC_MAX_DIM], g2 = 0;
       for (int c = 0; c < d; c++) {
         g[c] = v1[c] - v2[c];
         g2 += g[c] * g[c];
       }
-      if (nu != 0) {
+      if (nu == 1) { /* accept if u M < g, i.e. (u M)^2 < g^2: no sqrt on rejection */
+        double uM = dsmc_rng_u01(r) * M;
+        if (uM * uM >= g2) continue;
+      } else if (nu == 2) {
+        if (dsmc_rng_u01(r) * M >= g2) continue;
+      } else if (nu != 0) {
         if (nu < 0 && g2 < gcut2) continue;
         double acc = dsmc_pow_g(g2, nu) / M;
         if (dsmc_rng_u01(r) >= acc) continue;
       }
       double dv[DSMC_MAX_DIM];
-      job->gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
+      gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
       dsmc_apply_kick(v1, v2, dv, d);
-      job->ncoll++;
+      ncoll++;
       if (nu > 0) {
         double a2 = 0, b2 = 0;
         for (int c = 0; c < d; c++) {
@@ -410,17 +450,21 @@ dsmc_collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
           stop = 1; /* majorant must grow: restart the window */
         }
       }
-      if (job->ncoll >= job->max_coll) stop = 1;
+      if (ncoll >= max_coll) stop = 1;
       if (stop) break;
     }
-    job->ncand += k;
-    if (stop) {
-      job->tau += dsmc_time_of_kth_(r, k, K, w);
+    ncand += k;
+    if (stop) { /* also for k == K: see dsmc_time_of_kth_ (clock bias otherwise) */
+      tau += dsmc_time_of_kth_(r, k, K, w);
     } else {
-      job->tau += w;
-      if (last_window) job->tau = job->tau_max; /* exact end, no rounding drift */
+      tau += w;
+      if (last_window) tau = tau_max; /* exact end, no rounding drift */
     }
   }
+  job->tau = tau;
+  job->ncoll = ncoll;
+  job->ncand += ncand;
+  job->gn2_sum += gn2_sum;
   job->vmax = vmax;
   return 0;
 }

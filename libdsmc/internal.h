@@ -111,6 +111,10 @@ struct dsmc_sim {
   size_t n;
   double *v;          /* internal velocities, n x d */
   double log_scale;   /* physical v = exp(log_scale) v */
+  double u2;          /* internal <v^2>, tracked exactly between normalisations */
+  double vmax;        /* upper bound of internal max |v_i| */
+  int since_normalise;/* batches since the last full pass */
+  int dirty;          /* a forcing or the host changed v: normalise before colliding */
   double log_time;    /* ln of physical time */
   double alpha, p;
   /* kernel */

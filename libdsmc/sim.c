@@ -20,36 +20,67 @@ double dsmc__log_add(double a, double b) {
   return m + log1p(exp(-fabs(a - b)));
 }
 
-double dsmc__sim_normalise(dsmc_sim *sim) {
-  const int d = sim->d;
+/* Two passes, the inner loop over a constant d where it matters: the sums,
+ * then shift, scale and the new max |v|. */
+static inline __attribute__((always_inline)) double normalise_d(dsmc_sim *sim, const int d) {
   const size_t n = sim->n;
-  double *v = sim->v, mean[DSMC_MAX_DIM] = {0}, v2 = 0, vmax2 = 0;
-  for (size_t i = 0; i < n; i++)
-    for (int k = 0; k < d; k++) mean[k] += v[i * d + k];
-  for (int k = 0; k < d; k++) mean[k] /= (double)n;
+  double *restrict v = sim->v;
+  double sum[DSMC_MAX_DIM] = {0}, sumsq = 0, vmax2 = 0;
   for (size_t i = 0; i < n; i++)
     for (int k = 0; k < d; k++) {
-      v[i * d + k] -= mean[k];
-      v2 += v[i * d + k] * v[i * d + k];
+      double x = v[i * d + k];
+      sum[k] += x;
+      sumsq += x * x;
     }
-  v2 /= (double)n;
+  double mean2 = 0;
+  for (int k = 0; k < d; k++) {
+    sum[k] /= (double)n;
+    mean2 += sum[k] * sum[k];
+  }
+  double v2 = sumsq / (double)n - mean2; /* mean is rounding-small: no cancellation */
   if (!(v2 > 0) || !isfinite(v2)) return v2 == 0 ? 0 : NAN;
-  /* internal <v^2> = d/2, i.e. v0 = 1 */
-  double f = sqrt(0.5 * d / v2);
-  for (size_t i = 0; i < n * (size_t)d; i++) v[i] *= f;
+  double f = sqrt(0.5 * d / v2); /* internal <v^2> = d/2, i.e. v0 = 1 */
   for (size_t i = 0; i < n; i++) {
-    double s = 0;
-    for (int k = 0; k < d; k++) s += v[i * d + k] * v[i * d + k];
-    if (s > vmax2) vmax2 = s;
+    double s2 = 0;
+    for (int k = 0; k < d; k++) {
+      double x = (v[i * d + k] - sum[k]) * f;
+      v[i * d + k] = x;
+      s2 += x * x;
+    }
+    vmax2 = s2 > vmax2 ? s2 : vmax2;
   }
   sim->log_scale -= log(f);
+  sim->u2 = 0.5 * d;
+  sim->since_normalise = 0;
+  sim->dirty = 0;
   return sqrt(vmax2);
+}
+
+double dsmc__sim_normalise(dsmc_sim *sim) {
+  double vmax;
+  switch (sim->d) {
+  case 1: vmax = normalise_d(sim, 1); break;
+  case 2: vmax = normalise_d(sim, 2); break;
+  case 3: vmax = normalise_d(sim, 3); break;
+  default: vmax = normalise_d(sim, sim->d);
+  }
+  sim->vmax = vmax;
+  return vmax;
+}
+
+/* A full pass is needed only when the internal energy has drifted (the
+ * majorant of nu > 0 goes stale as the gas cools; anything could underflow
+ * far below), when a forcing changed the velocities, or now and then to
+ * remove the rounding drift of the total momentum. */
+static int needs_normalise(const dsmc_sim *sim) {
+  double low = sim->kinfo.nu > 0 ? 0.8 : sim->kinfo.nu < 0 ? 0.95 : 1e-6;
+  return sim->dirty || sim->u2 < low * 0.5 * sim->d || sim->since_normalise >= 64;
 }
 
 /* One collision batch: at most `max_coll` collisions and `dt_phys` of
  * physical time (either may be infinite).  Returns the physical time used. */
 static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, double *used) {
-  double vmax = dsmc__sim_normalise(sim);
+  double vmax = needs_normalise(sim) ? dsmc__sim_normalise(sim) : sim->vmax;
   if (!isfinite(vmax))
     return dsmc__fail(sim->err, DSMC_ENUMERIC,
                       "non-finite velocities after %.6g collisions per particle (kernel '%s')",
@@ -70,12 +101,16 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
                                                        : INFINITY,
                           .max_coll = max_coll,
                           .vmax = vmax,
+                          .v0 = sqrt(2 * sim->u2 / sim->d),
                           .rng = sim->kernel_rng};
   int st = sim->kernel->collide(sim->kernel_state, &job);
   sim->work.batches++;
   if (st)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC, "kernel '%s' failed (status %d)",
                       sim->kernel->name, st);
+  sim->vmax = job.vmax;
+  sim->since_normalise++;
+  sim->u2 -= 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
   sim->ncoll += (double)job.ncoll;
   sim->ncand += (double)job.ncand;
   double s2 = exp(2 * sim->log_scale);
@@ -88,12 +123,10 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
     *used = exp(log_used);
     sim->log_time = dsmc__log_add(sim->log_time, log_used);
   }
-  /* free cooling: one monitor sample per batch; internal <v^2> after the
-   * batch is d/2 - 2pq sum (g.n)^2 / N exactly (no extra pass over v) */
-  if (!sim->nforcings) {
-    double u2 = 0.5 * sim->d - 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
-    if (u2 > 0) dsmc__monitor_record(sim, sim->log_scale + 0.5 * log(2 * u2 / sim->d));
-  }
+  /* free cooling: one monitor sample per batch; the internal <v^2> is
+   * tracked exactly through sum (g.n)^2, no extra pass over v */
+  if (!sim->nforcings && sim->u2 > 0)
+    dsmc__monitor_record(sim, sim->log_scale + 0.5 * log(2 * sim->u2 / sim->d));
   return 0;
 }
 
@@ -109,7 +142,10 @@ static int collide_for(dsmc_sim *sim, double duration, double until_cpp) {
     double used = 0;
     int st = collide_batch(sim, duration, m, &used);
     if (st) return st;
-    duration -= used;
+    /* an unbounded duration stays unbounded: once physical time overflows
+     * (free cooling, ~1e4 collisions per particle at alpha = 0) a batch's
+     * `used` is +Inf and Inf - Inf would end the step early */
+    if (isfinite(duration)) duration -= used;
     if (!isfinite(until_cpp) && duration <= 0) return 0;
   }
 }
@@ -123,6 +159,7 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
                           .rng = f->rng};
   int st = f->desc->advance(f->state, &job);
   sim->work.forcing_calls++;
+  sim->dirty = 1;
   if (st) return st;
   if (!isfinite(job.log_scale) || !isfinite(job.dv2))
     return dsmc__fail(sim->err, DSMC_ENUMERIC,
@@ -166,7 +203,9 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
   for (;;) {
     if (isfinite(until_cpp) ? 2 * sim->ncoll / sim->n >= until_cpp : !(duration > 0)) return 0;
     double dt = sim->dt;
-    if (dt > duration) dt = duration;
+    /* the last step takes up a rounding sliver (1 - 10 x 0.1 != 0) instead
+     * of leaving it for an extra step of ~1e-16 */
+    if (dt > duration || duration - dt < 1e-9 * dt) dt = duration;
     double lim = forcing_dt_limit(sim);
     if (!(lim > 0))
       return dsmc__fail(sim->err, DSMC_ENUMERIC,

@@ -1,2 +1,74 @@
+/* d = 1, Maxwell molecules, Gaussian thermostat: the scaled state is the
+ * exact homogeneous cooling state f(c) = 2 / (pi (1 + c^2)^2) (in units where
+ * <c^2> = 1; physics.md).  Its fourth moment is infinite, so the check is
+ * scale free: ratios of quantiles of |c| in each snapshot (independent of
+ * the normalisation), averaged over snapshots, against the exact ratios from
+ * P(|c| < x) = (2/pi) (atan x + x / (1 + x^2)).  Goodness of fit: each ratio
+ * within 4 batch-mean standard errors (10 blocks) and a chi-square over the
+ * three ratios (treated as independent; p > 1e-3); the Gaussian's ratios
+ * (2.1168, 2.4387) must be rejected by far, to show the test has power. */
 #include "tap.h"
-int main(void) { tap_ok(1, "placeholder"); return tap_done(); }
+#include "test-forcing-util.h"
+#include "testutil.h"
+
+#include <gsl/gsl_cdf.h>
+#include <gsl/gsl_sort.h>
+
+static double cdf(double x) { return (2 / M_PI) * (atan(x) + x / (1 + x * x)); }
+static double quant(double P) {
+  double lo = 0, hi = 1e6;
+  for (int k = 0; k < 200; k++) {
+    double mid = 0.5 * (lo + hi);
+    if (cdf(mid) < P) lo = mid;
+    else hi = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+int main(void) {
+  const double P[4] = {0.25, 0.5, 0.75, 0.9};
+  double q[4];
+  for (int k = 0; k < 4; k++) q[k] = quant(P[k]);
+  double want[3] = {q[1] / q[0], q[2] / q[1], q[3] / q[1]};
+  tap_near(want[0], 2.1903, 1e-4, "exact q50/q25");
+  tap_near(want[2], 3.0767, 1e-4, "exact q90/q50");
+  const size_t N = 20000;
+  dsmc_sim *sim = test_sim("[system]\ndim = 1\nparticles = 20000\nseed = 3\n"
+                           "[kernel maxwell]\nalpha = 0.5\n[forcing gaussian]\n"
+                           "[run]\nduration = 1\ndt = 0.5\n");
+  int st = dsmc_sim_step(sim, 100); /* the c^-4 tail builds up from the Maxwellian */
+  double *c = malloc(N * sizeof *c);
+  tf_series r[3] = {{0}};
+  for (int m = 0; !st && m < 2000; m++) {
+    st = dsmc_sim_step(sim, 1);
+    dsmc_sim_velocities(sim, c, N);
+    for (size_t i = 0; i < N; i++) c[i] = fabs(c[i]);
+    gsl_sort(c, 1, N);
+    double x[4];
+    for (int k = 0; k < 4; k++) x[k] = c[(size_t)(P[k] * (N - 1))];
+    tf_push(&r[0], x[1] / x[0]);
+    tf_push(&r[1], x[2] / x[1]);
+    tf_push(&r[2], x[3] / x[1]);
+  }
+  tap_ok(st == 0, "run: %s", st ? dsmc_sim_errmsg(sim) : "ok");
+  const char *names[3] = {"q50/q25", "q75/q50", "q90/q50"};
+  const double gauss[3] = {2.1168, 1.7058, 2.4387};
+  double chi2 = 0, chi2g = 0;
+  for (int k = 0; k < 3; k++) {
+    double m = tf_mean(&r[k]), e = tf_batch_err(&r[k], 10);
+    char name[64];
+    snprintf(name, sizeof name, "DSMC %s (+- %.2g)", names[k], e);
+    tap_near(m, want[k], 4 * e, name);
+    chi2 += pow((m - want[k]) / e, 2);
+    chi2g += pow((m - gauss[k]) / e, 2);
+  }
+  double pval = gsl_cdf_chisq_Q(chi2, 3);
+  tap_diag("chi2 = %.3g (3 dof, p = %.3g); against the Gaussian's ratios chi2 = %.3g", chi2, pval,
+           chi2g);
+  tap_ok(pval > 1e-3, "goodness of fit to 2/(pi(1+c^2)^2): p = %.3g", pval);
+  tap_ok(gsl_cdf_chisq_Q(chi2g, 3) < 1e-10, "the Gaussian is rejected");
+  for (int k = 0; k < 3; k++) tf_free(&r[k]);
+  free(c);
+  dsmc_sim_free(sim);
+  return tap_done();
+}
