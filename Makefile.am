@@ -69,8 +69,15 @@ examples_dsmc_LDFLAGS = $(AM_LDFLAGS) -dlpreopen plugins/hard.la -dlpreopen plug
 	-dlpreopen plugins/wn.la -dlpreopen plugins/nf.la -dlpreopen plugins/gaussian.la \
 	-dlpreopen plugins/source.la
 EXTRA_examples_dsmc_DEPENDENCIES = $(BUILTIN_PLUGINS)
+# the driver's man page (doc/ is distributed whole through EXTRA_DIST)
+man_MANS = doc/dsmc.1
 
-EXTRA_DIST = quickstart README.md doc examples/scenes examples/plot-demo.gp
+# an embedding host (not installed; tests/test-host.sh runs it)
+noinst_PROGRAMS = examples/host
+examples_host_SOURCES = examples/host.c
+
+EXTRA_DIST = quickstart README.md doc examples/scenes examples/plot-demo.gp \
+	examples/plugin-template
 
 # ---- tests (TAP) ----
 LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
@@ -94,7 +101,8 @@ FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
-TESTS = $(DSMC_TESTS)
+TESTS = $(DSMC_TESTS) tests/test-host.sh
+dist_check_SCRIPTS = tests/test-host.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.

@@ -106,6 +106,8 @@ typedef struct dsmc_forcing_job {
   double dt;         /* physical duration of this sub-step */
   gsl_rng *rng;      /* the forcing's own stream */
   double dv2;        /* out: change of physical <v^2> this sub-step */
+  char *err;         /* on failure: a message for the user (may stay empty) */
+  size_t errlen;
 } dsmc_forcing_job;
 
 typedef struct dsmc_plugin {

@@ -128,6 +128,7 @@ struct dsmc_sim {
   dsmc_forcing_inst *forcings;
   size_t nforcings;
   double dt;          /* splitting step (physical), forcings only */
+  double dt_collisions; /* or the step in mean free times (0: use dt) */
   /* the step, chosen once at create: pure collisions or Strang splitting */
   int (*advance)(dsmc_sim *sim, double duration, double until_collisions);
   gsl_rng *obs_rng;   /* observation stream (pair sampling) */

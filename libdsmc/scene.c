@@ -29,6 +29,8 @@ static const key_spec ENGINE_KEYS[] = {
     {"run", "collisions", "run length in collisions per particle"},
     {"run", "duration", "run length in physical time"},
     {"run", "dt", "splitting time step (physical) when forcings are present"},
+    {"run", "dt_collisions",
+     "splitting time step in mean free times (adapts as v0 changes); instead of dt"},
     {"observe", "every", "observation interval, in the run's unit (default: run length / 100)"},
     {"observe", "moments", "list of s for <c^s> (scaled moments)"},
     {"observe", "pair_moments", "list of s for <<g^s>> (scaled pair moments)"},
@@ -593,16 +595,22 @@ int dsmc_scene_validate(dsmc_scene *sc) {
     return st;
   int nforce = (int)dsmc_scene_plugin_count(sc, "forcing");
   const dsmc_scene_entry *edt = dsmc__scene_find(sc, "run", "dt");
-  if (nforce && !edt)
+  const dsmc_scene_entry *edc = dsmc__scene_find(sc, "run", "dt_collisions");
+  if (nforce && !edt && !edc)
     return dsmc__fail(err, DSMC_ESCENE,
-                      "scene: [run] needs 'dt' (the splitting time step) because the scene has "
-                      "forcings");
+                      "scene: [run] needs 'dt' (physical) or 'dt_collisions' (mean free times), "
+                      "the splitting time step, because the scene has forcings");
+  if (edt && edc)
+    return dsmc__fail(err, DSMC_ESCENE, "%s: give run.dt or run.dt_collisions, not both (%s)",
+                      edc->where, edt->where);
   if (edt && (st = dsmc__scene_double(sc, "run", "dt", NAN, 1e-300, 1e300, &x, err))) return st;
-  if (!nforce && edt)
+  if (edc && (st = dsmc__scene_double(sc, "run", "dt_collisions", NAN, 1e-12, 1e6, &x, err)))
+    return st;
+  if (!nforce && (edt || edc))
     return dsmc__fail(err, DSMC_ESCENE,
-                      "%s: run.dt is set but the scene has no forcing (free cooling needs no "
+                      "%s: run.%s is set but the scene has no forcing (free cooling needs no "
                       "time step)",
-                      edt->where);
+                      edt ? edt->where : edc->where, edt ? "dt" : "dt_collisions");
   if ((st = dsmc__scene_double(sc, "observe", "every", 1, 1e-300, 1e300, &x, err))) return st;
   if ((st = dsmc__scene_double(sc, "observe", "pairs", 1e5, 1, 1e12, &x, err))) return st;
   if ((st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &x, err))) return st;

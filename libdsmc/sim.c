@@ -157,10 +157,17 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
                           .log_scale = sim->log_scale,
                           .dt = dt,
                           .rng = f->rng};
+  char perr[DSMC_ERRLEN] = "";
+  job.err = perr;
+  job.errlen = sizeof perr;
   int st = f->desc->advance(f->state, &job);
   sim->work.forcing_calls++;
   sim->dirty = 1;
-  if (st) return st;
+  if (st)
+    return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC,
+                      "forcing '%s' failed at t = %.6g, %.6g collisions per particle: %s", f->name,
+                      exp(sim->log_time), 2 * sim->ncoll / sim->n,
+                      perr[0] ? perr : dsmc_strerror(st < 0 ? st : DSMC_ENUMERIC));
   if (!isfinite(job.log_scale) || !isfinite(job.dv2))
     return dsmc__fail(sim->err, DSMC_ENUMERIC,
                       "forcing '%s' produced a non-finite state at t = %g (dt = %g)", f->name,
@@ -174,11 +181,7 @@ static int forcings_half(dsmc_sim *sim, double h, int reverse) {
   for (size_t k = 0; k < sim->nforcings; k++) {
     dsmc_forcing_inst *f = &sim->forcings[reverse ? sim->nforcings - 1 - k : k];
     int st = forcing_substep(sim, f, h);
-    if (st) {
-      if (st < 0 && !sim->err[0])
-        dsmc__fail(sim->err, st, "forcing '%s' failed: %s", f->name, dsmc_strerror(st));
-      return st;
-    }
+    if (st) return st;
   }
   return 0;
 }
@@ -197,12 +200,24 @@ static double forcing_dt_limit(dsmc_sim *sim) {
   return lim;
 }
 
+/* run.dt_collisions: the step in mean free times.  The collision frequency
+ * is beta_sigma <<g^nu>> v0^nu; <<g^nu>> is taken at its Maxwellian value
+ * 2^(nu/2) Gamma((d+nu)/2) / Gamma(d/2), so the step follows v0 exactly and
+ * the shape of f only approximately (it sets accuracy, not correctness). */
+static double step_in_free_times(const dsmc_sim *sim) {
+  const double d = sim->d, nu = sim->kinfo.nu;
+  double log_g_nu = 0.5 * nu * M_LN2 + lgamma(0.5 * (d + fmax(nu, 1 - d))) - lgamma(0.5 * d);
+  double log_v0 = sim->log_scale + 0.5 * log(2 * sim->u2 / d);
+  double log_freq = log(dsmc_beta_s(sim->d, sim->kinfo.sigma)) + log_g_nu + nu * log_v0;
+  return sim->dt_collisions * exp(-log_freq);
+}
+
 /* Strang splitting: F(dt/2) C(dt) F(dt/2), steps of the scene's dt, shortened
  * to the forcings' stability limit and to land exactly on `duration`. */
 static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
   for (;;) {
     if (isfinite(until_cpp) ? 2 * sim->ncoll / sim->n >= until_cpp : !(duration > 0)) return 0;
-    double dt = sim->dt;
+    double dt = sim->dt_collisions > 0 ? step_in_free_times(sim) : sim->dt;
     /* the last step takes up a rounding sliver (1 - 10 x 0.1 != 0) instead
      * of leaving it for an extra step of ~1e-16 */
     if (dt > duration || duration - dt < 1e-9 * dt) dt = duration;
@@ -276,10 +291,14 @@ static int plan_from_scene(dsmc_sim *sim, const dsmc_scene *sc) {
   if (m && (st = dsmc__parse_list(m, &pl->moments, &pl->nmoments))) return st;
   m = dsmc_scene_get(sc, "observe", "pair_moments");
   if (m && (st = dsmc__parse_list(m, &pl->pair_moments, &pl->npair_moments))) return st;
-  if (dsmc_scene_plugin_count(sc, "forcing") &&
-      (st = dsmc__scene_double(sc, "run", "dt", NAN, 1e-300, 1e300, &sim->dt, err)))
-    return st;
-  return 0;
+  if (dsmc_scene_plugin_count(sc, "forcing")) {
+    if (dsmc__scene_find(sc, "run", "dt_collisions"))
+      st = dsmc__scene_double(sc, "run", "dt_collisions", NAN, 1e-12, 1e6, &sim->dt_collisions,
+                              err);
+    else
+      st = dsmc__scene_double(sc, "run", "dt", NAN, 1e-300, 1e300, &sim->dt, err);
+  }
+  return st;
 }
 
 static int init_plugin(dsmc_sim *sim, const dsmc_scene_plugin *sp, dsmc_loaded_plugin *lp,

@@ -88,7 +88,13 @@ static int nf_advance(void *state, dsmc_forcing_job *job) {
       lratio = (m + log1p(exp(-fabs(a - b)))) / (1 - th) - lw;
     } else {
       double x = exp(lgdt + (th - 1) * lw); /* (th-1) gamma dt w^(th-1) */
-      if (!(x < 1)) return DSMC_EUNSTABLE;   /* blow-up inside the sub-step */
+      if (!(x < 1)) { /* blow-up inside the sub-step */
+        snprintf(job->err, job->errlen,
+                 "the flow dv/dt = gamma |v|^(theta-1) v blows up within dt = %g for a particle "
+                 "at speed %g (theta = %g > 1): no steady state (b < 0) or dt too large",
+                 job->dt, exp(lw), th);
+        return DSMC_EUNSTABLE;
+      }
       lratio = -log1p(-x) / (th - 1);
     }
     double f = exp(lratio);
@@ -110,7 +116,13 @@ guard:;
   double u2 = 0;
   for (size_t i = 0; i < n * (size_t)d; i++) u2 += v[i] * v[i];
   double lv0 = job->log_scale + 0.5 * log(2 * u2 / ((double)n * d));
-  if (lv0 > NF_LOG_V0_MAX || !isfinite(job->dv2)) return DSMC_EUNSTABLE;
+  if (lv0 > NF_LOG_V0_MAX || !isfinite(job->dv2)) {
+    snprintf(job->err, job->errlen,
+             "heating without bound: ln v0 = %g exceeds %g (b = 1 + nu - theta < 0 has no "
+             "steady state)",
+             lv0, (double)NF_LOG_V0_MAX);
+    return DSMC_EUNSTABLE;
+  }
   return 0;
 }
 

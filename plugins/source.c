@@ -68,7 +68,13 @@ static int source_advance(void *state, dsmc_forcing_job *job) {
   /* internal thermal speed and V in internal units */
   double u0 = sqrt(2 * before / d);
   double Vi = s->relative ? s->V * u0 : s->V * exp(-job->log_scale);
-  if (!(Vi > u0)) return DSMC_EINVAL; /* the bulk has overtaken the source */
+  if (!(Vi > u0)) { /* the bulk has overtaken the source */
+    snprintf(job->err, job->errlen,
+             "the bulk thermal speed (%g) has reached the source speed V = %g: the energy "
+             "source is no longer 'at infinity'",
+             u0 * exp(job->log_scale), Vi * exp(job->log_scale));
+    return DSMC_EINVAL;
+  }
   unsigned int K = gsl_ran_poisson(job->rng, s->rate * (double)n * job->dt);
   for (unsigned int e = 0; e < K; e++) {
     size_t i = dsmc_rng_index(job->rng, n);
