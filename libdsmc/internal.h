@@ -67,8 +67,6 @@ int dsmc__scene_double(const dsmc_scene *sc, const char *section, const char *ke
                        double lo, double hi, double *out, char *err);
 const dsmc_scene_entry *dsmc__scene_find(const dsmc_scene *sc, const char *section,
                                          const char *key);
-int dsmc__scene_flag(const dsmc_scene *sc, const char *section, const char *key, int *out,
-                     char *err);
 const char *dsmc__engine_key_help(const char *section, const char *key);
 /* Parses a whitespace/comma separated list of numbers. */
 int dsmc__parse_list(const char *text, double **out, size_t *n);
@@ -93,7 +91,11 @@ typedef struct dsmc_plan {
   int a2, histogram;
   double hist_from, hist_min, hist_max;
   int hist_bins;
+  double dt, dt_collisions; /* splitting step: physical, or in mean free times */
 } dsmc_plan;
+/* Reads and checks [run] and [observe]; the defaults live only here. */
+int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err);
+void dsmc__plan_free(dsmc_plan *pl);
 
 /* Decimated history of the run for the stability monitor (monitor.c):
  * every stride-th record call is kept; when full, every other sample is

@@ -542,16 +542,69 @@ static int scene_yesno(const dsmc_scene *sc, const char *section, const char *ke
   return 0;
 }
 
-int dsmc__scene_flag(const dsmc_scene *sc, const char *section, const char *key, int *out,
-                     char *err) {
-  return scene_yesno(sc, section, key, out, err);
+/* ---- the run plan ([run] and [observe]), one place for every default ---- */
+static int parse_moment_list(const dsmc_scene *sc, const char *key, int dim, double **out,
+                             size_t *n, char *err) {
+  const dsmc_scene_entry *e = dsmc__scene_find(sc, "observe", key);
+  *out = NULL;
+  *n = 0;
+  if (!e) return 0;
+  if (dsmc__parse_list(e->value, out, n))
+    return dsmc__fail(err, DSMC_ESCENE, "%s: observe.%s = '%s': expected a list of numbers",
+                      e->where, key, e->value);
+  for (size_t i = 0; i < *n; i++)
+    if (!((*out)[i] > -dim)) {
+      double bad = (*out)[i];
+      free(*out);
+      *out = NULL;
+      return dsmc__fail(err, DSMC_ERANGE, "%s: observe.%s: s = %g diverges (need s > -d = %d)",
+                        e->where, key, bad, -dim);
+    }
+  return 0;
+}
+
+void dsmc__plan_free(dsmc_plan *pl) {
+  free(pl->moments);
+  free(pl->pair_moments);
+  pl->moments = pl->pair_moments = NULL;
+}
+
+int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
+  double x;
+  int st = 0;
+  memset(pl, 0, sizeof *pl);
+  pl->by_collisions = dsmc__scene_find(sc, "run", "collisions") != NULL;
+  st = dsmc__scene_double(sc, "run", pl->by_collisions ? "collisions" : "duration", NAN, 1e-300,
+                          1e300, &pl->length, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "every", pl->length / 100, 1e-300, 1e300, &pl->every, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "pairs", 1e5, 2, 1e12, &x, err);
+  pl->pairs = (size_t)x;
+  if (!st) st = scene_yesno(sc, "observe", "a2", &pl->a2, err);
+  if (!st) st = scene_yesno(sc, "observe", "histogram", &pl->histogram, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &pl->hist_from, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "hist_min", 1e-3, 1e-300, 1e300, &pl->hist_min, err);
+  if (!st) st = dsmc__scene_double(sc, "observe", "hist_max", 100, 1e-300, 1e300, &pl->hist_max, err);
+  if (!st && !(pl->hist_max > pl->hist_min))
+    st = dsmc__fail(err, DSMC_ERANGE, "scene: observe.hist_max = %g must exceed hist_min = %g",
+                    pl->hist_max, pl->hist_min);
+  if (!st) st = dsmc__scene_double(sc, "observe", "hist_bins", 20, 1, 1000, &x, err);
+  pl->hist_bins = (int)x;
+  if (!st && dsmc__scene_find(sc, "run", "dt_collisions"))
+    st = dsmc__scene_double(sc, "run", "dt_collisions", NAN, 1e-12, 1e6, &pl->dt_collisions, err);
+  else if (!st && dsmc__scene_find(sc, "run", "dt"))
+    st = dsmc__scene_double(sc, "run", "dt", NAN, 1e-300, 1e300, &pl->dt, err);
+  if (!st) st = parse_moment_list(sc, "moments", sc->dim, &pl->moments, &pl->nmoments, err);
+  if (!st)
+    st = parse_moment_list(sc, "pair_moments", sc->dim, &pl->pair_moments, &pl->npair_moments, err);
+  if (st) dsmc__plan_free(pl);
+  return st;
 }
 
 /* ---- whole-scene checks ---- */
 int dsmc_scene_validate(dsmc_scene *sc) {
   if (!sc) return DSMC_EINVAL;
   double x;
-  int st, flag;
+  int st;
   char *err = sc->err;
   if ((st = dsmc__scene_double(sc, "system", "dim", NAN, 1, DSMC_MAX_DIM, &x, err))) return st;
   if (x != floor(x))
@@ -590,9 +643,6 @@ int dsmc_scene_validate(dsmc_scene *sc) {
                       "scene: [run] needs exactly one of 'collisions' (per particle) or "
                       "'duration'%s",
                       ec ? " (both are given)" : "");
-  if ((st = dsmc__scene_double(sc, "run", ec ? "collisions" : "duration", NAN, 1e-300, 1e300, &x,
-                               err)))
-    return st;
   int nforce = (int)dsmc_scene_plugin_count(sc, "forcing");
   const dsmc_scene_entry *edt = dsmc__scene_find(sc, "run", "dt");
   const dsmc_scene_entry *edc = dsmc__scene_find(sc, "run", "dt_collisions");
@@ -603,47 +653,14 @@ int dsmc_scene_validate(dsmc_scene *sc) {
   if (edt && edc)
     return dsmc__fail(err, DSMC_ESCENE, "%s: give run.dt or run.dt_collisions, not both (%s)",
                       edc->where, edt->where);
-  if (edt && (st = dsmc__scene_double(sc, "run", "dt", NAN, 1e-300, 1e300, &x, err))) return st;
-  if (edc && (st = dsmc__scene_double(sc, "run", "dt_collisions", NAN, 1e-12, 1e6, &x, err)))
-    return st;
   if (!nforce && (edt || edc))
     return dsmc__fail(err, DSMC_ESCENE,
                       "%s: run.%s is set but the scene has no forcing (free cooling needs no "
                       "time step)",
                       edt ? edt->where : edc->where, edt ? "dt" : "dt_collisions");
-  if ((st = dsmc__scene_double(sc, "observe", "every", 1, 1e-300, 1e300, &x, err))) return st;
-  if ((st = dsmc__scene_double(sc, "observe", "pairs", 1e5, 1, 1e12, &x, err))) return st;
-  if ((st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &x, err))) return st;
-  double hmin, hmax;
-  if ((st = dsmc__scene_double(sc, "observe", "hist_min", 1e-3, 1e-300, 1e300, &hmin, err)))
-    return st;
-  if ((st = dsmc__scene_double(sc, "observe", "hist_max", 100, 1e-300, 1e300, &hmax, err)))
-    return st;
-  if (!(hmax > hmin))
-    return dsmc__fail(err, DSMC_ERANGE, "scene: observe.hist_max = %g must exceed hist_min = %g",
-                      hmax, hmin);
-  if ((st = dsmc__scene_double(sc, "observe", "hist_bins", 20, 1, 1000, &x, err))) return st;
-  if ((st = scene_yesno(sc, "observe", "a2", &flag, err))) return st;
-  if ((st = scene_yesno(sc, "observe", "histogram", &flag, err))) return st;
-  const char *lists[] = {"moments", "pair_moments"};
-  for (int l = 0; l < 2; l++) {
-    const dsmc_scene_entry *e = dsmc__scene_find(sc, "observe", lists[l]);
-    double *a;
-    size_t n;
-    if (!e) continue;
-    if (dsmc__parse_list(e->value, &a, &n))
-      return dsmc__fail(err, DSMC_ESCENE, "%s: observe.%s = '%s': expected a list of numbers",
-                        e->where, lists[l], e->value);
-    for (size_t i = 0; i < n; i++)
-      if (!(a[i] > -sc->dim)) {
-        double bad = a[i];
-        free(a);
-        return dsmc__fail(err, DSMC_ERANGE,
-                          "%s: observe.%s: s = %g diverges (need s > -d = %d)", e->where,
-                          lists[l], bad, -sc->dim);
-      }
-    free(a);
-  }
+  dsmc_plan plan;
+  if ((st = dsmc__scene_plan(sc, &plan, err))) return st;
+  dsmc__plan_free(&plan);
   sc->validated = 1;
   return 0;
 }

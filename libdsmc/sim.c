@@ -268,39 +268,6 @@ static void draw_initial(dsmc_sim *sim, gsl_rng *r, int kind) {
   }
 }
 
-static int plan_from_scene(dsmc_sim *sim, const dsmc_scene *sc) {
-  dsmc_plan *pl = &sim->plan;
-  double x;
-  char *err = sim->err;
-  int st = 0;
-  pl->by_collisions = dsmc__scene_find(sc, "run", "collisions") != NULL;
-  st = dsmc__scene_double(sc, "run", pl->by_collisions ? "collisions" : "duration", NAN, 0, 1e300,
-                          &pl->length, err);
-  if (!st) st = dsmc__scene_double(sc, "observe", "every", pl->length / 100, 1e-300, 1e300, &pl->every, err);
-  if (!st) st = dsmc__scene_double(sc, "observe", "pairs", 1e5, 1, 1e12, &x, err);
-  pl->pairs = (size_t)x;
-  if (!st) st = dsmc__scene_flag(sc, "observe", "a2", &pl->a2, err);
-  if (!st) st = dsmc__scene_flag(sc, "observe", "histogram", &pl->histogram, err);
-  if (!st) st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &pl->hist_from, err);
-  if (!st) st = dsmc__scene_double(sc, "observe", "hist_min", 1e-3, 1e-300, 1e300, &pl->hist_min, err);
-  if (!st) st = dsmc__scene_double(sc, "observe", "hist_max", 100, 1e-300, 1e300, &pl->hist_max, err);
-  if (!st) st = dsmc__scene_double(sc, "observe", "hist_bins", 20, 1, 1000, &x, err);
-  pl->hist_bins = (int)x;
-  if (st) return st;
-  const char *m = dsmc_scene_get(sc, "observe", "moments");
-  if (m && (st = dsmc__parse_list(m, &pl->moments, &pl->nmoments))) return st;
-  m = dsmc_scene_get(sc, "observe", "pair_moments");
-  if (m && (st = dsmc__parse_list(m, &pl->pair_moments, &pl->npair_moments))) return st;
-  if (dsmc_scene_plugin_count(sc, "forcing")) {
-    if (dsmc__scene_find(sc, "run", "dt_collisions"))
-      st = dsmc__scene_double(sc, "run", "dt_collisions", NAN, 1e-12, 1e6, &sim->dt_collisions,
-                              err);
-    else
-      st = dsmc__scene_double(sc, "run", "dt", NAN, 1e-300, 1e300, &sim->dt, err);
-  }
-  return st;
-}
-
 static int init_plugin(dsmc_sim *sim, const dsmc_scene_plugin *sp, dsmc_loaded_plugin *lp,
                        void **state) {
   char perr[DSMC_ERRLEN] = "";
@@ -329,7 +296,9 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   sim->alpha = sc->alpha;
   sim->p = 0.5 * (1 + sc->alpha);
   sim->log_time = -INFINITY;
-  if ((st = plan_from_scene(sim, sc))) return st;
+  if ((st = dsmc__scene_plan(sc, &sim->plan, sim->err))) return st;
+  sim->dt = sim->plan.dt;
+  sim->dt_collisions = sim->plan.dt_collisions;
   sim->v = malloc(sim->n * (size_t)sim->d * sizeof *sim->v);
   if (!sim->v)
     return dsmc__fail(sim->err, DSMC_ENOMEM, "cannot allocate %zu particles in d = %d", sim->n,
@@ -408,8 +377,7 @@ void dsmc_sim_free(dsmc_sim *sim) {
   free(sim->forcing_lp);
   if (sim->kernel_rng) gsl_rng_free(sim->kernel_rng);
   if (sim->obs_rng) gsl_rng_free(sim->obs_rng);
-  free(sim->plan.moments);
-  free(sim->plan.pair_moments);
+  dsmc__plan_free(&sim->plan);
   free(sim->v);
   free(sim);
 }
