@@ -29,6 +29,7 @@ one() { # knob N dt T seed
     "$(echo "$7 - $REX" | bc -l)" $sb >> "$OUT"
 }
 for N in 30 100 300 1000 3000; do one N $N 0.5 $((10000000 / N)) 1; done
+for N in 1000 3000; do for s in 7 8; do one N $N 0.5 $((10000000 / N)) $s; done; done
 for dt in 0.25 1 2 4 8; do one dt 10000 $dt 1000 2; done
 for T in 30 100 300; do for s in 3 4 5 6; do one T 10000 0.5 $T $s; done; done
 for T in 1000 3000; do one T 10000 0.5 $T 3; done

@@ -1,7 +1,7 @@
 #!/bin/sh
 # Reproduces the seed's figures (and the chi_WN measurement) with libdsmc.
 # Usage: examples/figures/run.sh DSMC_BINARY [WORKDIR] [STAGE ...]
-#   stages: fig1r fig1l fig2 chi source (default: all; ~6 CPU minutes total)
+#   stages: fig1r fig1l fig2 chi chilong source (default: all; ~8 CPU minutes total)
 # Then: python3 examples/figures/analyze.py WORKDIR  (TSVs into doc/results/)
 #       cd doc/figures && gnuplot ../../examples/figures/*.gp
 set -e
@@ -9,7 +9,7 @@ DSMC=${1:?usage: run.sh path/to/dsmc [workdir] [stage ...]}
 W=${2:-/tmp/figures}
 shift; [ $# -gt 0 ] && shift
 HERE=$(cd "$(dirname "$0")" && pwd)
-STAGES=${*:-fig1r fig1l fig2 chi source}
+STAGES=${*:-fig1r fig1l fig2 chi chilong source}
 mkdir -p "$W"
 run() { # outdir scene overrides...
   o=$1; s=$2; shift 2
@@ -33,5 +33,7 @@ fig2)  # D = lambda_2/(4d) = lambda_2/8 per alpha (lambda_2 from dsmc theory)
          run fig2-alpha0.5-gcut$gc fig2-wn-threshold-2d.ini wn.D=0.0198943679 kernel.gcut=$gc
        done ;;
 chi)   run chi-hard-2d chi-wn-hard-2d.ini ;;
+chilong) # 4x the statistics of 'chi', to reach further into the tail
+       run chi-hard-2d-long chi-wn-hard-2d.ini system.particles=40000 run.duration=1200 system.seed=15 ;;
 source) run source-1d source-1d.ini ;;
 esac; done
