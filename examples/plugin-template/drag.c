@@ -60,7 +60,14 @@ static int drag_advance(void *state, dsmc_forcing_job *job) {
   /* physical <v^2> before, times (e^(2x) - 1); expm1 keeps small steps exact */
   job->dv2 = exp(2 * job->log_scale) * u2 * expm1(2 * x);
   job->log_scale += x;
-  return isfinite(job->dv2) ? 0 : DSMC_ENUMERIC;
+  if (!isfinite(job->dv2)) {
+    /* a failing advance returns a negative DSMC_E* status and may explain
+     * itself in job->err; the engine adds the plugin name, t and collisions */
+    snprintf(job->err, job->errlen, "energy change not finite (<v^2> internal %g, dt = %g)", u2,
+             job->dt);
+    return DSMC_ENUMERIC;
+  }
+  return 0;
 }
 
 /* No max_dt: the flow is exact and stable for any dt (the field may be
