@@ -73,8 +73,10 @@ typedef struct dsmc_plugin_ctx {
 
 /* ---- collision batches --------------------------------------------------
  * Velocities are kept in internal units, O(1): physical v = exp(log_scale) v.
- * The engine rescales between batches so that <v^2> = d/2 (v0 = 1) at the
- * start of every batch and total momentum is zero.  Internal time tau runs
+ * The engine rescales to <v^2> = d/2 (v0 = 1) and zero total momentum
+ * whenever the energy has drifted (not before every batch: job->v0 is the
+ * current internal thermal speed, within a few per cent of 1; job->vmax a
+ * valid upper bound of the speeds).  Internal time tau runs
  * with the internal rates: a pair collides at rate beta_sigma g^nu / (N-1)
  * with g the internal relative speed. */
 typedef struct dsmc_collide_job {

@@ -3,6 +3,7 @@
  * volume of the spherical shell, so that the integral of f over d^d c is 1. */
 #include "internal.h"
 
+#include <gsl/gsl_errno.h>
 #include <gsl/gsl_histogram.h>
 #include <gsl/gsl_sf_gamma.h>
 #include <stdlib.h>
@@ -24,7 +25,9 @@ int dsmc_hist_new(int dim, double cmin, double cmax, int bins_per_decade, dsmc_h
   dsmc_hist *h = calloc(1, sizeof *h);
   if (!h) return DSMC_ENOMEM;
   h->dim = dim;
+  gsl_error_handler_t *old = gsl_set_error_handler_off(); /* ENOMEM must not abort */
   h->h = gsl_histogram_alloc(nb);
+  gsl_set_error_handler(old);
   double *edges = malloc((nb + 1) * sizeof *edges);
   if (!h->h || !edges) {
     free(edges);

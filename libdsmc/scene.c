@@ -588,6 +588,9 @@ int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
     st = dsmc__fail(err, DSMC_ERANGE, "scene: observe.hist_max = %g must exceed hist_min = %g",
                     pl->hist_max, pl->hist_min);
   if (!st) st = dsmc__scene_double(sc, "observe", "hist_bins", 20, 1, 1000, &x, err);
+  if (!st && x != floor(x))
+    st = dsmc__fail(err, DSMC_ERANGE, "%s: observe.hist_bins = %g must be an integer",
+                    dsmc__scene_find(sc, "observe", "hist_bins")->where, x);
   pl->hist_bins = (int)x;
   if (!st && dsmc__scene_find(sc, "run", "dt_collisions"))
     st = dsmc__scene_double(sc, "run", "dt_collisions", NAN, 1e-12, 1e6, &pl->dt_collisions, err);

@@ -261,8 +261,10 @@ static void draw_initial(dsmc_sim *sim, gsl_rng *r, int kind) {
   const int d = sim->d;
   for (size_t i = 0; i < sim->n; i++) {
     double *vi = sim->v + i * d;
-    if (kind == 1) dsmc_unit(r, d, vi);
-    else
+    if (kind == 1) {
+      dsmc_unit(r, d, vi);
+      if (d == 1 && (dsmc_rng_u64(r) >> 63)) vi[0] = -vi[0]; /* the 1-sphere is {-1, +1} */
+    } else
       for (int k = 0; k < d; k++)
         vi[k] = kind == 0 ? gsl_ran_gaussian_ziggurat(r, 1.0) : 2 * dsmc_rng_u01(r) - 1;
   }
@@ -281,9 +283,11 @@ static int init_plugin(dsmc_sim *sim, const dsmc_scene_plugin *sp, dsmc_loaded_p
                          .err = perr,
                          .errlen = sizeof perr};
   st = lp->desc->init(&ctx, state);
-  if (st)
+  if (st) {
+    dsmc__plugin_close(lp);
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_EINVAL, "%s: plugin '%s': %s", sp->where,
                       sp->name, perr[0] ? perr : dsmc_strerror(st));
+  }
   return 0;
 }
 
