@@ -76,6 +76,13 @@ man_MANS = doc/dsmc.1
 noinst_PROGRAMS = examples/host
 examples_host_SOURCES = examples/host.c
 
+# the example scenes, installed for users to copy (examples/scenes is also
+# distributed whole below, so a scene not yet listed here still ships)
+scenesdir = $(pkgdatadir)/scenes
+scenes_DATA = examples/scenes/demo-hcs-disks.ini examples/scenes/gaussian-maxwell-1d.ini \
+	examples/scenes/nf-theta2-hard.ini examples/scenes/source-maxwell-1d.ini \
+	examples/scenes/wn-hard-2d.ini examples/scenes/wn-maxwell-3d.ini
+
 EXTRA_DIST = quickstart README.md doc examples/scenes examples/plot-demo.gp \
 	examples/plugin-template
 

@@ -24,7 +24,8 @@ AC_CHECK_LIB([m], [pow])
 
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers], [build with ASan and UBSan])],
-  [SANITIZE_CFLAGS="-fsanitize=address,undefined -fno-omit-frame-pointer"], [SANITIZE_CFLAGS=])
+  [SANITIZE_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"],
+  [SANITIZE_CFLAGS=])
 AC_SUBST([SANITIZE_CFLAGS])
 
 WARN_CFLAGS="-Wall -Wextra -Wno-unused-parameter"

@@ -578,7 +578,7 @@ int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
                           1e300, &pl->length, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "every", pl->length / 100, 1e-300, 1e300, &pl->every, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "pairs", 1e5, 2, 1e12, &x, err);
-  pl->pairs = (size_t)x;
+  if (!st) pl->pairs = (size_t)x; /* x is unset once st != 0 */
   if (!st) st = scene_yesno(sc, "observe", "a2", &pl->a2, err);
   if (!st) st = scene_yesno(sc, "observe", "histogram", &pl->histogram, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &pl->hist_from, err);
@@ -591,7 +591,7 @@ int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
   if (!st && x != floor(x))
     st = dsmc__fail(err, DSMC_ERANGE, "%s: observe.hist_bins = %g must be an integer",
                     dsmc__scene_find(sc, "observe", "hist_bins")->where, x);
-  pl->hist_bins = (int)x;
+  if (!st) pl->hist_bins = (int)x;
   if (!st && dsmc__scene_find(sc, "run", "dt_collisions"))
     st = dsmc__scene_double(sc, "run", "dt_collisions", NAN, 1e-12, 1e6, &pl->dt_collisions, err);
   else if (!st && dsmc__scene_find(sc, "run", "dt"))
