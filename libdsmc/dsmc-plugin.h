@@ -473,6 +473,30 @@ dsmc_collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
   return 0;
 }
 
+/* ---- forcing building blocks ---- */
+/* <v^2> over the particles (units of v). */
+static inline double dsmc_mean_v2(const double *v, size_t n, int d) {
+  double s = 0;
+  for (size_t i = 0; i < n * (size_t)d; i++) s += v[i] * v[i];
+  return s / (double)n;
+}
+
+/* Removes the centre-of-mass velocity (a forcing that acts on particles one
+ * by one creates some at finite N) and returns the new <v^2>. */
+static inline double dsmc_remove_momentum(double *v, size_t n, int d) {
+  double mean[DSMC_MAX_DIM] = {0};
+  for (size_t i = 0; i < n; i++)
+    for (int k = 0; k < d; k++) mean[k] += v[i * (size_t)d + k];
+  for (int k = 0; k < d; k++) mean[k] /= (double)n;
+  double s = 0;
+  for (size_t i = 0; i < n; i++)
+    for (int k = 0; k < d; k++) {
+      double x = v[i * (size_t)d + k] -= mean[k];
+      s += x * x;
+    }
+  return s / (double)n;
+}
+
 /* beta_s = <|a_hat.n|^s> over the d-sphere (physics.md); 1 in d = 1. */
 static inline double dsmc_beta_s(int d, double s) {
   if (d == 1) return 1;

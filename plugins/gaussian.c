@@ -32,10 +32,7 @@ static int gaussian_init(const dsmc_plugin_ctx *ctx, void **state) {
 
 static int gaussian_advance(void *state, dsmc_forcing_job *job) {
   gaussian_state *s = state;
-  const size_t nd = job->n * (size_t)job->dim;
-  double u2 = 0;
-  for (size_t i = 0; i < nd; i++) u2 += job->v[i] * job->v[i];
-  u2 /= (double)job->n;
+  double u2 = dsmc_mean_v2(job->v, job->n, job->dim);
   if (!(u2 > 0) || !isfinite(u2)) return DSMC_ENUMERIC;
   /* current ln v0 from physical <v^2> = exp(2 ls) u2 = (d/2) v0^2 */
   double log_v0 = job->log_scale + 0.5 * log(2 * u2 / job->dim);

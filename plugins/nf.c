@@ -66,9 +66,7 @@ static int nf_advance(void *state, dsmc_forcing_job *job) {
   const size_t n = job->n;
   double *v = job->v;
   const double th = s->theta, ls = job->log_scale;
-  double before = 0, after = 0, mean[DSMC_MAX_DIM] = {0};
-  for (size_t i = 0; i < n * (size_t)d; i++) before += v[i] * v[i];
-  before /= (double)n;
+  double before = dsmc_mean_v2(v, n, d);
   if (th == 1) { /* exact rescaling, momentum stays zero */
     job->log_scale += s->gamma * job->dt;
     job->dv2 = exp(2 * ls) * before * expm1(2 * s->gamma * job->dt);
@@ -98,24 +96,14 @@ static int nf_advance(void *state, dsmc_forcing_job *job) {
       lratio = -log1p(-x) / (th - 1);
     }
     double f = exp(lratio);
-    for (int k = 0; k < d; k++) {
-      vi[k] *= f;
-      mean[k] += vi[k];
-    }
+    for (int k = 0; k < d; k++) vi[k] *= f;
   }
-  for (int k = 0; k < d; k++) mean[k] /= (double)n;
-  for (size_t i = 0; i < n * (size_t)d; i++) {
-    v[i] -= mean[i % (size_t)d];
-    after += v[i] * v[i];
-  }
-  after /= (double)n;
+  double after = dsmc_remove_momentum(v, n, d);
   if (!isfinite(after)) return DSMC_ENUMERIC;
   job->dv2 = (after - before) * exp(2 * ls);
 guard:;
   /* physical ln v0 after the sub-step */
-  double u2 = 0;
-  for (size_t i = 0; i < n * (size_t)d; i++) u2 += v[i] * v[i];
-  double lv0 = job->log_scale + 0.5 * log(2 * u2 / ((double)n * d));
+  double lv0 = job->log_scale + 0.5 * log(2 * dsmc_mean_v2(v, n, d) / d);
   if (lv0 > NF_LOG_V0_MAX || !isfinite(job->dv2)) {
     snprintf(job->err, job->errlen,
              "heating without bound: ln v0 = %g exceeds %g (b = 1 + nu - theta < 0 has no "

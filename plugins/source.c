@@ -62,9 +62,7 @@ static int source_advance(void *state, dsmc_forcing_job *job) {
   const int d = job->dim;
   const size_t n = job->n;
   double *v = job->v;
-  double before = 0, after = 0, mean[DSMC_MAX_DIM] = {0};
-  for (size_t i = 0; i < n * (size_t)d; i++) before += v[i] * v[i];
-  before /= (double)n;
+  double before = dsmc_mean_v2(v, n, d);
   /* internal thermal speed and V in internal units */
   double u0 = sqrt(2 * before / d);
   double Vi = s->relative ? s->V * u0 : s->V * exp(-job->log_scale);
@@ -87,13 +85,7 @@ static int source_advance(void *state, dsmc_forcing_job *job) {
     job->dv2 = 0;
     return 0;
   }
-  for (size_t i = 0; i < n * (size_t)d; i++) mean[i % (size_t)d] += v[i];
-  for (int k = 0; k < d; k++) mean[k] /= (double)n;
-  for (size_t i = 0; i < n * (size_t)d; i++) {
-    v[i] -= mean[i % (size_t)d];
-    after += v[i] * v[i];
-  }
-  after /= (double)n;
+  double after = dsmc_remove_momentum(v, n, d);
   job->dv2 = (after - before) * exp(2 * job->log_scale);
   return isfinite(job->dv2) ? 0 : DSMC_ENUMERIC;
 }

@@ -34,18 +34,10 @@ static int wn_advance(void *state, dsmc_forcing_job *job) {
   const size_t n = job->n;
   double *v = job->v;
   double amp = sqrt(2 * s->D * job->dt) * exp(-job->log_scale);
-  double before = 0, after = 0, mean[DSMC_MAX_DIM] = {0};
-  for (size_t i = 0; i < n * (size_t)d; i++) {
-    before += v[i] * v[i];
-    v[i] += amp * gsl_ran_gaussian_ziggurat(job->rng, 1.0);
-    mean[i % (size_t)d] += v[i];
-  }
-  for (int k = 0; k < d; k++) mean[k] /= (double)n;
-  for (size_t i = 0; i < n * (size_t)d; i++) {
-    v[i] -= mean[i % (size_t)d];
-    after += v[i] * v[i];
-  }
-  job->dv2 = (after - before) / (double)n * exp(2 * job->log_scale);
+  double before = dsmc_mean_v2(v, n, d);
+  for (size_t i = 0; i < n * (size_t)d; i++) v[i] += amp * gsl_ran_gaussian_ziggurat(job->rng, 1.0);
+  double after = dsmc_remove_momentum(v, n, d);
+  job->dv2 = (after - before) * exp(2 * job->log_scale);
   return isfinite(job->dv2) ? 0 : DSMC_ENUMERIC;
 }
 
