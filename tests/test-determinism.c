@@ -48,15 +48,6 @@ static int same_file(const char *a, const char *b, size_t *len) {
   return same;
 }
 
-static void rm_run(const char *dir) {
-  char p[4096];
-  snprintf(p, sizeof p, "%s/timeseries.tsv", dir);
-  unlink(p);
-  snprintf(p, sizeof p, "%s/histogram.tsv", dir);
-  unlink(p);
-  rmdir(dir);
-}
-
 static int finite_state(dsmc_sim *sim, dsmc_state *st) {
   dsmc_sim_state(sim, st);
   return isfinite(st->log_v0) && !isnan(st->temperature) && !isnan(st->time) &&
@@ -100,9 +91,9 @@ int main(void) {
     struct stat sb;
     tap_ok(stat(p, &sb) != 0, "no temporary file left in the output folder");
   }
-  rm_run(d1);
-  rm_run(d2);
-  rm_run(d3);
+  test_rm_run(d1);
+  test_rm_run(d2);
+  test_rm_run(d3);
   rmdir(base);
 
   /* the same sim stepped in different chunks: collisions and observables are

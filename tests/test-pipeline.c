@@ -18,15 +18,6 @@ static long env_count(const char *var) {
   return v ? atol(v) : -1;
 }
 
-static void rm_run(const char *dir) {
-  char p[4300];
-  snprintf(p, sizeof p, "%s/timeseries.tsv", dir);
-  unlink(p);
-  snprintf(p, sizeof p, "%s/histogram.tsv", dir);
-  unlink(p);
-  rmdir(dir);
-}
-
 int main(void) {
   char base[] = "/tmp/dsmc-test-pipe-XXXXXX";
   if (!mkdtemp(base)) {
@@ -56,7 +47,7 @@ int main(void) {
     tap_ok(getenv("DSMC_COUNTING_LOADED") == NULL && getenv("DSMC_COUNTING_CALLS") == NULL,
            "the counting plugin was never loaded (DSMC_COUNTING_LOADED unset)");
     dsmc_sim_free(sim);
-    rm_run(dir);
+    test_rm_run(dir);
   }
   /* ---- free cooling has no dt ---- */
   {
@@ -85,7 +76,7 @@ int main(void) {
            (unsigned long long)w.moment_evals, (unsigned long long)w.pair_evals,
            (unsigned long long)w.hist_evals);
     dsmc_sim_free(sim);
-    rm_run(dir);
+    test_rm_run(dir);
     /* only a2: moments evaluated, nothing else */
     sim = test_sim("[system]\ndim = 2\nparticles = 1000\n[kernel maxwell]\n[run]\n"
                    "duration = 2\n[observe]\nevery = 0.5\na2 = yes\n");
@@ -100,7 +91,7 @@ int main(void) {
     dsmc_sim_state(sim, &s);
     tap_ok(fabs(s.time - 2) < 1e-12, "duration run ends at t = %.15g (want 2)", s.time);
     dsmc_sim_free(sim);
-    rm_run(dir);
+    test_rm_run(dir);
   }
   /* ---- with the counting forcing: two calls per Strang step ---- */
   {

@@ -4,6 +4,7 @@
 #include <dsmc.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <unistd.h>
 
 /* Scene from text; aborts the test program (not the library) on failure. */
 static inline dsmc_sim *test_sim(const char *text) {
@@ -30,5 +31,14 @@ static inline int test_scene_error(const char *text, char *msg, size_t len) {
   dsmc_sim_free(sim);
   dsmc_scene_free(sc);
   return st;
+}
+/* Removes the files dsmc_sim_run writes, then the folder. */
+static inline void test_rm_run(const char *dir) {
+  char p[4300];
+  snprintf(p, sizeof p, "%s/timeseries.tsv", dir);
+  unlink(p);
+  snprintf(p, sizeof p, "%s/histogram.tsv", dir);
+  unlink(p);
+  rmdir(dir);
 }
 #endif

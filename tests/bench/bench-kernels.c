@@ -1,10 +1,11 @@
 /* Speed of the collision kernels: accepted collisions per second and ns per
  * candidate, for each kernel, d = 2 and 3, N = 1e3 ... 1e7 (one core).
- *   usage: bench-kernels [max_N] [alpha]      (run with `make bench`)
+ *   usage: bench-kernels [max_N] [alpha] [kernel]   (run with `make bench`)
  * Elastic by default, so the state is stationary (Maxwellian) throughout. */
 #include <dsmc.h>
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 static double now(void) {
@@ -59,12 +60,15 @@ static int bench(const char *kernel, const char *params, int d, double n, double
 int main(int argc, char **argv) {
   double max_n = argc > 1 ? atof(argv[1]) : 1e7;
   double alpha = argc > 2 ? atof(argv[2]) : 1.0;
+  const char *only = argc > 3 ? argv[3] : NULL;
   printf("kernel\tparams\td\tN\tMcoll_per_s\tns_per_candidate\tacceptance\tseconds\n");
   const char *kernels[][2] = {{"hard", ""}, {"maxwell", ""}, {"maxwell", "sigma=1"},
                               {"soft", "nu=0.5"}, {"custom", "nu=2"}};
   for (size_t k = 0; k < sizeof kernels / sizeof *kernels; k++)
-    for (int d = 2; d <= 3; d++)
+    for (int d = 2; d <= 3; d++) {
+      if (only && strcmp(only, kernels[k][0]) != 0) continue;
       for (double n = 1e3; n <= max_n * 1.01; n *= 10)
         bench(kernels[k][0], kernels[k][1], d, n, alpha);
+    }
   return 0;
 }
