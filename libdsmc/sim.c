@@ -74,7 +74,10 @@ double dsmc__sim_normalise(dsmc_sim *sim) {
  * remove the rounding drift of the total momentum. */
 static int needs_normalise(const dsmc_sim *sim) {
   double low = sim->kinfo.nu > 0 ? 0.8 : sim->kinfo.nu < 0 ? 0.95 : 1e-6;
-  return sim->dirty || sim->u2 < low * 0.5 * sim->d || sim->since_normalise >= 64;
+  /* nu > 0: vmax only grows between passes, and a stale record lowers the
+   * acceptance; a pass every 8 batches costs ~2% and keeps it fresh */
+  int every = sim->kinfo.nu > 0 ? 8 : 64;
+  return sim->dirty || sim->u2 < low * 0.5 * sim->d || sim->since_normalise >= every;
 }
 
 /* One collision batch: at most `max_coll` collisions and `dt_phys` of
