@@ -17,7 +17,7 @@ int dsmc_sim_moments(const dsmc_sim *sim, const double *s, size_t n, double *out
   if (!sim || (n && (!s || !out))) return DSMC_EINVAL;
   for (size_t k = 0; k < n; k++)
     if (!(s[k] > -sim->d)) return DSMC_ERANGE;
-  double inv_v0_2 = 1 / (internal_v0(sim) * internal_v0(sim));
+  double v0 = internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
   const int d = sim->d;
   for (size_t k = 0; k < n; k++) out[k] = 0;
   for (size_t i = 0; i < sim->n; i++) {
