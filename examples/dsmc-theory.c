@@ -256,3 +256,38 @@ int dsmc_theory_command(const dsmc_scene *sc, FILE *out) {
   }
   return 0;
 }
+
+/* The seed's prediction for the monitor to be read against: b of the first
+ * forcing (Eq. v0), as one line. */
+int dsmc_theory_stability_line(const dsmc_scene *sc, char *buf, size_t len) {
+  model m;
+  FILE *sink = fopen("/dev/null", "w");
+  int st = sink ? read_model(sc, &m, sink) : DSMC_EIO;
+  if (sink) fclose(sink);
+  if (st) return st;
+  const char *name = dsmc_scene_plugin_name(sc, "forcing", 0);
+  double b, theta = 1;
+  const char *which = "b_NF = 1 + nu - theta";
+  if (!name) {
+    snprintf(buf, len, "free cooling: no steady state; the scaled state is the Gaussian "
+             "thermostat's (b_NF = nu = %g)", m.nu);
+    return 0;
+  }
+  if (!strcmp(name, "wn")) {
+    dsmc_theory_b_wn(m.nu, &b);
+    which = "b_WN = 1 + nu/2";
+  } else if (!strcmp(name, "nf") || !strcmp(name, "gaussian")) {
+    if (!strcmp(name, "nf")) param(sc, "forcing", 0, "theta", 1.0, &theta);
+    dsmc_theory_b_nf(m.nu, theta, &b);
+  } else {
+    snprintf(buf, len, "forcing '%s': the seed gives no stability exponent", name);
+    return 0;
+  }
+  dsmc_theory_stability c;
+  dsmc_theory_classify(b, &c);
+  snprintf(buf, len, "%s = %g: %s [seed Eq. v0]", which, b,
+           c == DSMC_THEORY_STABLE     ? "stable, a steady state is expected"
+           : c == DSMC_THEORY_MARGINAL ? "marginal, v0 drifts at a constant rate per collision"
+                                       : "unstable, no steady state (runaway)");
+  return 0;
+}

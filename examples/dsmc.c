@@ -82,6 +82,8 @@ static int cmd_run(const char *path, int argc, char **argv) {
     dsmc_scene_free(sc);
     return 1;
   }
+  char predicted[256];
+  if (dsmc_theory_stability_line(sc, predicted, sizeof predicted)) predicted[0] = 0;
   dsmc_scene_free(sc);
   progress_ctx pc = {.tty = isatty(2), .start = time(NULL)};
   st = dsmc_sim_run(sim, outdir, progress, &pc);
@@ -94,10 +96,14 @@ static int cmd_run(const char *path, int argc, char **argv) {
     printf("%s: %.6g collisions per particle, t = %.6g, T = %.6g, %.3g accepted of %.3g "
            "candidates; output in %s/\n",
            path, s.collisions, s.time, s.temperature, s.accepted, s.candidates, outdir);
-    dsmc_stability sb;
-    char sbuf[256];
-    if (!dsmc_sim_stability(sim, &sb)) printf("stability: %s\n", dsmc_stability_format(&sb, sbuf, sizeof sbuf));
   }
+  /* the monitor keeps its history after a failed step: report it either way */
+  dsmc_stability sb;
+  char sbuf[256];
+  FILE *report = st ? stderr : stdout;
+  if (!dsmc_sim_stability(sim, &sb))
+    fprintf(report, "stability: %s\n", dsmc_stability_format(&sb, sbuf, sizeof sbuf));
+  if (predicted[0]) fprintf(report, "predicted: %s\n", predicted);
   dsmc_sim_free(sim);
   return st ? 1 : 0;
 }
