@@ -108,8 +108,8 @@ FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
-TESTS = $(DSMC_TESTS) tests/test-host.sh
-dist_check_SCRIPTS = tests/test-host.sh
+TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh
+dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.

@@ -66,7 +66,7 @@ static void print_log_value(FILE *fp, const char *sep, double log_x) {
 
 static void header(const dsmc_sim *sim, FILE *fp) {
   const dsmc_plan *pl = &sim->plan;
-  fprintf(fp, "t\tlog_t\tcollisions\tT\tlog_v0\tenergy_lost\tenergy_injected");
+  fprintf(fp, "t\tcollisions\tT\tlog_v0\tenergy_lost\tenergy_injected");
   if (pl->a2) fprintf(fp, "\ta2");
   for (size_t k = 0; k < pl->nmoments; k++) fprintf(fp, "\tc^%g", pl->moments[k]);
   for (size_t k = 0; k < pl->npair_moments; k++)
@@ -78,8 +78,8 @@ static int observe_row(dsmc_sim *sim, FILE *fp, double *scratch) {
   const dsmc_plan *pl = &sim->plan;
   dsmc_state st;
   dsmc_sim_state(sim, &st);
-  print_log_value(fp, "", st.log_time);
-  fprintf(fp, "\t%.9g\t%.9g", st.log_time, st.collisions);
+  print_log_value(fp, "", st.log_time); /* exp(-inf) = 0 at t = 0 */
+  fprintf(fp, "\t%.9g", st.collisions);
   print_log_value(fp, "\t", 2 * st.log_v0 - M_LN2);
   fprintf(fp, "\t%.9g\t%.9g\t%.9g", st.log_v0, st.energy_lost, st.energy_injected);
   if (pl->a2) {

@@ -1,0 +1,50 @@
+#!/bin/sh
+# The dsmc driver as a user meets it: every example scene validates, a short
+# run writes both TSV files with headers and no NaN/Inf, `plugins` lists the
+# eight built-ins, `theory` and the post-run report give the seed's b, and a
+# broken scene fails with status != 0 and a message naming file:line.
+# Run by `make check` from the top build directory.
+dsmc=./examples/dsmc
+scenes=${DSMC_SCENES:-examples/scenes}
+tmp=${TMPDIR:-/tmp}/dsmc-driver-$$
+n=0
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+notok() { n=$((n + 1)); echo "not ok $n - $1"; }
+check() { if eval "$2"; then ok "$1"; else notok "$1"; fi; }
+mkdir -p "$tmp"
+trap 'rm -rf "$tmp"' EXIT
+
+for s in "$scenes"/*.ini; do
+  check "dsmc check $(basename "$s")" "$dsmc check '$s' >/dev/null 2>'$tmp/err'"
+done
+
+$dsmc run "$scenes/demo-hcs-disks.ini" -o "$tmp/demo" system.particles=2000 run.collisions=5 \
+  observe.hist_from=1 >"$tmp/run.out" 2>&1
+check "dsmc run demo (2000 particles, 5 collisions) exits 0" "[ $? -eq 0 ]"
+check "timeseries.tsv starts with its header" "head -1 '$tmp/demo/timeseries.tsv' | grep -q '^t	collisions	T	log_v0'"
+check "histogram.tsv starts with its header" "head -1 '$tmp/demo/histogram.tsv' | grep -q '^c_lo	c_hi	c	f	f_err	count'"
+check "no nan or inf in the output" "! grep -qiE 'nan|inf' '$tmp/demo/timeseries.tsv' '$tmp/demo/histogram.tsv'"
+check "timeseries has one row per collision per particle (6 rows)" "[ \$(tail -n +2 '$tmp/demo/timeseries.tsv' | wc -l) -eq 6 ]"
+check "no temporary file is left" "[ -z \"\$(ls -A '$tmp/demo' | grep -v -e '^timeseries.tsv$' -e '^histogram.tsv$')\" ]"
+check "the run reports the monitor and the prediction" "grep -q '^stability: ' '$tmp/run.out' && grep -q '^predicted: free cooling' '$tmp/run.out'"
+
+$dsmc plugins >"$tmp/plugins" 2>&1
+for p in hard maxwell soft custom wn nf gaussian source; do
+  check "dsmc plugins lists $p" "grep -q '^$p (' '$tmp/plugins'"
+done
+
+$dsmc theory "$scenes/wn-hard-2d.ini" >"$tmp/theory" 2>&1
+check "dsmc theory: b_WN = 1.5 for hard disks" "grep -q 'b_WN = 1 + nu/2 = 1.5: stable' '$tmp/theory'"
+
+printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\nalpah = 0.5\n[run]\ncollisions = 1\n' >"$tmp/bad.ini"
+$dsmc run "$tmp/bad.ini" -o "$tmp/bad" >"$tmp/bad.out" 2>&1
+rc=$?
+sed 's/^/# /' "$tmp/bad.out"
+check "a misspelt key fails with status != 0" "[ $rc -ne 0 ]"
+check "and names file:line and the key" "grep -q 'bad.ini:5: unknown key .alpah.' '$tmp/bad.out'"
+check "and writes no output folder" "[ ! -e '$tmp/bad' ]"
+
+$dsmc run "$tmp/missing.ini" >"$tmp/missing.out" 2>&1
+rc=$?
+check "a missing scene file fails and names the path" "[ $rc -ne 0 ] && grep -q 'missing.ini: cannot open' '$tmp/missing.out'"
+echo "1..$n"
