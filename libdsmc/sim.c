@@ -180,10 +180,13 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
   return 0;
 }
 
-static int forcings_half(dsmc_sim *sim, double h, int reverse) {
+/* The forcings' half step, in order (reverse: last to first).  `merged`
+ * is extra time for the first forcing: the half step that ended the previous
+ * Strang step, applied now together with this one (exact flows compose). */
+static int forcings_half(dsmc_sim *sim, double h, int reverse, double merged) {
   for (size_t k = 0; k < sim->nforcings; k++) {
-    dsmc_forcing_inst *f = &sim->forcings[reverse ? sim->nforcings - 1 - k : k];
-    int st = forcing_substep(sim, f, h);
+    size_t i = reverse ? sim->nforcings - 1 - k : k;
+    int st = forcing_substep(sim, &sim->forcings[i], i == 0 ? h + merged : h);
     if (st) return st;
   }
   return 0;
@@ -207,10 +210,9 @@ static double forcing_dt_limit(dsmc_sim *sim) {
  * is beta_sigma <<g^nu>> v0^nu; <<g^nu>> is taken at its Maxwellian value
  * 2^(nu/2) Gamma((d+nu)/2) / Gamma(d/2), so the step follows v0 exactly and
  * the shape of f only approximately (it sets accuracy, not correctness). */
-static double step_in_free_times(const dsmc_sim *sim) {
+static double step_in_free_times(const dsmc_sim *sim, double log_v0) {
   const double d = sim->d, nu = sim->kinfo.nu;
   double log_g_nu = 0.5 * nu * M_LN2 + lgamma(0.5 * (d + fmax(nu, 1 - d))) - lgamma(0.5 * d);
-  double log_v0 = sim->log_scale + 0.5 * log(2 * sim->u2 / d);
   double log_freq = log(dsmc_beta_s(sim->d, sim->kinfo.sigma)) + log_g_nu + nu * log_v0;
   return sim->dt_collisions * exp(-log_freq);
 }
@@ -218,9 +220,19 @@ static double step_in_free_times(const dsmc_sim *sim) {
 /* Strang splitting: F(dt/2) C(dt) F(dt/2), steps of the scene's dt, shortened
  * to the forcings' stability limit and to land exactly on `duration`. */
 static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
+  /* Consecutive steps end and begin with the first forcing's half step:
+   * F1(h) | F1(h') is applied as F1(h + h'), which halves its cost.  Not for
+   * forcings with a stability limit, whose step must be bounded at the state
+   * it starts from.  The state is complete (nothing pending) on return. */
+  int merge = 1;
+  for (size_t k = 0; k < sim->nforcings; k++)
+    if (sim->forcings[k].desc->max_dt) merge = 0;
+  double pending = 0;
+  double log_v0 = sim->log_scale + 0.5 * log(2 * dsmc_mean_v2(sim->v, sim->n, sim->d) / sim->d);
+  int st = 0;
   for (;;) {
-    if (isfinite(until_cpp) ? 2 * sim->ncoll / sim->n >= until_cpp : !(duration > 0)) return 0;
-    double dt = sim->dt_collisions > 0 ? step_in_free_times(sim) : sim->dt;
+    if (isfinite(until_cpp) ? 2 * sim->ncoll / sim->n >= until_cpp : !(duration > 0)) break;
+    double dt = sim->dt_collisions > 0 ? step_in_free_times(sim, log_v0) : sim->dt;
     /* the last step takes up a rounding sliver (1 - 10 x 0.1 != 0) instead
      * of leaving it for an extra step of ~1e-16 */
     if (dt > duration || duration - dt < 1e-9 * dt) dt = duration;
@@ -230,16 +242,29 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
                         "a forcing allows no time step at all at t = %g (its flow blows up)",
                         exp(sim->log_time));
     if (dt > lim) dt = lim;
-    int st = forcings_half(sim, 0.5 * dt, 0);
+    st = forcings_half(sim, 0.5 * dt, 0, pending);
+    pending = 0;
     if (!st) st = collide_for(sim, dt, INFINITY);
-    if (!st) st = forcings_half(sim, 0.5 * dt, 1);
+    if (!st && merge) {
+      /* all but the first forcing now; the first one's half step waits */
+      for (size_t k = sim->nforcings; !st && k-- > 1;)
+        st = forcing_substep(sim, &sim->forcings[k], 0.5 * dt);
+      pending = 0.5 * dt;
+    } else if (!st)
+      st = forcings_half(sim, 0.5 * dt, 1, 0);
     if (st) return st;
     duration -= dt;
-    if (!isfinite(dsmc__sim_normalise(sim)))
+    /* one monitor sample per step (mid-step when a half step is pending:
+     * v0 differs from the step's end by O(dt), irrelevant to the verdict) */
+    double u2 = dsmc_mean_v2(sim->v, sim->n, sim->d);
+    if (!(u2 > 0) || !isfinite(u2))
       return dsmc__fail(sim->err, DSMC_ENUMERIC, "non-finite velocities at t = %g",
                         exp(sim->log_time));
-    dsmc__monitor_record(sim, sim->log_scale); /* v0 = 1 internally after normalise */
+    log_v0 = sim->log_scale + 0.5 * log(2 * u2 / sim->d);
+    dsmc__monitor_record(sim, log_v0);
   }
+  if (pending > 0) st = forcing_substep(sim, &sim->forcings[0], pending);
+  return st;
 }
 
 int dsmc_sim_step(dsmc_sim *sim, double duration) {

@@ -2,7 +2,9 @@
  * else runs:
  * - a scene without [forcing counting] never loads the counting test plugin
  *   (its constructor would set DSMC_COUNTING_LOADED) and does no forcing
- *   sub-step; with it, Strang splitting calls it twice per step;
+ *   sub-step; with it, Strang splitting calls it once per step plus once
+ *   per dsmc_sim_step call (consecutive half steps are merged, F(h) F(h) =
+ *   F(2h), and the last one is applied before the call returns);
  * - a run that asks for no observable evaluates none (dsmc_work counters);
  *   asked for, each is evaluated exactly as often as the schedule says;
  * - free cooling has no time step (run.dt is rejected without a forcing). */
@@ -93,7 +95,7 @@ int main(void) {
     dsmc_sim_free(sim);
     test_rm_run(dir);
   }
-  /* ---- with the counting forcing: two calls per Strang step ---- */
+  /* ---- with the counting forcing: n Strang steps in one call, n + 1 calls ---- */
   {
     dsmc_sim *sim = test_sim("[system]\ndim = 3\nparticles = 200\n[kernel hard]\nalpha = 0.9\n"
                              "[forcing counting]\n[run]\nduration = 1\ndt = 0.125\n");
@@ -102,15 +104,15 @@ int main(void) {
     dsmc_work w;
     dsmc_sim_work(sim, &w);
     long calls = env_count("DSMC_COUNTING_CALLS");
-    tap_ok(w.forcing_calls == 16 && calls == 16,
-           "8 Strang steps: forcing_calls %llu, plugin saw %ld calls (want 16)",
+    tap_ok(w.forcing_calls == 9 && calls == 9,
+           "8 Strang steps: forcing_calls %llu, plugin saw %ld calls (want 9)",
            (unsigned long long)w.forcing_calls, calls);
     dsmc_sim_step(sim, 0.3); /* 0.125 + 0.125 + 0.05 */
     dsmc_sim_work(sim, &w);
     calls = env_count("DSMC_COUNTING_CALLS");
-    tap_ok(w.forcing_calls == 22 && calls == 22,
+    tap_ok(w.forcing_calls == 13 && calls == 13,
            "a step of 0.3 = 2 full + 1 shortened Strang steps: forcing_calls %llu, plugin %ld "
-           "(want 22)",
+           "(want 9 + 4)",
            (unsigned long long)w.forcing_calls, calls);
     dsmc_state s;
     dsmc_sim_state(sim, &s);
@@ -121,7 +123,7 @@ int main(void) {
                    "[forcing counting]\n[run]\nduration = 1\ndt = 0.1\n");
     dsmc_sim_step(sim, 1.0);
     dsmc_sim_work(sim, &w);
-    tap_ok(w.forcing_calls == 20, "dt = 0.1 over t = 1: forcing_calls %llu (want 20)",
+    tap_ok(w.forcing_calls == 11, "dt = 0.1 over t = 1: forcing_calls %llu (want 11)",
            (unsigned long long)w.forcing_calls);
     dsmc_sim_free(sim);
   }
