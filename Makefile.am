@@ -116,7 +116,8 @@ noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 # Test plugins: broken on purpose (loader tests) or instrumented.
 TEST_PLUGIN_LDFLAGS = -module -avoid-version -no-undefined -rpath /nowhere $(AM_LDFLAGS)
 check_LTLIBRARIES = tests/plugins/badabi.la tests/plugins/shortdesc.la \
-	tests/plugins/nosymbol.la tests/plugins/nocollide.la tests/plugins/counting.la
+	tests/plugins/nosymbol.la tests/plugins/nocollide.la tests/plugins/counting.la \
+	tests/plugins/misnamed.la
 tests_plugins_badabi_la_SOURCES = tests/plugins/badabi.c
 tests_plugins_badabi_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_shortdesc_la_SOURCES = tests/plugins/shortdesc.c
@@ -125,6 +126,8 @@ tests_plugins_nosymbol_la_SOURCES = tests/plugins/nosymbol.c
 tests_plugins_nosymbol_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_nocollide_la_SOURCES = tests/plugins/nocollide.c
 tests_plugins_nocollide_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_misnamed_la_SOURCES = tests/plugins/misnamed.c
+tests_plugins_misnamed_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_counting_la_SOURCES = tests/plugins/counting.c
 tests_plugins_counting_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_counting_la_LIBADD = $(PLUGIN_LIBS)

@@ -118,6 +118,11 @@ int dsmc__plugin_open(const char *name, int kind, dsmc_loaded_plugin *out, char 
     }
   }
   int st = check_descriptor(name, desc, kind, err);
+  if (!st && strcmp(desc->name, name) != 0)
+    st = dsmc__fail(err, DSMC_EABI,
+                    "plugin '%s': its descriptor calls itself '%s' (file, symbol and name must "
+                    "agree)",
+                    name, desc->name);
   if (st) {
     if (h) lt_dlclose(h);
     return st;

@@ -48,6 +48,8 @@ int main(void) {
          "module without the descriptor symbol");
   expect("[kernel nocollide]\n", DSMC_EABI, "nocollide", "collide", "test:4",
          "kernel without collide");
+  expect("[kernel misnamed]\n", DSMC_EABI, "misnamed", "calls itself 'hard'", "test:4",
+         "a descriptor whose name differs from its file");
   expect("[kernel counting]\n", DSMC_EABI, "counting", "forcing", "not a kernel",
          "a forcing named as a kernel");
   expect("[forcing hard]\n[kernel maxwell]\n", DSMC_EABI, "hard", "kernel", "not a forcing",
