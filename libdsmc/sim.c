@@ -1,15 +1,15 @@
 /* The simulation: creation from a validated scene and the step pipeline.
  *
- * Collisions run in batches on internal velocities kept at v0 = 1 and zero
- * momentum; the physical scale lives in log_scale and physical time in
+ * Collisions run in batches on internal velocities kept near v0 = 1 with zero
+ * momentum (renormalised when the exactly tracked energy drifts); the
+ * physical scale lives in log_scale and physical time in
  * log_time, so free cooling over any number of collisions neither underflows
  * nor loses precision.  With forcings the step is Strang splitting,
- * F(dt/2) C(dt) F(dt/2); without, there is no dt at all and collisions run
- * as the exact jump process. */
+ * F(dt/2) C(dt) F(dt/2) (adjacent half steps merged); without, there is no
+ * dt at all and collisions run as the exact jump process. */
 #include "internal.h"
 
 #include <gsl/gsl_errno.h>
-#include <gsl/gsl_sf_gamma.h>
 #include <stdlib.h>
 #include <string.h>
 
