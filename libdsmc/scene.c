@@ -584,9 +584,12 @@ int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
   if (!st) st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &pl->hist_from, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "hist_min", 1e-3, 1e-300, 1e300, &pl->hist_min, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "hist_max", 100, 1e-300, 1e300, &pl->hist_max, err);
-  if (!st && !(pl->hist_max > pl->hist_min))
-    st = dsmc__fail(err, DSMC_ERANGE, "scene: observe.hist_max = %g must exceed hist_min = %g",
-                    pl->hist_max, pl->hist_min);
+  if (!st && !(pl->hist_max > pl->hist_min)) {
+    const dsmc_scene_entry *e = dsmc__scene_find(sc, "observe", "hist_max");
+    if (!e) e = dsmc__scene_find(sc, "observe", "hist_min");
+    st = dsmc__fail(err, DSMC_ERANGE, "%s: observe.hist_max = %g must exceed hist_min = %g",
+                    e ? e->where : "scene", pl->hist_max, pl->hist_min);
+  }
   if (!st) st = dsmc__scene_double(sc, "observe", "hist_bins", 20, 1, 1000, &x, err);
   if (!st && x != floor(x))
     st = dsmc__fail(err, DSMC_ERANGE, "%s: observe.hist_bins = %g must be an integer",
@@ -641,11 +644,15 @@ int dsmc_scene_validate(dsmc_scene *sc) {
 
   const dsmc_scene_entry *ec = dsmc__scene_find(sc, "run", "collisions");
   const dsmc_scene_entry *ed = dsmc__scene_find(sc, "run", "duration");
-  if (!ec == !ed)
+  if (ec && ed)
+    return dsmc__fail(err, DSMC_ESCENE,
+                      "%s: [run] needs exactly one of 'collisions' (per particle) or "
+                      "'duration', and both are given (duration at %s)",
+                      ec->where, ed->where);
+  if (!ec && !ed)
     return dsmc__fail(err, DSMC_ESCENE,
                       "scene: [run] needs exactly one of 'collisions' (per particle) or "
-                      "'duration'%s",
-                      ec ? " (both are given)" : "");
+                      "'duration'");
   int nforce = (int)dsmc_scene_plugin_count(sc, "forcing");
   const dsmc_scene_entry *edt = dsmc__scene_find(sc, "run", "dt");
   const dsmc_scene_entry *edc = dsmc__scene_find(sc, "run", "dt_collisions");

@@ -58,7 +58,7 @@ int main(void) {
          "twice", "duplicate key in a reopened section");
   /* ---- [run] ---- */
   expect(SYS3 "[kernel hard]\n[run]\ncollisions = 1\nduration = 2\n", DSMC_ESCENE, "both",
-         "collisions", "both collisions and duration");
+         "test:6", "both collisions and duration");
   expect(SYS3 "[kernel hard]\n[run]\n", DSMC_ESCENE, "exactly one", NULL,
          "neither collisions nor duration");
   expect(SYS3 "[kernel hard]\n[run]\ncollisions = -1\n", DSMC_ERANGE, "run.collisions", NULL,
