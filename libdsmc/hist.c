@@ -51,9 +51,7 @@ void dsmc_hist_free(dsmc_hist *h) {
 int dsmc_hist_accumulate(dsmc_hist *h, const dsmc_sim *sim) {
   if (!h || !sim || sim->d != h->dim) return DSMC_EINVAL;
   const int d = sim->d;
-  double v2 = 0;
-  for (size_t i = 0; i < sim->n * (size_t)d; i++) v2 += sim->v[i] * sim->v[i];
-  double inv_v0_2 = (double)sim->n * d / (2 * v2);
+  double v0 = dsmc__internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
   for (size_t i = 0; i < sim->n; i++) {
     double c2 = 0;
     for (int k = 0; k < d; k++) c2 += sim->v[i * d + k] * sim->v[i * d + k];

@@ -147,5 +147,7 @@ struct dsmc_sim {
  * the scale into log_scale; returns max |v| after rescaling. */
 double dsmc__sim_normalise(dsmc_sim *sim);
 double dsmc__log_add(double a, double b);
+/* The thermal speed of the internal velocities as they are now (one pass). */
+double dsmc__internal_v0(const dsmc_sim *sim);
 
 #endif

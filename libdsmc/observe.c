@@ -7,17 +7,15 @@
 
 /* Internal velocities have <v^2> = d/2 after normalisation, but a step may
  * end between normalisations: scale by the actual v0 of the array. */
-static double internal_v0(const dsmc_sim *sim) {
-  double v2 = 0;
-  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) v2 += sim->v[i] * sim->v[i];
-  return sqrt(2 * v2 / ((double)sim->n * sim->d));
+double dsmc__internal_v0(const dsmc_sim *sim) {
+  return sqrt(2 * dsmc_mean_v2(sim->v, sim->n, sim->d) / sim->d);
 }
 
 int dsmc_sim_moments(const dsmc_sim *sim, const double *s, size_t n, double *out) {
   if (!sim || (n && (!s || !out))) return DSMC_EINVAL;
   for (size_t k = 0; k < n; k++)
     if (!(s[k] > -sim->d)) return DSMC_ERANGE;
-  double v0 = internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
+  double v0 = dsmc__internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
   const int d = sim->d;
   for (size_t k = 0; k < n; k++) out[k] = 0;
   for (size_t i = 0; i < sim->n; i++) {
@@ -49,7 +47,7 @@ int dsmc_sim_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t pairs
   double *sum = calloc(2 * n + 1, sizeof *sum), *sum2 = sum + n;
   if (!sum) return DSMC_ENOMEM;
   const int d = sim->d;
-  double v0 = internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
+  double v0 = dsmc__internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
   for (size_t m = 0; m < pairs; m++) {
     size_t i = dsmc_rng_index(sim->obs_rng, sim->n);
     size_t j = dsmc_rng_index(sim->obs_rng, sim->n - 1);
@@ -81,7 +79,7 @@ int dsmc_sim_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t pairs
 
 int dsmc_sim_velocities(const dsmc_sim *sim, double *c, size_t len) {
   if (!sim || !c || len < sim->n * (size_t)sim->d) return DSMC_EINVAL;
-  double f = 1 / internal_v0(sim);
+  double f = 1 / dsmc__internal_v0(sim);
   for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) c[i] = sim->v[i] * f;
   return 0;
 }

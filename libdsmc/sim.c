@@ -228,7 +228,7 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
   for (size_t k = 0; k < sim->nforcings; k++)
     if (sim->forcings[k].desc->max_dt) merge = 0;
   double pending = 0;
-  double log_v0 = sim->log_scale + 0.5 * log(2 * dsmc_mean_v2(sim->v, sim->n, sim->d) / sim->d);
+  double log_v0 = sim->log_scale + log(dsmc__internal_v0(sim));
   int st = 0;
   for (;;) {
     if (isfinite(until_cpp) ? 2 * sim->ncoll / sim->n >= until_cpp : !(duration > 0)) break;
@@ -418,10 +418,7 @@ const char *dsmc_sim_errmsg(const dsmc_sim *sim) { return sim ? sim->err : "no s
 
 int dsmc_sim_state(const dsmc_sim *sim, dsmc_state *st) {
   if (!sim || !st) return DSMC_EINVAL;
-  double v2 = 0;
-  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) v2 += sim->v[i] * sim->v[i];
-  v2 /= (double)sim->n;
-  double log_v0 = sim->log_scale + 0.5 * log(2 * v2 / sim->d);
+  double log_v0 = sim->log_scale + log(dsmc__internal_v0(sim));
   *st = (dsmc_state){.dim = sim->d,
                      .particles = sim->n,
                      .time = exp(sim->log_time),
