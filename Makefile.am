@@ -15,14 +15,16 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/scene.c \
 	libdsmc/sim.c \
 	libdsmc/observe.c \
+	libdsmc/velocities.c \
+	libdsmc/model.c \
 	libdsmc/hist.c \
 	libdsmc/run.c \
 	libdsmc/monitor.c \
 	$(THEORY_SOURCES)
 THEORY_SOURCES = libdsmc/theory.c libdsmc/theory-lambda.c libdsmc/theory-roots.c \
 	libdsmc/theory-tails.c libdsmc/theory-maxwell.c
-libdsmc_libdsmc_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS)
-libdsmc_libdsmc_la_LIBADD = $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lm
+libdsmc_libdsmc_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) -pthread
+libdsmc_libdsmc_la_LIBADD = $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lpthread -lm
 # -version-info current:revision:age (libtool rules); only dsmc_* is exported
 libdsmc_libdsmc_la_LDFLAGS = -version-info 0:0:0 -no-undefined \
 	-export-symbols-regex '^dsmc_[a-z]'
@@ -103,12 +105,13 @@ DSMC_TESTS = \
 THEORY_TESTS = tests/test-theory
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
 	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-determinism \
-	tests/test-pipeline tests/test-kernels-nu
+	tests/test-pipeline tests/test-kernels-nu tests/test-host-api tests/test-threads
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
+tests_test_threads_LDADD = $(LDADD) -lpthread
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h

@@ -32,51 +32,19 @@ static int param(const dsmc_scene *sc, const char *kind, size_t i, const char *k
   return 0;
 }
 
-/* nu and sigma of the built-in kernels; -1 if the kernel is not known. */
+/* d, alpha and the kernel's law as the kernel itself states it. */
 static int read_model(const dsmc_scene *sc, model *m, FILE *out) {
-  const char *dim = dsmc_scene_get(sc, "system", "dim");
-  char *end;
-  long d = dim ? strtol(dim, &end, 10) : 0;
-  if (!dim || *end || d < 1 || d > 1000) {
-    fprintf(out, "theory: [system] dim is missing or not a positive integer\n");
-    return DSMC_EINVAL;
+  dsmc_model info;
+  int st = dsmc_scene_kernel_info(sc, &info);
+  if (st) {
+    fprintf(out, "theory: the scene's kernel does not give its law: %s\n", dsmc_strerror(st));
+    return st;
   }
-  m->d = (int)d;
-  m->kernel = dsmc_scene_plugin_name(sc, "kernel", 0);
-  if (!m->kernel) {
-    fprintf(out, "theory: the scene has no [kernel NAME] section\n");
-    return DSMC_EINVAL;
-  }
-  param(sc, "kernel", 0, "alpha", 1.0, &m->alpha);
-  if (!strcmp(m->kernel, "hard")) {
-    m->nu = m->sigma = 1.0;
-  } else if (!strcmp(m->kernel, "maxwell")) {
-    m->nu = 0.0;
-    param(sc, "kernel", 0, "sigma", 0.0, &m->sigma);
-  } else if (!strcmp(m->kernel, "soft")) {
-    double a;
-    param(sc, "kernel", 0, "nu", NAN, &m->nu);
-    if (isnan(m->nu)) { /* elastic soft spheres U ~ r^-a: nu = 1 - 2(d-1)/a (seed) */
-      param(sc, "kernel", 0, "a", NAN, &a);
-      if (isnan(a)) {
-        fprintf(out, "theory: kernel soft needs a or nu\n");
-        return DSMC_EINVAL;
-      }
-      m->nu = 1.0 - 2.0 * (m->d - 1) / a;
-    }
-    m->sigma = m->nu;
-  } else if (!strcmp(m->kernel, "custom")) {
-    param(sc, "kernel", 0, "nu", 1.0, &m->nu);
-    param(sc, "kernel", 0, "sigma", 1.0, &m->sigma);
-  } else {
-    /* a user kernel: its nu and sigma are whatever it calls them */
-    if (dsmc_scene_plugin_param(sc, "kernel", 0, "nu", &m->nu) ||
-        dsmc_scene_plugin_param(sc, "kernel", 0, "sigma", &m->sigma)) {
-      fprintf(out, "theory: kernel '%s' has no nu and sigma parameters; nothing to predict\n",
-              m->kernel);
-      return DSMC_EINVAL;
-    }
-  }
+  m->d = info.dim;
+  m->kernel = info.kernel;
+  m->alpha = info.alpha;
+  m->nu = info.nu;
+  m->sigma = info.sigma;
   if (dsmc_theory_check_model(m->d, m->sigma, m->alpha)) {
     fprintf(out, "theory: d = %d, sigma = %g, alpha = %g is outside the model (sigma > -1)\n",
             m->d, m->sigma, m->alpha);

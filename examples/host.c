@@ -49,7 +49,7 @@ int main(int argc, char **argv) {
       {"system", "seed", "7"},
       {"kernel maxwell", "alpha", "0.5"},
       {"kernel maxwell", "sigma", "0"},
-      {"run", "collisions", "10"}, /* needed by validation; this host steps by itself */
+      /* no [run]: this host steps by itself */
   };
   const int steps = 10; /* collisions per particle, one per row */
   dsmc_scene *sc = NULL;
@@ -71,17 +71,17 @@ int main(int argc, char **argv) {
     if (scene_failed(dsmc_scene_set_override(sc, argv[k]), sc, argv[k])) goto done;
   if (scene_failed(dsmc_scene_validate(sc), sc, "dsmc_scene_validate")) goto done;
 
-  /* read the model back from the scene: it may have been overridden */
-  double alpha, sigma;
-  if (scene_failed(dsmc_scene_plugin_param(sc, "kernel", 0, "alpha", &alpha), sc, "alpha") ||
-      scene_failed(dsmc_scene_plugin_param(sc, "kernel", 0, "sigma", &sigma), sc, "sigma"))
-    goto done;
-
   /* ---- the sim; on failure the message is in the scene ---- */
   st = dsmc_sim_create(sc, &sim);
   if (scene_failed(st, sc, "dsmc_sim_create")) goto done;
   dsmc_scene_free(sc); /* the sim keeps what it needs */
   sc = NULL;
+
+  /* the model as the sim runs it (overrides included), the kernel's law as
+   * the kernel states it */
+  dsmc_model model;
+  if (sim_failed(dsmc_sim_kernel_info(sim, &model), sim, "dsmc_sim_kernel_info")) goto done;
+  const double alpha = model.alpha, sigma = model.sigma;
 
   dsmc_state s0;
   if (sim_failed(dsmc_sim_state(sim, &s0), sim, "dsmc_sim_state")) goto done;
@@ -113,7 +113,8 @@ int main(int argc, char **argv) {
     if (sim_failed(dsmc_sim_state(sim, &now), sim, "dsmc_sim_state") ||
         sim_failed(dsmc_sim_a2(sim, &a2), sim, "dsmc_sim_a2") ||
         sim_failed(dsmc_sim_moments(sim, s, 2, m), sim, "dsmc_sim_moments") ||
-        sim_failed(dsmc_sim_velocities(sim, c, n * (size_t)d), sim, "dsmc_sim_velocities"))
+        sim_failed(dsmc_sim_scaled_velocities(sim, c, n * (size_t)d), sim,
+                   "dsmc_sim_scaled_velocities"))
       goto done;
     /* the scaled velocities are in our memory now: <c^2> = d/2 by definition */
     double c2 = 0;

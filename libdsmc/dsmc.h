@@ -133,10 +133,58 @@ int dsmc_sim_a2(const dsmc_sim *sim, double *a2);
  * standard error (may be NULL). */
 int dsmc_sim_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t pairs,
                           double *out, double *err);
-/* The scaled velocities c_i = v_i / v0 (N x dim, row-major) into caller memory. */
-int dsmc_sim_velocities(const dsmc_sim *sim, double *c, size_t len);
-/* Replace the velocities (physical units); total momentum is removed. */
+
+/* ---- velocities ------------------------------------------------------------
+ * Get and set take the same unit: physical velocities v (N x dim, row-major,
+ * len = N x dim values).  The unit of v is the initial thermal speed (v0 = 1
+ * at t = 0).  Internally the sim keeps u = v / exp(log_scale), with u near
+ * v0 = 1 and zero total momentum, so that free cooling over any number of
+ * collisions neither under- nor overflows; the *_internal pair reads and
+ * writes that form, u and log_scale, and holds any state of any run.
+ *
+ * A set removes the total momentum (the centre-of-mass velocity is not part
+ * of the homogeneous gas) and renormalises: a get followed by a set changes
+ * T, the moments and what the next step does only by rounding (a few units
+ * in the last place).  A set that cannot be honoured (wrong len, a value
+ * that is NaN or infinite, all velocities equal, a thermal speed that
+ * rounding cannot resolve against the bulk velocity, or, for the physical
+ * set, a mean square <v^2> outside the range of a double) fails with a
+ * message and leaves the sim exactly as it was.
+ *
+ * dsmc_sim_velocities fails with DSMC_ERANGE when the physical velocities
+ * are not representable as normal doubles (|log_scale| > ~690, very long
+ * free cooling): use dsmc_sim_velocities_internal then. */
+int dsmc_sim_velocities(const dsmc_sim *sim, double *v, size_t len);
 int dsmc_sim_set_velocities(dsmc_sim *sim, const double *v, size_t len);
+/* Physical v = exp(*log_scale) u. */
+int dsmc_sim_velocities_internal(const dsmc_sim *sim, double *u, size_t len, double *log_scale);
+int dsmc_sim_set_velocities_internal(dsmc_sim *sim, const double *u, size_t len,
+                                     double log_scale);
+/* The scaled velocities c = v / v0 (the variable of f(c) and of the moments). */
+int dsmc_sim_scaled_velocities(const dsmc_sim *sim, double *c, size_t len);
+
+/* ---- the model ------------------------------------------------------------
+ * What a sim (or a validated scene) simulates, with the kernel's law as the
+ * kernel plugin states it: a host or the theory module never needs a table
+ * of kernels.  Caller-sized like the other out-structs: the library writes
+ * min(size, sizeof(dsmc_model)); fields are only ever appended. */
+typedef struct dsmc_model {
+  int dim;              /* space dimension d */
+  size_t particles;     /* N */
+  const char *kernel;   /* the kernel plugin's name (valid while the sim/scene lives) */
+  double alpha;         /* restitution coefficient */
+  double nu;            /* a pair collides at rate ~ g^nu */
+  double sigma;         /* impact direction ~ |g_hat.n|^sigma */
+  double gcut;          /* relative-speed cut-off in units of v0 (0: none) */
+  size_t forcings;      /* number of forcing plugins */
+} dsmc_model;
+int dsmc_sim_kernel_info_sized(const dsmc_sim *sim, dsmc_model *out, size_t size);
+#define dsmc_sim_kernel_info(sim, out) dsmc_sim_kernel_info_sized((sim), (out), sizeof *(out))
+/* The same from a validated scene, without creating a sim: runs the kernel's
+ * init on the scene's parameters (DSMC_EINVAL if the scene is not validated,
+ * or the kernel's status if it refuses its parameters). */
+int dsmc_scene_kernel_info_sized(const dsmc_scene *sc, dsmc_model *out, size_t size);
+#define dsmc_scene_kernel_info(sc, out) dsmc_scene_kernel_info_sized((sc), (out), sizeof *(out))
 
 /* ---- speed histogram ------------------------------------------------------
  * f(c) on logarithmic bins, normalised as a d-dimensional density

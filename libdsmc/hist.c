@@ -3,7 +3,6 @@
  * volume of the spherical shell, so that the integral of f over d^d c is 1. */
 #include "internal.h"
 
-#include <gsl/gsl_errno.h>
 #include <gsl/gsl_histogram.h>
 #include <gsl/gsl_sf_gamma.h>
 #include <stdlib.h>
@@ -25,18 +24,20 @@ int dsmc_hist_new(int dim, double cmin, double cmax, int bins_per_decade, dsmc_h
   dsmc_hist *h = calloc(1, sizeof *h);
   if (!h) return DSMC_ENOMEM;
   h->dim = dim;
-  gsl_error_handler_t *old = gsl_set_error_handler_off(); /* ENOMEM must not abort */
-  h->h = gsl_histogram_alloc(nb);
-  gsl_set_error_handler(old);
-  double *edges = malloc((nb + 1) * sizeof *edges);
-  if (!h->h || !edges) {
-    free(edges);
+  /* the histogram's fields are public (GSL manual); gsl_histogram_alloc
+   * would call GSL's process-wide error handler (abort) on ENOMEM, so it
+   * is built here and gsl_histogram_free releases it as usual */
+  h->h = malloc(sizeof *h->h);
+  if (h->h) {
+    h->h->n = nb;
+    h->h->range = malloc((nb + 1) * sizeof *h->h->range);
+    h->h->bin = calloc(nb, sizeof *h->h->bin);
+  }
+  if (!h->h || !h->h->range || !h->h->bin) {
     dsmc_hist_free(h);
     return DSMC_ENOMEM;
   }
-  for (size_t k = 0; k <= nb; k++) edges[k] = cmin * pow(cmax / cmin, (double)k / nb);
-  gsl_histogram_set_ranges(h->h, edges, nb + 1);
-  free(edges);
+  for (size_t k = 0; k <= nb; k++) h->h->range[k] = cmin * pow(cmax / cmin, (double)k / nb);
   h->log_unit_ball = 0.5 * dim * log(M_PI) - gsl_sf_lngamma(0.5 * dim + 1);
   *out = h;
   return 0;

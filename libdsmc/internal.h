@@ -82,7 +82,8 @@ typedef struct dsmc_forcing_inst {
 /* What the scene's [run] and [observe] ask for, fixed at create. */
 typedef struct dsmc_plan {
   int by_collisions;   /* run length unit: 1 collisions per particle, 0 time */
-  double length, every;
+  int has_length;      /* [run] collisions or duration given (dsmc_sim_run needs it) */
+  double length, every; /* NAN when not given */
   double *moments;
   size_t nmoments;
   double *pair_moments;

@@ -4,6 +4,7 @@
 #include "internal.h"
 
 #include <ltdl.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -11,18 +12,44 @@
 #define DSMC_PLUGIN_DIR "/usr/local/lib/dsmc"
 #endif
 
+/* The loader's state is process-wide (the preload lists, libltdl's own
+ * init count, search path and error string), so every entry point holds
+ * this lock: sims may be created and freed in several threads at once.  It
+ * is recursive because listing opens each plugin it finds. */
+static pthread_mutex_t lock;
+static pthread_once_t lock_once = PTHREAD_ONCE_INIT;
+static void lock_init(void) {
+  pthread_mutexattr_t a;
+  pthread_mutexattr_init(&a);
+  pthread_mutexattr_settype(&a, PTHREAD_MUTEX_RECURSIVE);
+  pthread_mutex_init(&lock, &a);
+  pthread_mutexattr_destroy(&a);
+}
+static void loader_lock(void) {
+  pthread_once(&lock_once, lock_init);
+  pthread_mutex_lock(&lock);
+}
+static void loader_unlock(void) { pthread_mutex_unlock(&lock); }
+
 #define DSMC_MAX_PRELOAD 8
 static const lt_dlsymlist *preload_lists[DSMC_MAX_PRELOAD];
 static int npreload = 0;
 static int ltdl_ready = 0;
 
-int dsmc_plugins_preload(const void *lt_symlist) {
-  if (!lt_symlist) return DSMC_EINVAL;
+static int preload_locked(const void *lt_symlist) {
   for (int k = 0; k < npreload; k++)
     if (preload_lists[k] == lt_symlist) return 0;
   if (npreload == DSMC_MAX_PRELOAD) return DSMC_ENOMEM;
   preload_lists[npreload++] = lt_symlist;
   return 0;
+}
+
+int dsmc_plugins_preload(const void *lt_symlist) {
+  if (!lt_symlist) return DSMC_EINVAL;
+  loader_lock();
+  int st = preload_locked(lt_symlist);
+  loader_unlock();
+  return st;
 }
 
 static const char SUFFIX[] = "_LTX_dsmc_plugin";
@@ -94,7 +121,7 @@ static int check_descriptor(const char *name, const dsmc_plugin *d, int kind, ch
   return 0;
 }
 
-int dsmc__plugin_open(const char *name, int kind, dsmc_loaded_plugin *out, char *err) {
+static int plugin_open_locked(const char *name, int kind, dsmc_loaded_plugin *out, char *err) {
   memset(out, 0, sizeof *out);
   if (!valid_name(name))
     return dsmc__fail(err, DSMC_ENOPLUGIN,
@@ -133,9 +160,21 @@ int dsmc__plugin_open(const char *name, int kind, dsmc_loaded_plugin *out, char 
   return 0;
 }
 
+int dsmc__plugin_open(const char *name, int kind, dsmc_loaded_plugin *out, char *err) {
+  loader_lock();
+  int st = plugin_open_locked(name, kind, out, err);
+  loader_unlock();
+  return st;
+}
+
 void dsmc__plugin_close(dsmc_loaded_plugin *p) {
-  if (p && p->handle) lt_dlclose(p->handle);
-  if (p) memset(p, 0, sizeof *p);
+  if (!p) return;
+  if (p->handle) {
+    loader_lock();
+    lt_dlclose(p->handle);
+    loader_unlock();
+  }
+  memset(p, 0, sizeof *p);
 }
 
 int dsmc__param_index(const dsmc_loaded_plugin *p, const char *key) {
@@ -209,6 +248,7 @@ int dsmc_plugins_list(FILE *out) {
   char err[DSMC_ERRLEN];
   if (!c) return DSMC_ENOMEM;
   c->out = out;
+  loader_lock();
   for (int k = 0; k < npreload; k++)
     for (const lt_dlsymlist *s = preload_lists[k]; s->name; s++) {
       size_t len = strlen(s->name), sl = strlen(SUFFIX);
@@ -223,6 +263,7 @@ int dsmc_plugins_list(FILE *out) {
     char path[4096];
     lt_dlforeachfile(search_path(path, sizeof path), list_file, c);
   }
+  loader_unlock();
   free(c);
   return 0;
 }

@@ -1,5 +1,5 @@
-/* Observables of the scaled state c = v / v0: moments, a2, pair moments,
- * and copies of the velocities.  Each is computed only when called. */
+/* Observables of the scaled state c = v / v0: moments, a2, pair moments.
+ * Each is computed only when called (velocities.c gives the velocities). */
 #include "internal.h"
 
 #include <stdlib.h>
@@ -74,30 +74,5 @@ int dsmc_sim_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t pairs
   }
   free(sum);
   sim->work.pair_evals++;
-  return 0;
-}
-
-int dsmc_sim_velocities(const dsmc_sim *sim, double *c, size_t len) {
-  if (!sim || !c || len < sim->n * (size_t)sim->d) return DSMC_EINVAL;
-  double f = 1 / dsmc__internal_v0(sim);
-  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) c[i] = sim->v[i] * f;
-  return 0;
-}
-
-int dsmc_sim_set_velocities(dsmc_sim *sim, const double *v, size_t len) {
-  if (!sim || !v || len != sim->n * (size_t)sim->d)
-    return sim ? dsmc__fail(sim->err, DSMC_EINVAL,
-                            "set_velocities: need exactly N x d = %zu values",
-                            sim->n * (size_t)sim->d)
-               : DSMC_EINVAL;
-  for (size_t i = 0; i < len; i++)
-    if (!isfinite(v[i]))
-      return dsmc__fail(sim->err, DSMC_EINVAL, "set_velocities: value %zu is not finite", i);
-  memcpy(sim->v, v, len * sizeof *v);
-  sim->log_scale = 0;
-  double vmax = dsmc__sim_normalise(sim);
-  if (!(vmax > 0))
-    return dsmc__fail(sim->err, DSMC_EINVAL,
-                      "set_velocities: all velocities equal (no thermal motion)");
   return 0;
 }

@@ -4,6 +4,7 @@
  * generator's jump function (2^128 steps apart). */
 #include "internal.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 static uint64_t splitmix64(uint64_t *x) {
@@ -49,9 +50,19 @@ static void xoshiro_jump(dsmc_xoshiro_state *st) {
   memcpy(st->s, s, sizeof s);
 }
 
+/* Built by hand (gsl_rng's two fields are public) rather than with
+ * gsl_rng_alloc, which on failure calls GSL's process-wide error handler
+ * (abort by default); gsl_rng_free releases it as usual. */
 gsl_rng *dsmc_rng_stream(uint64_t seed, unsigned stream) {
-  gsl_rng *r = gsl_rng_alloc(&xoshiro_type);
-  if (!r) return NULL;
+  gsl_rng *r = malloc(sizeof *r);
+  void *state = malloc(sizeof(dsmc_xoshiro_state));
+  if (!r || !state) {
+    free(r);
+    free(state);
+    return NULL;
+  }
+  r->type = &xoshiro_type;
+  r->state = state;
   gsl_rng_set(r, (unsigned long)seed);
   for (unsigned k = 0; k < stream; k++) xoshiro_jump(r->state);
   return r;

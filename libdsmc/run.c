@@ -114,6 +114,10 @@ static int write_histogram(const dsmc_hist *h, FILE *fp) {
 int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, void *user_data) {
   if (!sim || !outdir) return DSMC_EINVAL;
   const dsmc_plan *pl = &sim->plan;
+  if (!pl->has_length)
+    return dsmc__fail(sim->err, DSMC_ESCENE,
+                      "dsmc_sim_run: the scene has no run length: set [run] collisions (per "
+                      "particle) or duration (physical time); a sim stepped by hand needs neither");
   int st = make_dir(outdir, sim->err);
   if (st) return st;
   out_file ts = {0}, hf = {0};

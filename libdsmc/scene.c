@@ -574,9 +574,15 @@ int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
   int st = 0;
   memset(pl, 0, sizeof *pl);
   pl->by_collisions = dsmc__scene_find(sc, "run", "collisions") != NULL;
-  st = dsmc__scene_double(sc, "run", pl->by_collisions ? "collisions" : "duration", NAN, 1e-300,
-                          1e300, &pl->length, err);
-  if (!st) st = dsmc__scene_double(sc, "observe", "every", pl->length / 100, 1e-300, 1e300, &pl->every, err);
+  /* a run length is optional: a host that steps by hand needs none, only
+   * dsmc_sim_run does (length and every stay NAN then) */
+  pl->has_length = pl->by_collisions || dsmc__scene_find(sc, "run", "duration");
+  pl->length = pl->every = NAN;
+  if (pl->has_length)
+    st = dsmc__scene_double(sc, "run", pl->by_collisions ? "collisions" : "duration", NAN,
+                            1e-300, 1e300, &pl->length, err);
+  if (!st && (pl->has_length || dsmc__scene_find(sc, "observe", "every")))
+    st = dsmc__scene_double(sc, "observe", "every", pl->length / 100, 1e-300, 1e300, &pl->every, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "pairs", 1e5, 2, 1e12, &x, err);
   if (!st) pl->pairs = (size_t)x; /* x is unset once st != 0 */
   if (!st) st = scene_yesno(sc, "observe", "a2", &pl->a2, err);
@@ -646,13 +652,9 @@ int dsmc_scene_validate(dsmc_scene *sc) {
   const dsmc_scene_entry *ed = dsmc__scene_find(sc, "run", "duration");
   if (ec && ed)
     return dsmc__fail(err, DSMC_ESCENE,
-                      "%s: [run] needs exactly one of 'collisions' (per particle) or "
-                      "'duration', and both are given (duration at %s)",
+                      "%s: [run] takes one of 'collisions' (per particle) or 'duration', "
+                      "and both are given (duration at %s)",
                       ec->where, ed->where);
-  if (!ec && !ed)
-    return dsmc__fail(err, DSMC_ESCENE,
-                      "scene: [run] needs exactly one of 'collisions' (per particle) or "
-                      "'duration'");
   int nforce = (int)dsmc_scene_plugin_count(sc, "forcing");
   const dsmc_scene_entry *edt = dsmc__scene_find(sc, "run", "dt");
   const dsmc_scene_entry *edc = dsmc__scene_find(sc, "run", "dt_collisions");

@@ -9,7 +9,6 @@
  * dt at all and collisions run as the exact jump process. */
 #include "internal.h"
 
-#include <gsl/gsl_errno.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -212,7 +211,9 @@ static double forcing_dt_limit(dsmc_sim *sim) {
  * the shape of f only approximately (it sets accuracy, not correctness). */
 static double step_in_free_times(const dsmc_sim *sim, double log_v0) {
   const double d = sim->d, nu = sim->kinfo.nu;
-  double log_g_nu = 0.5 * nu * M_LN2 + lgamma(0.5 * (d + fmax(nu, 1 - d))) - lgamma(0.5 * d);
+  int sign; /* lgamma_r: lgamma writes the process-wide signgam */
+  double log_g_nu = 0.5 * nu * M_LN2 + lgamma_r(0.5 * (d + fmax(nu, 1 - d)), &sign) -
+                    lgamma_r(0.5 * d, &sign);
   double log_freq = log(dsmc_beta_s(sim->d, sim->kinfo.sigma)) + log_g_nu + nu * log_v0;
   return sim->dt_collisions * exp(-log_freq);
 }
@@ -381,9 +382,9 @@ int dsmc_sim_create(dsmc_scene *sc, dsmc_sim **out) {
   *out = NULL;
   dsmc_sim *sim = calloc(1, sizeof *sim);
   if (!sim) return DSMC_ENOMEM;
-  gsl_error_handler_t *old = gsl_set_error_handler_off();
+  /* GSL's error handler is process-wide: nothing here may call it (the
+   * generators are allocated without gsl_rng_alloc) and it is never switched */
   int st = sim_create(sc, sim);
-  gsl_set_error_handler(old);
   if (st) {
     /* keep the message in the scene, where the caller can read it */
     snprintf(sc->err, DSMC_ERRLEN, "%s", sim->err[0] ? sim->err : dsmc_strerror(st));

@@ -111,8 +111,8 @@ int main(void) {
     dsmc_sim_state(a, &sa);
     dsmc_sim_state(b, &sb);
     double *va = malloc(500 * 3 * sizeof *va), *vb = malloc(500 * 3 * sizeof *vb);
-    dsmc_sim_velocities(a, va, 1500);
-    dsmc_sim_velocities(b, vb, 1500);
+    dsmc_sim_scaled_velocities(a, va, 1500);
+    dsmc_sim_scaled_velocities(b, vb, 1500);
     tap_ok(memcmp(va, vb, 1500 * sizeof *va) == 0 && sa.log_v0 == sb.log_v0 &&
                sa.accepted == sb.accepted,
            "two sims from one scene give bit-identical velocities (%.0f collisions)", sa.accepted);
@@ -143,7 +143,7 @@ int main(void) {
             dsmc_state st;
             double c[9], a2;
             int fin = finite_state(sim, &st);
-            int s3 = dsmc_sim_velocities(sim, c, sizeof c / sizeof c[0]);
+            int s3 = dsmc_sim_scaled_velocities(sim, c, sizeof c / sizeof c[0]);
             int s4 = dsmc_sim_a2(sim, &a2);
             for (int i = 0; i < n * d; i++) fin = fin && isfinite(c[i]);
             int ok = s1 == 0 && s2 == 0 && s3 == 0 && s4 == 0 && fin && isfinite(a2) &&
@@ -178,7 +178,7 @@ int main(void) {
     dsmc_state s;
     int fin = finite_state(sim, &s);
     double *c = malloc(3000 * sizeof *c), c2 = 0, cmax = 0, mom[3] = {0, 0, 0};
-    dsmc_sim_velocities(sim, c, 3000);
+    dsmc_sim_scaled_velocities(sim, c, 3000);
     int allfin = 1;
     for (int i = 0; i < 1000; i++) {
       double x = 0;

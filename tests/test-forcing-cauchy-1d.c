@@ -41,7 +41,7 @@ int main(void) {
   tf_series r[3] = {{0}};
   for (int m = 0; !st && m < 2000; m++) {
     st = dsmc_sim_step(sim, 1);
-    dsmc_sim_velocities(sim, c, N);
+    dsmc_sim_scaled_velocities(sim, c, N);
     for (size_t i = 0; i < N; i++) c[i] = fabs(c[i]);
     gsl_sort(c, 1, N);
     double x[4];

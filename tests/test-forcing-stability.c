@@ -24,7 +24,7 @@ static int finite_state(dsmc_sim *sim) {
   size_t n = s.particles * (size_t)s.dim;
   double *c = malloc(n * sizeof *c);
   int ok = isfinite(s.log_v0) && !isnan(s.log_time) && isfinite(s.collisions) &&
-           !dsmc_sim_velocities(sim, c, n);
+           !dsmc_sim_scaled_velocities(sim, c, n);
   for (size_t i = 0; ok && i < n; i++) ok = isfinite(c[i]);
   free(c);
   return ok;

@@ -59,7 +59,7 @@ static void collision_frequency(int d, double alpha, int seed) {
   double obs[BLOCKS], pred[BLOCKS], worst_z = 0;
   dsmc_state st;
   dsmc_sim_state(sim, &st);
-  dsmc_sim_velocities(sim, c, N * d);
+  dsmc_sim_scaled_velocities(sim, c, N * d);
   double rate0 = beta1 * pair_mean_g(c, N, d) * exp(st.log_v0); /* physical, per particle */
   for (int b = 0; b < BLOCKS; b++) {
     obs[b] = pred[b] = 0;
@@ -68,7 +68,7 @@ static void collision_frequency(int d, double alpha, int seed) {
       double c0 = st.collisions;
       dsmc_sim_step(sim, dt);
       dsmc_sim_state(sim, &st);
-      dsmc_sim_velocities(sim, c, N * d);
+      dsmc_sim_scaled_velocities(sim, c, N * d);
       double gbar = pair_mean_g(c, N, d);
       double rate1 = beta1 * gbar * exp(st.log_v0);
       obs[b] += st.collisions - c0;

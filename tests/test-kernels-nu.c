@@ -68,7 +68,7 @@ static meas measure(const char *scene, int d, double nu, double sigma, double al
   double oc[BLOCKS], pc[BLOCKS], ol[BLOCKS], pl[BLOCKS], po = 0, soc = 0;
   dsmc_state st;
   dsmc_sim_state(sim, &st);
-  dsmc_sim_velocities(sim, c, N * d);
+  dsmc_sim_scaled_velocities(sim, c, N * d);
   double v0 = exp(st.log_v0);
   double pa[3];
   pair_avgs(c, N, d, nu, gcut, other_cut, pa);
@@ -83,7 +83,7 @@ static meas measure(const char *scene, int d, double nu, double sigma, double al
       double col0 = st.collisions, lost0 = st.energy_lost;
       dsmc_sim_step(sim, dt);
       dsmc_sim_state(sim, &st);
-      dsmc_sim_velocities(sim, c, N * d);
+      dsmc_sim_scaled_velocities(sim, c, N * d);
       v0 = exp(st.log_v0);
       pair_avgs(c, N, d, nu, gcut, other_cut, pa);
       double r1 = bs * pa[0] * pow(v0, nu);
