@@ -20,12 +20,13 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/model.c \
 	libdsmc/hist.c \
 	libdsmc/run.c \
+	libdsmc/snapshot.c \
 	libdsmc/monitor.c \
 	$(THEORY_SOURCES)
 THEORY_SOURCES = libdsmc/theory.c libdsmc/theory-lambda.c libdsmc/theory-roots.c \
 	libdsmc/theory-tails.c libdsmc/theory-maxwell.c
-libdsmc_libdsmc_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) -pthread
-libdsmc_libdsmc_la_LIBADD = $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lpthread -lm
+libdsmc_libdsmc_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) -pthread
+libdsmc_libdsmc_la_LIBADD = $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) -lpthread -lm
 # -version-info current:revision:age (libtool rules); only dsmc_* is exported
 libdsmc_libdsmc_la_LDFLAGS = -version-info 0:0:0 -no-undefined \
 	-export-symbols-regex '^dsmc_[a-z]'
@@ -107,13 +108,15 @@ THEORY_TESTS = tests/test-theory
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
 	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-scene-format \
 	tests/test-determinism tests/test-pipeline tests/test-kernels-nu tests/test-host-api \
-	tests/test-threads
+	tests/test-threads tests/test-snapshot
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
 tests_test_threads_LDADD = $(LDADD) -lpthread
+tests_test_snapshot_CFLAGS = $(AM_CFLAGS) $(ZLIB_CFLAGS)
+tests_test_snapshot_LDADD = $(LDADD) $(ZLIB_LIBS)
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h

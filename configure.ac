@@ -19,6 +19,8 @@ AC_SUBST([LTDL_LIBS])
 
 PKG_CHECK_MODULES([GSL], [gsl])
 PKG_CHECK_MODULES([INIH], [inih])
+dnl zlib: the CRC-32 of snapshot files
+PKG_CHECK_MODULES([ZLIB], [zlib])
 
 AC_CHECK_LIB([m], [pow])
 

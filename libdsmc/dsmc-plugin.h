@@ -128,6 +128,14 @@ typedef struct dsmc_plugin {
   /* optional: largest stable physical dt for the current velocities
    * (job->dt unused); return INFINITY when there is no limit. */
   double (*max_dt)(void *state, const dsmc_forcing_job *job);
+  /* optional, any kind (snapshots, dsmc_sim_snapshot): the part of the
+   * plugin's state that changes during a run, as bytes.  save writes at most
+   * cap bytes to buf and returns the number it needs (buf may be NULL with
+   * cap 0 to ask); restore gets those bytes back for a state fresh from
+   * init with the same parameters and returns 0 or a negative DSMC_E*.  A
+   * plugin whose state init fixes for good needs neither. */
+  size_t (*save)(const void *state, void *buf, size_t cap);
+  int (*restore)(void *state, const void *buf, size_t len);
 } dsmc_plugin;
 
 #define DSMC_PLUGIN_HEADER .abi_version = DSMC_ABI_VERSION, .struct_size = sizeof(dsmc_plugin)

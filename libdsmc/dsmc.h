@@ -195,6 +195,29 @@ int dsmc_sim_kernel_info_sized(const dsmc_sim *sim, dsmc_model *out, size_t size
 int dsmc_scene_kernel_info_sized(const dsmc_scene *sc, dsmc_model *out, size_t size);
 #define dsmc_scene_kernel_info(sc, out) dsmc_scene_kernel_info_sized((sc), (out), sizeof *(out))
 
+/* ---- snapshots ---------------------------------------------------------------
+ * dsmc_sim_snapshot writes the whole state of a sim to a file: the effective
+ * scene it came from (as text), the velocities and their scale, time, every
+ * counter and work count, the stability monitor's history, every random
+ * stream (kernel, observation, each forcing's) and the plugins' mutable
+ * state.  dsmc_sim_restore rebuilds the sim from the file's scene and puts
+ * that state back: stepping and observing the restored sim gives, byte for
+ * byte, what the saved sim would have given, so a run split anywhere by a
+ * snapshot and a restore is the same run unsplit.  Snapshot between steps
+ * (nothing is pending then).
+ *
+ * The file carries a magic, its format, a byte-order marker, the library and
+ * plugin ABI versions and a CRC-32; it is written to a temporary name beside
+ * `path` and renamed, so `path` holds the previous snapshot or the new one,
+ * never a mix.  A missing, foreign, truncated or corrupt file, one from
+ * another library version (the continuation would not be the saved run) or
+ * byte order, is refused with DSMC_EIO or DSMC_EVERSION and a message in
+ * err naming the file and the problem.  The plugins the scene names must be
+ * found as for dsmc_sim_create.  What dsmc_sim_run keeps outside the sim (its
+ * observation schedule, the histogram it accumulates) is not in a snapshot. */
+int dsmc_sim_snapshot(dsmc_sim *sim, const char *path);
+int dsmc_sim_restore(const char *path, dsmc_sim **out, char *err, size_t errlen);
+
 /* ---- speed histogram ------------------------------------------------------
  * f(c) on logarithmic bins, normalised as a d-dimensional density
  * (integral of f over d^d c is 1), accumulated over snapshots. */

@@ -142,6 +142,7 @@ struct dsmc_sim {
   dsmc_work work;
   dsmc_plan plan;
   dsmc_monitor mon;   /* stability monitor history */
+  char *scene_text;   /* the effective scene (dsmc_scene_format), for snapshots */
   char err[DSMC_ERRLEN];
 };
 

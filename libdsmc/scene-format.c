@@ -60,12 +60,13 @@ static void put_scene(FILE *fp, const dsmc_scene *sc, const dsmc_plan *pl) {
   for (size_t k = 0; k < sc->nplugins; k++)
     if (sc->plugins[k].kind == DSMC_PLUGIN_FORCING) put_plugin(fp, &sc->plugins[k]);
   fprintf(fp, "\n[run]\n");
-  put_number(fp, pl->by_collisions ? "collisions" : "duration", pl->length);
+  if (pl->has_length) /* a scene for a host that steps by hand may have none */
+    put_number(fp, pl->by_collisions ? "collisions" : "duration", pl->length);
   if (pl->dt_collisions > 0) put_number(fp, "dt_collisions", pl->dt_collisions);
   else if (pl->dt > 0) put_number(fp, "dt", pl->dt);
   fprintf(fp, "force = %d\n", pl->force);
   fprintf(fp, "\n[observe]\n");
-  put_number(fp, "every", pl->every);
+  if (!isnan(pl->every)) put_number(fp, "every", pl->every);
   put_list(fp, "moments", pl->moments, pl->nmoments);
   put_list(fp, "pair_moments", pl->pair_moments, pl->npair_moments);
   fprintf(fp, "pairs = %zu\na2 = %s\nhistogram = %s\n", pl->pairs, pl->a2 ? "yes" : "no",

@@ -330,6 +330,8 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   sim->p = 0.5 * (1 + sc->alpha);
   sim->log_time = -INFINITY;
   if ((st = dsmc__scene_plan(sc, &sim->plan, sim->err))) return st;
+  if ((st = dsmc_scene_format(sc, &sim->scene_text)))
+    return dsmc__fail(sim->err, st, "cannot keep the scene's text for snapshots");
   sim->dt = sim->plan.dt;
   sim->dt_collisions = sim->plan.dt_collisions;
   sim->v = malloc(sim->n * (size_t)sim->d * sizeof *sim->v);
@@ -411,6 +413,7 @@ void dsmc_sim_free(dsmc_sim *sim) {
   if (sim->kernel_rng) gsl_rng_free(sim->kernel_rng);
   if (sim->obs_rng) gsl_rng_free(sim->obs_rng);
   dsmc__plan_free(&sim->plan);
+  free(sim->scene_text);
   free(sim->v);
   free(sim);
 }

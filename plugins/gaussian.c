@@ -7,6 +7,7 @@
  * thermal speed, <v^2> = (d/2) v0^2); v0 = 0 (default) keeps the value at the
  * first sub-step.  Only log_scale changes; dv2 = the energy restored. */
 #include <dsmc-plugin.h>
+#include <string.h>
 
 static const dsmc_param_spec params[] = {
     {"v0", 0.0, 0.0, 1e150,
@@ -44,6 +45,20 @@ static int gaussian_advance(void *state, dsmc_forcing_job *job) {
   return 0;
 }
 
+/* The target is fixed at the first sub-step: a snapshot must carry it. */
+static size_t gaussian_save(const void *state, void *buf, size_t cap) {
+  const gaussian_state *s = state;
+  if (buf && cap >= sizeof s->log_v0) memcpy(buf, &s->log_v0, sizeof s->log_v0);
+  return sizeof s->log_v0;
+}
+
+static int gaussian_restore(void *state, const void *buf, size_t len) {
+  gaussian_state *s = state;
+  if (len != sizeof s->log_v0) return DSMC_EINVAL;
+  memcpy(&s->log_v0, buf, sizeof s->log_v0);
+  return 0;
+}
+
 DSMC_PLUGIN(gaussian) = {DSMC_PLUGIN_HEADER,
                          .kind = DSMC_PLUGIN_FORCING,
                          .name = "gaussian",
@@ -51,4 +66,6 @@ DSMC_PLUGIN(gaussian) = {DSMC_PLUGIN_HEADER,
                          .params = params,
                          .init = gaussian_init,
                          .destroy = free,
-                         .advance = gaussian_advance};
+                         .advance = gaussian_advance,
+                         .save = gaussian_save,
+                         .restore = gaussian_restore};

@@ -59,8 +59,10 @@ int main(void) {
   /* ---- [run] ---- */
   expect(SYS3 "[kernel hard]\n[run]\ncollisions = 1\nduration = 2\n", DSMC_ESCENE, "both",
          "test:6", "both collisions and duration");
-  expect(SYS3 "[kernel hard]\n[run]\n", DSMC_ESCENE, "exactly one", NULL,
-         "neither collisions nor duration");
+  /* neither collisions nor duration is a valid scene for a host that steps
+   * by hand: test-host-api checks that only dsmc_sim_run refuses it */
+  expect(SYS3 "[kernel hard]\n[run]\n[observe]\nevery = -1\n", DSMC_ERANGE, "observe.every",
+         NULL, "observe.every is checked without a run length");
   expect(SYS3 "[kernel hard]\n[run]\ncollisions = -1\n", DSMC_ERANGE, "run.collisions", NULL,
          "negative run length");
   expect(SYS3 "[kernel hard]\n[run]\nduration = 1\ndt = 0.1\n", DSMC_ESCENE, "run.dt",

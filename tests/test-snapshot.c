@@ -1,0 +1,269 @@
+/* Snapshots (dsmc_sim_snapshot / dsmc_sim_restore).
+ * - A run split anywhere (before the first step, in the middle, before the
+ *   last, twice) by snapshot, free and restore gives byte-identical outputs
+ *   to the same run unsplit: every state field, moments, pair moments (the
+ *   observation stream), work counters and the stability verdict, printed
+ *   as exact hex floats after each step.  Free cooling; white noise with
+ *   dt_collisions; the Gaussian thermostat (its target is fixed at the
+ *   first sub-step: mutable plugin state, carried by its save/restore);
+ *   nonlinear friction with a stability limit (no merged half steps) plus
+ *   the Poisson energy source (two forcings, two streams).
+ * - A missing, empty, foreign, truncated (at every length class), corrupt
+ *   (a flipped byte in the scene or the state), wrong-version, wrong-format
+ *   or wrong-byte-order file is refused with a message that names the file
+ *   and the problem, and no sim.
+ * - Writing is atomic: no temporary file is left beside the snapshot, and a
+ *   snapshot into a missing folder fails clearly and creates nothing. */
+#include <dirent.h>
+#include <dsmc.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+#include <zlib.h>
+
+#include "tap.h"
+#include "testutil.h"
+
+static const struct {
+  const char *name, *text;
+} scenes[] = {
+    {"free cooling, hard disks",
+     "[system]\ndim = 2\nparticles = 400\nseed = 3\n[kernel hard]\nalpha = 0.7\n"},
+    {"white noise, Maxwell 3D, dt_collisions",
+     "[system]\ndim = 3\nparticles = 300\nseed = 4\n[kernel maxwell]\nalpha = 0.5\n"
+     "[forcing wn]\nD = 0.3\n[run]\ndt_collisions = 0.3\n"},
+    {"Gaussian thermostat (mutable target), hard disks",
+     "[system]\ndim = 2\nparticles = 300\nseed = 5\n[kernel hard]\nalpha = 0.8\n"
+     "[forcing gaussian]\n[run]\ndt = 0.05\n"},
+    {"nonlinear friction theta = 1.2 + energy source, custom nu = 0.5",
+     "[system]\ndim = 2\nparticles = 300\nseed = 6\n[kernel custom]\nalpha = 0.6\nnu = 0.5\n"
+     "[forcing nf]\ngamma = 0.5\ntheta = 1.2\n[forcing source]\nrate = 0.05\nV = 10\n"
+     "[run]\ndt = 0.05\n"},
+};
+
+#define STEPS 6
+
+/* Everything a host can observe, exactly. */
+static void record(dsmc_sim *sim, FILE *fp) {
+  dsmc_state st;
+  dsmc_work w;
+  dsmc_stability sb;
+  const double s[3] = {1, 4, 6}, g[2] = {1, 3};
+  double m[3], pm[2], pe[2];
+  dsmc_sim_state(sim, &st);
+  fprintf(fp, "%a %a %a %a %a %a %a %a %a", st.time, st.log_time, st.collisions, st.temperature,
+          st.log_v0, st.candidates, st.accepted, st.energy_lost, st.energy_injected);
+  dsmc_sim_moments(sim, s, 3, m);
+  dsmc_sim_pair_moments(sim, g, 2, 2000, pm, pe);
+  fprintf(fp, " | %a %a %a | %a %a %a %a", m[0], m[1], m[2], pm[0], pm[1], pe[0], pe[1]);
+  dsmc_sim_work(sim, &w);
+  fprintf(fp, " | %llu %llu %llu %llu %llu", (unsigned long long)w.batches,
+          (unsigned long long)w.forcing_calls, (unsigned long long)w.moment_evals,
+          (unsigned long long)w.pair_evals, (unsigned long long)w.hist_evals);
+  dsmc_sim_stability(sim, &sb);
+  fprintf(fp, " | %d %d %zu %a %a %a\n", sb.verdict, sb.runaway, sb.samples, sb.window,
+          sb.change, sb.rate);
+}
+
+/* STEPS steps (alternately by collisions and by time), with a snapshot +
+ * free + restore before each step whose bit is set in `splits`. */
+static char *run(const char *text, unsigned splits, const char *path, int *failed) {
+  char *out = NULL;
+  size_t len = 0;
+  FILE *fp = open_memstream(&out, &len);
+  dsmc_sim *sim = test_sim(text);
+  for (int k = 0; k < STEPS && sim; k++) {
+    if (splits & (1u << k)) {
+      char err[512];
+      if (dsmc_sim_snapshot(sim, path)) {
+        tap_diag("snapshot: %s", dsmc_sim_errmsg(sim));
+        *failed = 1;
+      }
+      dsmc_sim_free(sim);
+      sim = NULL;
+      if (dsmc_sim_restore(path, &sim, err, sizeof err)) {
+        tap_diag("restore: %s", err);
+        *failed = 1;
+        break;
+      }
+    }
+    int st = k % 2 ? dsmc_sim_step(sim, 0.25) : dsmc_sim_step_collisions(sim, 0.6);
+    if (st) {
+      tap_diag("step %d: %s", k, dsmc_sim_errmsg(sim));
+      *failed = 1;
+    }
+    record(sim, fp);
+  }
+  dsmc_sim_free(sim);
+  fclose(fp);
+  return out;
+}
+
+static void split_runs(const char *dir) {
+  char path[4300];
+  snprintf(path, sizeof path, "%s/state.snap", dir);
+  static const struct {
+    unsigned splits;
+    const char *where;
+  } cuts[] = {{1u << 0, "before the first step"},
+              {1u << 3, "in the middle"},
+              {1u << (STEPS - 1), "before the last step"},
+              {(1u << 2) | (1u << 4), "twice"}};
+  for (size_t k = 0; k < sizeof scenes / sizeof scenes[0]; k++) {
+    int failed = 0;
+    char *whole = run(scenes[k].text, 0, path, &failed);
+    for (size_t c = 0; c < sizeof cuts / sizeof cuts[0]; c++) {
+      char *split = run(scenes[k].text, cuts[c].splits, path, &failed);
+      int same = !failed && whole && split && !strcmp(whole, split);
+      tap_ok(same, "%s: split %s = unsplit, byte for byte (%zu bytes of output)", scenes[k].name,
+             cuts[c].where, strlen(whole));
+      if (!same && whole && split) tap_diag("unsplit:\n%s# split:\n%s", whole, split);
+      free(split);
+    }
+    free(whole);
+  }
+  unlink(path);
+}
+
+static unsigned char *slurp(const char *path, size_t *len) {
+  FILE *fp = fopen(path, "rb");
+  if (!fp) return NULL;
+  fseek(fp, 0, SEEK_END);
+  *len = (size_t)ftell(fp);
+  rewind(fp);
+  unsigned char *b = malloc(*len + 1);
+  if (fread(b, 1, *len, fp) != *len) *len = 0;
+  fclose(fp);
+  return b;
+}
+
+static void spit(const char *path, const void *b, size_t len) {
+  FILE *fp = fopen(path, "wb");
+  fwrite(b, 1, len, fp);
+  fclose(fp);
+}
+
+/* Restoring `path` fails with `status` and a message holding `a` and the path. */
+static void refused(const char *path, int status, const char *a, const char *what) {
+  char err[1024] = "";
+  dsmc_sim *sim = (dsmc_sim *)&err; /* must be set to NULL */
+  int st = dsmc_sim_restore(path, &sim, err, sizeof err);
+  tap_ok(st == status && sim == NULL && strstr(err, a) && strstr(err, path),
+         "%s: status %d (want %d), '%s'", what, st, status, err);
+}
+
+/* The CRC-32 over all but the last 4 bytes, written into them. */
+static void reseal(unsigned char *b, size_t len) {
+  uint32_t crc = (uint32_t)crc32(crc32(0L, Z_NULL, 0), b, (uInt)(len - 4));
+  memcpy(b + len - 4, &crc, 4);
+}
+
+static void bad_files(const char *dir) {
+  char good[4300], bad[4300];
+  snprintf(good, sizeof good, "%s/good.snap", dir);
+  snprintf(bad, sizeof bad, "%s/bad.snap", dir);
+  dsmc_sim *sim = test_sim(scenes[2].text);
+  dsmc_sim_step_collisions(sim, 1.0);
+  int st = dsmc_sim_snapshot(sim, good);
+  dsmc_sim_free(sim);
+  size_t len = 0;
+  unsigned char *b = slurp(good, &len);
+  tap_ok(st == 0 && b && len > 300 * 2 * 8, "a snapshot is written (%zu bytes)", len);
+  if (!b || len < 100) return;
+  /* the scene text is stored in plain text after the 32-byte header */
+  tap_ok(!memcmp(b, "DSMCSNAP", 8) && memmem(b, len, "[forcing gaussian]", 18) != NULL,
+         "the file starts with its magic and carries its scene as text");
+
+  snprintf(bad, sizeof bad, "%s/no-such-file.snap", dir);
+  refused(bad, DSMC_EIO, "cannot read", "a missing file");
+  snprintf(bad, sizeof bad, "%s/bad.snap", dir);
+  spit(bad, "", 0);
+  refused(bad, DSMC_EIO, "truncated", "an empty file");
+  const size_t cuts[] = {5, 8, 20, 40, len / 2, len - 5, len - 1};
+  for (size_t k = 0; k < sizeof cuts / sizeof cuts[0]; k++) {
+    spit(bad, b, cuts[k]);
+    char what[64];
+    snprintf(what, sizeof what, "truncated to %zu of %zu bytes", cuts[k], len);
+    refused(bad, DSMC_EIO, "truncated", what);
+  }
+  spit(bad, "[system]\ndim = 2\nparticles = 10\n", 31);
+  refused(bad, DSMC_EIO, "not a libdsmc snapshot", "a foreign file (a scene)");
+  spit(bad, "\x89PNG\r\n\x1a\n\0\0\0\rIHDR and more bytes here", 36);
+  refused(bad, DSMC_EIO, "not a libdsmc snapshot", "a foreign file (a PNG)");
+
+  unsigned char *c = malloc(len + 8);
+  memcpy(c, b, len);
+  c[len - 100] ^= 0x10; /* in the state */
+  spit(bad, c, len);
+  refused(bad, DSMC_EIO, "CRC-32", "a flipped bit in the state");
+  memcpy(c, b, len);
+  c[40] ^= 0x01; /* in the scene text */
+  spit(bad, c, len);
+  refused(bad, DSMC_EIO, "CRC-32", "a flipped bit in the scene");
+  memcpy(c, b, len);
+  memcpy(c + len, "junk", 4);
+  spit(bad, c, len + 4);
+  refused(bad, DSMC_EIO, "after the checksum", "bytes appended");
+
+  uint32_t x;
+  memcpy(c, b, len);
+  memcpy(&x, c + 16, 4);
+  x += 1; /* the next patch release */
+  memcpy(c + 16, &x, 4);
+  reseal(c, len);
+  spit(bad, c, len);
+  refused(bad, DSMC_EVERSION, "written by libdsmc", "another library version (CRC valid)");
+  memcpy(c, b, len);
+  memcpy(&x, c + 20, 4);
+  x += 1;
+  memcpy(c + 20, &x, 4);
+  reseal(c, len);
+  spit(bad, c, len);
+  refused(bad, DSMC_EVERSION, "plugin ABI", "another plugin ABI version (CRC valid)");
+  memcpy(c, b, len);
+  memcpy(&x, c + 8, 4);
+  x += 1;
+  memcpy(c + 8, &x, 4);
+  reseal(c, len);
+  spit(bad, c, len);
+  refused(bad, DSMC_EVERSION, "snapshot format", "another snapshot format");
+  memcpy(c, b, len);
+  x = 0x04030201;
+  memcpy(c + 12, &x, 4);
+  reseal(c, len);
+  spit(bad, c, len);
+  refused(bad, DSMC_EIO, "byte order", "the other byte order");
+  free(c);
+  unlink(bad);
+
+  /* atomic writing: overwrite the good file, then look for leftovers */
+  sim = test_sim(scenes[2].text);
+  st = dsmc_sim_snapshot(sim, good);
+  int entries = 0;
+  DIR *dp = opendir(dir);
+  for (struct dirent *e; dp && (e = readdir(dp));)
+    if (strcmp(e->d_name, ".") && strcmp(e->d_name, "..")) entries++;
+  if (dp) closedir(dp);
+  tap_ok(st == 0 && entries == 1, "overwriting a snapshot leaves just it in the folder (%d files)",
+         entries);
+  snprintf(bad, sizeof bad, "%s/missing-folder/x.snap", dir);
+  st = dsmc_sim_snapshot(sim, bad);
+  struct stat sb;
+  tap_ok(st == DSMC_EIO && strstr(dsmc_sim_errmsg(sim), bad) && stat(bad, &sb) != 0,
+         "a snapshot into a missing folder: status %d, '%s'", st, dsmc_sim_errmsg(sim));
+  dsmc_sim_free(sim);
+  unlink(good);
+  free(b);
+}
+
+int main(void) {
+  char dir[] = "/tmp/dsmc-test-snapshot-XXXXXX";
+  if (!mkdtemp(dir)) {
+    printf("Bail out! mkdtemp\n");
+    return 1;
+  }
+  split_runs(dir);
+  bad_files(dir);
+  rmdir(dir);
+  return tap_done();
+}
