@@ -5,7 +5,19 @@
  * -> destroy.  Every function returns 0 or a negative DSMC_E* status; the
  * detail (file:line, parameter, allowed range) is in the object's message,
  * read with dsmc_scene_errmsg() / dsmc_sim_errmsg().  The library never
- * prints, exits or aborts. */
+ * prints, exits or aborts.
+ *
+ * Threads: a sim or a scene belongs to one thread at a time (nothing in it
+ * is locked), but separate sims share nothing, so a host may create, step,
+ * observe, snapshot and free many sims in as many threads at once, and each
+ * gives exactly what it gives alone (same seed, same results).  Creating or
+ * stepping a sim changes no process-wide state: GSL's error handler is
+ * never switched (nothing on those paths can call it), no libm function
+ * with a global side effect is used, and the plugin loader's own state
+ * (libltdl, the preloaded lists) is behind a lock.  The dsmc_theory_*
+ * functions are the exception: GSL's special functions and root finders
+ * report through the handler, so they switch it off and back around their
+ * work; do not call them while another thread relies on its own handler. */
 #ifndef DSMC_H
 #define DSMC_H
 
@@ -95,7 +107,9 @@ typedef struct dsmc_sim dsmc_sim;
 
 /* Creates a sim: validates the scene if needed, instantiates exactly the
  * plugins the scene names, draws the initial velocities (physical v0 = 1),
- * assembles the step pipeline.  The scene may be freed afterwards. */
+ * assembles the step pipeline.  The scene may be freed afterwards.  A scene
+ * without a run length ([run] collisions or duration) is fine for a host
+ * that steps by hand: only dsmc_sim_run needs one. */
 int dsmc_sim_create(dsmc_scene *sc, dsmc_sim **out);
 void dsmc_sim_free(dsmc_sim *sim);
 const char *dsmc_sim_errmsg(const dsmc_sim *sim);
@@ -236,7 +250,7 @@ double dsmc_hist_snapshots(const dsmc_hist *h);
  * outdir (created if missing): timeseries.tsv, histogram.tsv.  Each file is
  * written to a temporary name and renamed, so no half-written file is left.
  * progress (may be NULL) is called after each observation with the fraction
- * done. */
+ * done.  A scene without a run length is refused here (DSMC_ESCENE). */
 typedef void (*dsmc_progress_fn)(double fraction, const dsmc_state *st, void *user_data);
 int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, void *user_data);
 
