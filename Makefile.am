@@ -6,9 +6,12 @@ AM_LDFLAGS = $(SANITIZE_CFLAGS)
 
 # ---- the library ----
 lib_LTLIBRARIES = libdsmc/libdsmc.la
-include_HEADERS = libdsmc/dsmc.h libdsmc/dsmc-plugin.h libdsmc/dsmc-theory.h
+include_HEADERS = libdsmc/dsmc.h libdsmc/dsmc-plugin.h libdsmc/dsmc-sdk.h libdsmc/dsmc-theory.h
 libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/internal.h \
+	libdsmc/store.h \
+	libdsmc/store.c \
+	libdsmc/collide.c \
 	libdsmc/errors.c \
 	libdsmc/rng.c \
 	libdsmc/loader.c \
@@ -92,7 +95,8 @@ LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver
 AM_TESTS_ENVIRONMENT = \
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins:$(abs_top_builddir)/tests/plugins'; \
 	export DSMC_PLUGIN_PATH; \
-	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES;
+	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES; \
+	CC='$(CC)'; CXX='$(CXX)'; GSL_CFLAGS='$(GSL_CFLAGS)'; export CC CXX GSL_CFLAGS;
 # every test and benchmark program links the library
 LDADD = libdsmc/libdsmc.la $(GSL_LIBS) -lm
 DSMC_TESTS = \
@@ -103,21 +107,22 @@ DSMC_TESTS = \
 THEORY_TESTS = tests/test-theory
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
 	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-determinism \
-	tests/test-pipeline tests/test-kernels-nu
+	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
-TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh
-dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh
+TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh
+dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.
 TEST_PLUGIN_LDFLAGS = -module -avoid-version -no-undefined -rpath /nowhere $(AM_LDFLAGS)
 check_LTLIBRARIES = tests/plugins/badabi.la tests/plugins/shortdesc.la \
 	tests/plugins/nosymbol.la tests/plugins/nocollide.la tests/plugins/counting.la \
-	tests/plugins/misnamed.la
+	tests/plugins/misnamed.la tests/plugins/olddesc.la tests/plugins/longdesc.la \
+	tests/plugins/newdesc.la tests/plugins/damped.la
 tests_plugins_badabi_la_SOURCES = tests/plugins/badabi.c
 tests_plugins_badabi_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_shortdesc_la_SOURCES = tests/plugins/shortdesc.c
@@ -128,6 +133,15 @@ tests_plugins_nocollide_la_SOURCES = tests/plugins/nocollide.c
 tests_plugins_nocollide_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_misnamed_la_SOURCES = tests/plugins/misnamed.c
 tests_plugins_misnamed_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_olddesc_la_SOURCES = tests/plugins/olddesc.c
+tests_plugins_olddesc_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_longdesc_la_SOURCES = tests/plugins/longdesc.c
+tests_plugins_longdesc_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_newdesc_la_SOURCES = tests/plugins/newdesc.c
+tests_plugins_newdesc_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_damped_la_SOURCES = tests/plugins/damped.c
+tests_plugins_damped_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_damped_la_LIBADD = $(PLUGIN_LIBS)
 tests_plugins_counting_la_SOURCES = tests/plugins/counting.c
 tests_plugins_counting_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_counting_la_LIBADD = $(PLUGIN_LIBS)

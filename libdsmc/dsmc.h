@@ -96,7 +96,14 @@ const char *dsmc_sim_errmsg(const dsmc_sim *sim);
 int dsmc_sim_step(dsmc_sim *sim, double duration);
 int dsmc_sim_step_collisions(dsmc_sim *sim, double per_particle);
 
-/* The state of a sim.  Physical quantities that can over/underflow a double
+/* Out-structs (dsmc_state, dsmc_work, dsmc_stability) grow by appending
+ * fields.  The caller passes the size it was compiled with and the library
+ * writes min(size, its own sizeof), so a host built against an older header
+ * is never overrun; the macros dsmc_sim_state(), dsmc_sim_work() and
+ * dsmc_sim_stability() pass sizeof *(out) for you.  Bindings that cannot use
+ * the macros (e.g. through dlsym) call the *_sized functions.
+ *
+ * The state of a sim.  Physical quantities that can over/underflow a double
  * in very long free-cooling runs are also given as logarithms. */
 typedef struct dsmc_state {
   int dim;
@@ -111,7 +118,8 @@ typedef struct dsmc_state {
   double energy_lost;      /* sum over collisions of d<v^2>, physical, per particle */
   double energy_injected;  /* sum over forcings of d<v^2>, physical, per particle */
 } dsmc_state;
-int dsmc_sim_state(const dsmc_sim *sim, dsmc_state *st);
+int dsmc_sim_state_sized(const dsmc_sim *sim, dsmc_state *st, size_t size);
+#define dsmc_sim_state(sim, st) dsmc_sim_state_sized((sim), (st), sizeof *(st))
 
 /* How much work each part of the pipeline has done: a part the scene does
  * not use stays at zero (tests check this). */
@@ -122,12 +130,15 @@ typedef struct dsmc_work {
   uint64_t pair_evals;    /* pair-moment estimates */
   uint64_t hist_evals;    /* histogram snapshots */
 } dsmc_work;
-int dsmc_sim_work(const dsmc_sim *sim, dsmc_work *w);
+int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *w, size_t size);
+#define dsmc_sim_work(sim, w) dsmc_sim_work_sized((sim), (w), sizeof *(w))
 
+/* Observers read the particles and count their work in dsmc_work, hence
+ * the non-const sim. */
 /* Scaled moments <c^s>, c = v / v0, for each s[k]; s may be any real > -d. */
-int dsmc_sim_moments(const dsmc_sim *sim, const double *s, size_t n, double *out);
+int dsmc_sim_moments(dsmc_sim *sim, const double *s, size_t n, double *out);
 /* Sonine coefficient a2 = d/(d+2) <c^4>/<c^2>^2 - 1. */
-int dsmc_sim_a2(const dsmc_sim *sim, double *a2);
+int dsmc_sim_a2(dsmc_sim *sim, double *a2);
 /* Pair moments <<g^s>> of scaled relative speeds, from `pairs` random
  * distinct pairs drawn from the sim's observation stream; err gets the
  * standard error (may be NULL). */
@@ -144,7 +155,7 @@ int dsmc_sim_set_velocities(dsmc_sim *sim, const double *v, size_t len);
 typedef struct dsmc_hist dsmc_hist;
 int dsmc_hist_new(int dim, double cmin, double cmax, int bins_per_decade, dsmc_hist **out);
 void dsmc_hist_free(dsmc_hist *h);
-int dsmc_hist_accumulate(dsmc_hist *h, const dsmc_sim *sim);
+int dsmc_hist_accumulate(dsmc_hist *h, dsmc_sim *sim);
 size_t dsmc_hist_bins(const dsmc_hist *h);
 /* Bin k: edges, density f, its standard error (Poisson), raw count. */
 int dsmc_hist_bin(const dsmc_hist *h, size_t k, double *lo, double *hi, double *f,
@@ -207,7 +218,8 @@ typedef struct dsmc_stability {
   double rate_early;    /* the same over the first half of the window */
   double rate_late;     /* and over the second half */
 } dsmc_stability;
-int dsmc_sim_stability(const dsmc_sim *sim, dsmc_stability *out);
+int dsmc_sim_stability_sized(const dsmc_sim *sim, dsmc_stability *out, size_t size);
+#define dsmc_sim_stability(sim, out) dsmc_sim_stability_sized((sim), (out), sizeof *(out))
 /* "steady", "cooling without bound", ...: a one-line summary into buf. */
 const char *dsmc_stability_format(const dsmc_stability *s, char *buf, size_t len);
 

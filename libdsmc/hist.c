@@ -48,18 +48,19 @@ void dsmc_hist_free(dsmc_hist *h) {
   free(h);
 }
 
-int dsmc_hist_accumulate(dsmc_hist *h, const dsmc_sim *sim) {
+int dsmc_hist_accumulate(dsmc_hist *h, dsmc_sim *sim) {
   if (!h || !sim || sim->d != h->dim) return DSMC_EINVAL;
   const int d = sim->d;
-  double v0 = dsmc__internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
+  const double *v = sim->store.v;
+  double v0 = dsmc__store_v0(&sim->store), inv_v0_2 = 1 / (v0 * v0);
   for (size_t i = 0; i < sim->n; i++) {
     double c2 = 0;
-    for (int k = 0; k < d; k++) c2 += sim->v[i * d + k] * sim->v[i * d + k];
+    for (int k = 0; k < d; k++) c2 += v[i * d + k] * v[i * d + k];
     gsl_histogram_increment(h->h, sqrt(c2 * inv_v0_2)); /* out of range: ignored */
   }
   h->snapshots += 1;
   h->samples += (double)sim->n;
-  ((dsmc_sim *)sim)->work.hist_evals++;
+  sim->work.hist_evals++;
   return 0;
 }
 

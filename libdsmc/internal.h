@@ -2,8 +2,9 @@
 #ifndef DSMC_INTERNAL_H
 #define DSMC_INTERNAL_H
 
-#include "dsmc-plugin.h"
+#include "dsmc-sdk.h"
 #include "dsmc.h"
+#include "store.h"
 
 #include <stdarg.h>
 #include <stddef.h>
@@ -18,7 +19,8 @@ int dsmc__fail(char *buf, int status, const char *fmt, ...) __attribute__((forma
 
 /* ---- plugin loader ---- */
 typedef struct dsmc_loaded_plugin {
-  const dsmc_plugin *desc;
+  dsmc_plugin *desc; /* our own copy (heap): min(struct_size, sizeof) of the
+                            * plugin's descriptor, the rest zero */
   void *handle; /* lt_dlhandle */
   size_t nparams;
 } dsmc_loaded_plugin;
@@ -111,12 +113,7 @@ void dsmc__monitor_record(dsmc_sim *sim, double log_v0);
 struct dsmc_sim {
   int d;
   size_t n;
-  double *v;          /* internal velocities, n x d */
-  double log_scale;   /* physical v = exp(log_scale) v */
-  double u2;          /* internal <v^2>, tracked exactly between normalisations */
-  double vmax;        /* upper bound of internal max |v_i| */
-  int since_normalise;/* batches since the last full pass */
-  int dirty;          /* a forcing or the host changed v: normalise before colliding */
+  dsmc_store store;   /* velocities, scale, tracked energy, speed bound */
   double log_time;    /* ln of physical time */
   double alpha, p;
   /* kernel */
@@ -124,6 +121,7 @@ struct dsmc_sim {
   const dsmc_plugin *kernel;
   void *kernel_state;
   dsmc_kernel_info kinfo;
+  double beta_sigma;  /* <|g_hat.n|^sigma> over the sphere, for the library's loop */
   gsl_rng *kernel_rng;
   /* forcings */
   dsmc_loaded_plugin *forcing_lp;
@@ -143,11 +141,12 @@ struct dsmc_sim {
   char err[DSMC_ERRLEN];
 };
 
-/* Brings the internal velocities to zero momentum and <v^2> = d/2, moving
- * the scale into log_scale; returns max |v| after rescaling. */
-double dsmc__sim_normalise(dsmc_sim *sim);
 double dsmc__log_add(double a, double b);
-/* The thermal speed of the internal velocities as they are now (one pass). */
-double dsmc__internal_v0(const dsmc_sim *sim);
+/* Public out-structs: writes min(size, full_size) bytes of full to out. */
+int dsmc__copy_out(void *out, size_t size, const void *full, size_t full_size);
+
+/* ---- the library's collision loop (collide.c) ---- */
+/* One batch of the power law k (nu, sigma, gcut checked) on job. */
+int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma);
 
 #endif

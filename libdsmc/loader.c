@@ -65,28 +65,59 @@ static const char *kind_name(int kind) {
   return kind == DSMC_PLUGIN_KERNEL ? "kernel" : kind == DSMC_PLUGIN_FORCING ? "forcing" : "?";
 }
 
-/* The ABI contract: version, size, kind, required callbacks, parameter table. */
-static int check_descriptor(const char *name, const dsmc_plugin *d, int kind, char *err) {
+/* The ABI contract, on the raw descriptor: version, then size.  A descriptor
+ * may be shorter than ours (an older plugin: its missing fields read as
+ * zero) or longer (a newer one: accepted when what we do not know of it is
+ * zero, i.e. it uses nothing this library cannot honour). */
+static int check_layout(const char *name, const dsmc_plugin *d, char *err) {
   if (d->abi_version != DSMC_ABI_VERSION)
-    return dsmc__fail(err, DSMC_EABI, "plugin '%s': abi_version is %u, this libdsmc needs %u",
-                      name, d->abi_version, DSMC_ABI_VERSION);
-  if (d->struct_size < sizeof(dsmc_plugin))
     return dsmc__fail(err, DSMC_EABI,
-                      "plugin '%s': descriptor struct_size is %u bytes, at least %zu needed", name,
-                      d->struct_size, sizeof(dsmc_plugin));
+                      "plugin '%s': descriptor field abi_version is %u, this libdsmc needs %u%s",
+                      name, d->abi_version, DSMC_ABI_VERSION,
+                      d->abi_version < DSMC_ABI_VERSION ? " (rebuild the plugin against this "
+                                                          "libdsmc's dsmc-plugin.h)"
+                                                        : " (the plugin is for a newer libdsmc)");
+  if (d->struct_size < DSMC_PLUGIN_V1_SIZE)
+    return dsmc__fail(err, DSMC_EABI,
+                      "plugin '%s': descriptor field struct_size is %u bytes, at least %zu needed",
+                      name, d->struct_size, (size_t)DSMC_PLUGIN_V1_SIZE);
+  const unsigned char *raw = (const unsigned char *)d;
+  for (size_t k = sizeof(dsmc_plugin); k < d->struct_size; k++)
+    if (raw[k])
+      return dsmc__fail(err, DSMC_EABI,
+                        "plugin '%s': descriptor is %u bytes and sets byte %zu, beyond the %zu "
+                        "this libdsmc knows: it needs a newer libdsmc",
+                        name, d->struct_size, k, sizeof(dsmc_plugin));
+  return 0;
+}
+
+/* The contract on our copy: kind, SDK, required callbacks, parameter table. */
+static int check_descriptor(const char *name, const dsmc_plugin *d, int kind, char *err) {
   if (d->kind != DSMC_PLUGIN_KERNEL && d->kind != DSMC_PLUGIN_FORCING)
-    return dsmc__fail(err, DSMC_EABI, "plugin '%s': unknown kind %d", name, d->kind);
+    return dsmc__fail(err, DSMC_EABI, "plugin '%s': descriptor field kind is %d, not a kernel "
+                      "(%d) or forcing (%d)", name, d->kind, DSMC_PLUGIN_KERNEL,
+                      DSMC_PLUGIN_FORCING);
   if (kind && d->kind != kind)
     return dsmc__fail(err, DSMC_EABI, "plugin '%s' is a %s, not a %s", name, kind_name(d->kind),
                       kind_name(kind));
+  if (d->sdk_version && d->sdk_version != DSMC_SDK_VERSION)
+    return dsmc__fail(err, DSMC_EABI,
+                      "plugin '%s': descriptor field sdk_version is %u, this libdsmc's "
+                      "dsmc-sdk.h is %u (rebuild the plugin)",
+                      name, d->sdk_version, DSMC_SDK_VERSION);
   if (!d->name || !d->summary || !d->params)
     return dsmc__fail(err, DSMC_EABI, "plugin '%s': descriptor field %s is NULL", name,
                       !d->name ? "name" : !d->summary ? "summary" : "params");
-  if (!d->init) return dsmc__fail(err, DSMC_EABI, "plugin '%s': callback init is NULL", name);
-  if (d->kind == DSMC_PLUGIN_KERNEL && !d->collide)
-    return dsmc__fail(err, DSMC_EABI, "plugin '%s': kernel callback collide is NULL", name);
+  if (!d->init)
+    return dsmc__fail(err, DSMC_EABI, "plugin '%s': descriptor field init (callback) is NULL",
+                      name);
   if (d->kind == DSMC_PLUGIN_FORCING && !d->advance)
-    return dsmc__fail(err, DSMC_EABI, "plugin '%s': forcing callback advance is NULL", name);
+    return dsmc__fail(err, DSMC_EABI,
+                      "plugin '%s': descriptor field advance (forcing callback) is NULL", name);
+  if (d->kind == DSMC_PLUGIN_KERNEL && (d->advance || d->max_dt))
+    return dsmc__fail(err, DSMC_EABI,
+                      "plugin '%s': a kernel sets the forcing callback %s", name,
+                      d->advance ? "advance" : "max_dt");
   for (const dsmc_param_spec *p = d->params; p->name; p++)
     if (!(p->min <= p->max) || !p->help)
       return dsmc__fail(err, DSMC_EABI, "plugin '%s': parameter '%s' has a bad range or no help",
@@ -117,23 +148,35 @@ int dsmc__plugin_open(const char *name, int kind, dsmc_loaded_plugin *out, char 
                         name, name, SUFFIX);
     }
   }
-  int st = check_descriptor(name, desc, kind, err);
+  int st = check_layout(name, desc, err);
+  dsmc_plugin *copy = NULL;
+  if (!st) { /* nbdkit's way: our own zeroed copy, min(struct_size, sizeof) of theirs */
+    copy = calloc(1, sizeof *copy);
+    if (!copy) st = DSMC_ENOMEM;
+    else {
+      memcpy(copy, desc, desc->struct_size < sizeof *copy ? desc->struct_size : sizeof *copy);
+      desc = copy;
+      st = check_descriptor(name, desc, kind, err);
+    }
+  }
   if (!st && strcmp(desc->name, name) != 0)
     st = dsmc__fail(err, DSMC_EABI,
                     "plugin '%s': its descriptor calls itself '%s' (file, symbol and name must "
                     "agree)",
                     name, desc->name);
   if (st) {
+    free(copy);
     if (h) lt_dlclose(h);
     return st;
   }
-  out->desc = desc;
+  out->desc = copy;
   out->handle = h;
   for (const dsmc_param_spec *p = desc->params; p->name; p++) out->nparams++;
   return 0;
 }
 
 void dsmc__plugin_close(dsmc_loaded_plugin *p) {
+  if (p) free(p->desc);
   if (p && p->handle) lt_dlclose(p->handle);
   if (p) memset(p, 0, sizeof *p);
 }

@@ -46,7 +46,7 @@ static double slope(const double *x, const double *y, size_t a, size_t b) {
   return sxx > 0 ? sxy / sxx : NAN;
 }
 
-int dsmc_sim_stability(const dsmc_sim *sim, dsmc_stability *out) {
+static int stability(const dsmc_sim *sim, dsmc_stability *out) {
   if (!sim || !out) return DSMC_EINVAL;
   const dsmc_monitor *m = &sim->mon;
   memset(out, 0, sizeof *out);
@@ -138,4 +138,10 @@ const char *dsmc_stability_format(const dsmc_stability *s, char *buf, size_t len
     snprintf(buf, len, "undetermined (%zu samples; at least 16 are needed)", s->samples);
   }
   return buf;
+}
+
+int dsmc_sim_stability_sized(const dsmc_sim *sim, dsmc_stability *out, size_t size) {
+  dsmc_stability full;
+  int st = stability(sim, &full);
+  return st ? st : dsmc__copy_out(out, size, &full, sizeof full);
 }

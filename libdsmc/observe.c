@@ -6,30 +6,28 @@
 #include <string.h>
 
 /* Internal velocities have <v^2> = d/2 after normalisation, but a step may
- * end between normalisations: scale by the actual v0 of the array. */
-double dsmc__internal_v0(const dsmc_sim *sim) {
-  return sqrt(2 * dsmc_mean_v2(sim->v, sim->n, sim->d) / sim->d);
-}
+ * end between normalisations: each observer scales by the store's actual v0. */
 
-int dsmc_sim_moments(const dsmc_sim *sim, const double *s, size_t n, double *out) {
+int dsmc_sim_moments(dsmc_sim *sim, const double *s, size_t n, double *out) {
   if (!sim || (n && (!s || !out))) return DSMC_EINVAL;
   for (size_t k = 0; k < n; k++)
     if (!(s[k] > -sim->d)) return DSMC_ERANGE;
-  double v0 = dsmc__internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
+  const double *v = sim->store.v;
+  double v0 = dsmc__store_v0(&sim->store), inv_v0_2 = 1 / (v0 * v0);
   const int d = sim->d;
   for (size_t k = 0; k < n; k++) out[k] = 0;
   for (size_t i = 0; i < sim->n; i++) {
     double c2 = 0;
-    for (int j = 0; j < d; j++) c2 += sim->v[i * d + j] * sim->v[i * d + j];
+    for (int j = 0; j < d; j++) c2 += v[i * d + j] * v[i * d + j];
     c2 *= inv_v0_2;
     for (size_t k = 0; k < n; k++) out[k] += s[k] == 2 ? c2 : s[k] == 4 ? c2 * c2 : pow(c2, 0.5 * s[k]);
   }
   for (size_t k = 0; k < n; k++) out[k] /= (double)sim->n;
-  ((dsmc_sim *)sim)->work.moment_evals++;
+  sim->work.moment_evals++;
   return 0;
 }
 
-int dsmc_sim_a2(const dsmc_sim *sim, double *a2) {
+int dsmc_sim_a2(dsmc_sim *sim, double *a2) {
   if (!sim || !a2) return DSMC_EINVAL;
   const double s[2] = {2, 4};
   double m[2];
@@ -47,14 +45,15 @@ int dsmc_sim_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t pairs
   double *sum = calloc(2 * n + 1, sizeof *sum), *sum2 = sum + n;
   if (!sum) return DSMC_ENOMEM;
   const int d = sim->d;
-  double v0 = dsmc__internal_v0(sim), inv_v0_2 = 1 / (v0 * v0);
+  const double *v = sim->store.v;
+  double v0 = dsmc__store_v0(&sim->store), inv_v0_2 = 1 / (v0 * v0);
   for (size_t m = 0; m < pairs; m++) {
     size_t i = dsmc_rng_index(sim->obs_rng, sim->n);
     size_t j = dsmc_rng_index(sim->obs_rng, sim->n - 1);
     j += (j >= i);
     double g2 = 0;
     for (int c = 0; c < d; c++) {
-      double g = sim->v[i * d + c] - sim->v[j * d + c];
+      double g = v[i * d + c] - v[j * d + c];
       g2 += g * g;
     }
     g2 *= inv_v0_2;
@@ -79,8 +78,8 @@ int dsmc_sim_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t pairs
 
 int dsmc_sim_velocities(const dsmc_sim *sim, double *c, size_t len) {
   if (!sim || !c || len < sim->n * (size_t)sim->d) return DSMC_EINVAL;
-  double f = 1 / dsmc__internal_v0(sim);
-  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) c[i] = sim->v[i] * f;
+  double f = 1 / dsmc__store_v0(&sim->store);
+  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) c[i] = sim->store.v[i] * f;
   return 0;
 }
 
@@ -93,9 +92,9 @@ int dsmc_sim_set_velocities(dsmc_sim *sim, const double *v, size_t len) {
   for (size_t i = 0; i < len; i++)
     if (!isfinite(v[i]))
       return dsmc__fail(sim->err, DSMC_EINVAL, "set_velocities: value %zu is not finite", i);
-  memcpy(sim->v, v, len * sizeof *v);
-  sim->log_scale = 0;
-  double vmax = dsmc__sim_normalise(sim);
+  memcpy(sim->store.v, v, len * sizeof *v);
+  sim->store.log_scale = 0;
+  double vmax = dsmc__store_normalise(&sim->store);
   if (!(vmax > 0))
     return dsmc__fail(sim->err, DSMC_EINVAL,
                       "set_velocities: all velocities equal (no thermal motion)");

@@ -20,54 +20,6 @@ double dsmc__log_add(double a, double b) {
   return m + log1p(exp(-fabs(a - b)));
 }
 
-/* Two passes, the inner loop over a constant d where it matters: the sums,
- * then shift, scale and the new max |v|. */
-static inline __attribute__((always_inline)) double normalise_d(dsmc_sim *sim, const int d) {
-  const size_t n = sim->n;
-  double *restrict v = sim->v;
-  double sum[DSMC_MAX_DIM] = {0}, sumsq = 0, vmax2 = 0;
-  for (size_t i = 0; i < n; i++)
-    for (int k = 0; k < d; k++) {
-      double x = v[i * d + k];
-      sum[k] += x;
-      sumsq += x * x;
-    }
-  double mean2 = 0;
-  for (int k = 0; k < d; k++) {
-    sum[k] /= (double)n;
-    mean2 += sum[k] * sum[k];
-  }
-  double v2 = sumsq / (double)n - mean2; /* mean is rounding-small: no cancellation */
-  if (!(v2 > 0) || !isfinite(v2)) return v2 == 0 ? 0 : NAN;
-  double f = sqrt(0.5 * d / v2); /* internal <v^2> = d/2, i.e. v0 = 1 */
-  for (size_t i = 0; i < n; i++) {
-    double s2 = 0;
-    for (int k = 0; k < d; k++) {
-      double x = (v[i * d + k] - sum[k]) * f;
-      v[i * d + k] = x;
-      s2 += x * x;
-    }
-    vmax2 = s2 > vmax2 ? s2 : vmax2;
-  }
-  sim->log_scale -= log(f);
-  sim->u2 = 0.5 * d;
-  sim->since_normalise = 0;
-  sim->dirty = 0;
-  return sqrt(vmax2);
-}
-
-double dsmc__sim_normalise(dsmc_sim *sim) {
-  double vmax;
-  switch (sim->d) {
-  case 1: vmax = normalise_d(sim, 1); break;
-  case 2: vmax = normalise_d(sim, 2); break;
-  case 3: vmax = normalise_d(sim, 3); break;
-  default: vmax = normalise_d(sim, sim->d);
-  }
-  sim->vmax = vmax;
-  return vmax;
-}
-
 /* A full pass is needed only when the internal energy has drifted (the
  * majorant of nu > 0 goes stale as the gas cools; anything could underflow
  * far below), when a forcing changed the velocities, or now and then to
@@ -77,13 +29,15 @@ static int needs_normalise(const dsmc_sim *sim) {
   /* nu > 0: vmax only grows between passes, and a stale record lowers the
    * acceptance; a pass every 8 batches costs ~2% and keeps it fresh */
   int every = sim->kinfo.nu > 0 ? 8 : 64;
-  return sim->dirty || sim->u2 < low * 0.5 * sim->d || sim->since_normalise >= every;
+  const dsmc_store *st = &sim->store;
+  return st->dirty || st->u2 < low * 0.5 * sim->d || st->since_normalise >= every;
 }
 
 /* One collision batch: at most `max_coll` collisions and `dt_phys` of
  * physical time (either may be infinite).  Returns the physical time used. */
 static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, double *used) {
-  double vmax = needs_normalise(sim) ? dsmc__sim_normalise(sim) : sim->vmax;
+  dsmc_store *store = &sim->store;
+  double vmax = needs_normalise(sim) ? dsmc__store_normalise(store) : store->vmax;
   if (!isfinite(vmax))
     return dsmc__fail(sim->err, DSMC_ENUMERIC,
                       "non-finite velocities after %.6g collisions per particle (kernel '%s')",
@@ -95,8 +49,9 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
                       sim->alpha);
   /* internal time runs faster by s^nu: a pair's physical rate is s^nu times
    * its internal rate */
-  const double log_rate_factor = sim->kinfo.nu * sim->log_scale;
-  dsmc_collide_job job = {.v = sim->v,
+  const double log_rate_factor = sim->kinfo.nu * store->log_scale;
+  dsmc_collide_job job = {.struct_size = sizeof job,
+                          .v = store->v,
                           .n = sim->n,
                           .dim = sim->d,
                           .p = sim->p,
@@ -104,19 +59,21 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
                                                        : INFINITY,
                           .max_coll = max_coll,
                           .vmax = vmax,
-                          .v0 = sqrt(2 * sim->u2 / sim->d),
-                          .rng = sim->kernel_rng};
-  int st = sim->kernel->collide(sim->kernel_state, &job);
+                          .v0 = sqrt(2 * store->u2 / sim->d),
+                          .rng = sim->kernel_rng,
+                          .log_scale = store->log_scale};
+  int st = sim->kernel->collide ? sim->kernel->collide(sim->kernel_state, &job)
+                                : dsmc__collide_powerlaw(&job, &sim->kinfo, sim->beta_sigma);
   sim->work.batches++;
   if (st)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC, "kernel '%s' failed (status %d)",
                       sim->kernel->name, st);
-  sim->vmax = job.vmax;
-  sim->since_normalise++;
-  sim->u2 -= 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
+  store->vmax = job.vmax;
+  store->since_normalise++;
+  store->u2 -= 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
   sim->ncoll += (double)job.ncoll;
   sim->ncand += (double)job.ncand;
-  double s2 = exp(2 * sim->log_scale);
+  double s2 = exp(2 * store->log_scale);
   sim->energy_lost += 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n * s2;
   if (job.tau >= job.tau_max) { /* the whole budget: exact, whatever the scale */
     *used = dt_phys;
@@ -128,8 +85,8 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   }
   /* free cooling: one monitor sample per batch; the internal <v^2> is
    * tracked exactly through sum (g.n)^2, no extra pass over v */
-  if (!sim->nforcings && sim->u2 > 0)
-    dsmc__monitor_record(sim, sim->log_scale + 0.5 * log(2 * sim->u2 / sim->d));
+  if (!sim->nforcings && store->u2 > 0)
+    dsmc__monitor_record(sim, store->log_scale + 0.5 * log(2 * store->u2 / sim->d));
   return 0;
 }
 
@@ -154,10 +111,12 @@ static int collide_for(dsmc_sim *sim, double duration, double until_cpp) {
 }
 
 static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
-  dsmc_forcing_job job = {.v = sim->v,
+  dsmc_store *store = &sim->store;
+  dsmc_forcing_job job = {.struct_size = sizeof job,
+                          .v = store->v,
                           .n = sim->n,
                           .dim = sim->d,
-                          .log_scale = sim->log_scale,
+                          .log_scale = store->log_scale,
                           .dt = dt,
                           .rng = f->rng};
   char perr[DSMC_ERRLEN] = "";
@@ -165,7 +124,7 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
   job.errlen = sizeof perr;
   int st = f->desc->advance(f->state, &job);
   sim->work.forcing_calls++;
-  sim->dirty = 1;
+  store->dirty = 1;
   if (st)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC,
                       "forcing '%s' failed at t = %.6g, %.6g collisions per particle: %s", f->name,
@@ -175,7 +134,7 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
     return dsmc__fail(sim->err, DSMC_ENUMERIC,
                       "forcing '%s' produced a non-finite state at t = %g (dt = %g)", f->name,
                       exp(sim->log_time), dt);
-  sim->log_scale = job.log_scale;
+  store->log_scale = job.log_scale;
   sim->energy_injected += job.dv2;
   return 0;
 }
@@ -198,8 +157,8 @@ static double forcing_dt_limit(dsmc_sim *sim) {
   for (size_t k = 0; k < sim->nforcings; k++) {
     dsmc_forcing_inst *f = &sim->forcings[k];
     if (!f->desc->max_dt) continue;
-    dsmc_forcing_job job = {.v = sim->v, .n = sim->n, .dim = sim->d,
-                            .log_scale = sim->log_scale, .rng = f->rng};
+    dsmc_forcing_job job = {.struct_size = sizeof job, .v = sim->store.v, .n = sim->n,
+                            .dim = sim->d, .log_scale = sim->store.log_scale, .rng = f->rng};
     double m = f->desc->max_dt(f->state, &job);
     if (m < lim) lim = m;
   }
@@ -228,7 +187,7 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
   for (size_t k = 0; k < sim->nforcings; k++)
     if (sim->forcings[k].desc->max_dt) merge = 0;
   double pending = 0;
-  double log_v0 = sim->log_scale + log(dsmc__internal_v0(sim));
+  double log_v0 = dsmc__store_log_v0(&sim->store);
   int st = 0;
   for (;;) {
     if (isfinite(until_cpp) ? 2 * sim->ncoll / sim->n >= until_cpp : !(duration > 0)) break;
@@ -256,11 +215,10 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
     duration -= dt;
     /* one monitor sample per step (mid-step when a half step is pending:
      * v0 differs from the step's end by O(dt), irrelevant to the verdict) */
-    double u2 = dsmc_mean_v2(sim->v, sim->n, sim->d);
-    if (!(u2 > 0) || !isfinite(u2))
+    log_v0 = dsmc__store_log_v0(&sim->store);
+    if (!isfinite(log_v0))
       return dsmc__fail(sim->err, DSMC_ENUMERIC, "non-finite velocities at t = %g",
                         exp(sim->log_time));
-    log_v0 = sim->log_scale + 0.5 * log(2 * u2 / sim->d);
     dsmc__monitor_record(sim, log_v0);
   }
   if (pending > 0) st = forcing_substep(sim, &sim->forcings[0], pending);
@@ -288,7 +246,7 @@ int dsmc_sim_step_collisions(dsmc_sim *sim, double per_particle) {
 static void draw_initial(dsmc_sim *sim, gsl_rng *r, int kind) {
   const int d = sim->d;
   for (size_t i = 0; i < sim->n; i++) {
-    double *vi = sim->v + i * d;
+    double *vi = sim->store.v + i * d;
     if (kind == 1) {
       dsmc_unit(r, d, vi);
       if (d == 1 && (dsmc_rng_u64(r) >> 63)) vi[0] = -vi[0]; /* the 1-sphere is {-1, +1} */
@@ -303,7 +261,8 @@ static int init_plugin(dsmc_sim *sim, const dsmc_scene_plugin *sp, dsmc_loaded_p
   char perr[DSMC_ERRLEN] = "";
   int st = dsmc__plugin_open(sp->name, sp->kind, lp, perr);
   if (st) return dsmc__fail(sim->err, st, "%s", perr);
-  dsmc_plugin_ctx ctx = {.dim = sim->d,
+  dsmc_plugin_ctx ctx = {.struct_size = sizeof ctx,
+                         .dim = sim->d,
                          .particles = sim->n,
                          .params = sp->params,
                          .alpha = sim->alpha,
@@ -319,6 +278,35 @@ static int init_plugin(dsmc_sim *sim, const dsmc_scene_plugin *sp, dsmc_loaded_p
   return 0;
 }
 
+/* The law a kernel declared must be one the loop can run: sigma > -1 (the
+ * angular law is normalisable), nu finite, and a cut-off when g^nu is
+ * unbounded at g -> 0.  d = 1 has no angle: sigma is 0 there. */
+static int check_kernel_info(dsmc_sim *sim, const dsmc_scene_plugin *sp) {
+  dsmc_kernel_info *k = &sim->kinfo;
+  if (isnan(k->nu) || isnan(k->sigma))
+    return dsmc__fail(sim->err, DSMC_EABI,
+                      "%s: kernel '%s' states no law: its init must fill kinfo (nu, sigma, "
+                      "gcut), also when the descriptor gives its own collide",
+                      sp->where, sp->name);
+  if (!isfinite(k->nu))
+    return dsmc__fail(sim->err, DSMC_ERANGE, "%s: kernel '%s': nu = %g is not finite", sp->where,
+                      sp->name, k->nu);
+  if (!(k->sigma > -1) || !isfinite(k->sigma))
+    return dsmc__fail(sim->err, DSMC_ERANGE,
+                      "%s: kernel '%s': sigma = %g: the angular law |g.n|^sigma is normalisable "
+                      "only for sigma > -1",
+                      sp->where, sp->name, k->sigma);
+  if (k->nu < 0 && !(k->gcut > 0))
+    return dsmc__fail(sim->err, DSMC_ERANGE,
+                      "%s: kernel '%s': nu = %g < 0: g^nu has no bound as g -> 0; set the "
+                      "cut-off gcut > 0 (collisions with g < gcut v0 are dropped)",
+                      sp->where, sp->name, k->nu);
+  if (k->nu >= 0) k->gcut = 0;
+  if (sim->d == 1) k->sigma = 0;
+  sim->beta_sigma = dsmc_beta_s(sim->d, k->sigma);
+  return 0;
+}
+
 static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   int st;
   if (!sc->validated && (st = dsmc_scene_validate(sc)))
@@ -331,8 +319,7 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   if ((st = dsmc__scene_plan(sc, &sim->plan, sim->err))) return st;
   sim->dt = sim->plan.dt;
   sim->dt_collisions = sim->plan.dt_collisions;
-  sim->v = malloc(sim->n * (size_t)sim->d * sizeof *sim->v);
-  if (!sim->v)
+  if (dsmc__store_init(&sim->store, sim->d, sim->n))
     return dsmc__fail(sim->err, DSMC_ENOMEM, "cannot allocate %zu particles in d = %d", sim->n,
                       sim->d);
   /* independent streams: 0 initial state, 1 kernel, 2 observation, 3+ forcings */
@@ -345,8 +332,8 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   }
   draw_initial(sim, init_rng, sc->init_kind);
   gsl_rng_free(init_rng);
-  dsmc__sim_normalise(sim);
-  sim->log_scale = 0; /* physical v0 = 1 at t = 0 */
+  dsmc__store_normalise(&sim->store);
+  sim->store.log_scale = 0; /* physical v0 = 1 at t = 0 */
 
   size_t nf = dsmc_scene_plugin_count(sc, "forcing");
   sim->forcing_lp = calloc(nf + 1, sizeof *sim->forcing_lp);
@@ -355,12 +342,11 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   for (size_t k = 0; k < sc->nplugins; k++) {
     const dsmc_scene_plugin *sp = &sc->plugins[k];
     if (sp->kind == DSMC_PLUGIN_KERNEL) {
-      sim->kinfo = (dsmc_kernel_info){.nu = 0, .sigma = 0, .gcut = 0};
+      /* NaN: init must state the law */
+      sim->kinfo = (dsmc_kernel_info){.nu = NAN, .sigma = NAN, .gcut = 0};
       if ((st = init_plugin(sim, sp, &sim->kernel_lp, &sim->kernel_state))) return st;
       sim->kernel = sim->kernel_lp.desc;
-      if (!isfinite(sim->kinfo.nu) || !(sim->kinfo.sigma > -1))
-        return dsmc__fail(sim->err, DSMC_EABI, "kernel '%s' reported nu = %g, sigma = %g",
-                          sp->name, sim->kinfo.nu, sim->kinfo.sigma);
+      if ((st = check_kernel_info(sim, sp))) return st;
     } else {
       size_t i = sim->nforcings;
       dsmc_forcing_inst *f = &sim->forcings[i];
@@ -410,16 +396,23 @@ void dsmc_sim_free(dsmc_sim *sim) {
   if (sim->kernel_rng) gsl_rng_free(sim->kernel_rng);
   if (sim->obs_rng) gsl_rng_free(sim->obs_rng);
   dsmc__plan_free(&sim->plan);
-  free(sim->v);
+  dsmc__store_free(&sim->store);
   free(sim);
 }
 
 const char *dsmc_sim_errmsg(const dsmc_sim *sim) { return sim ? sim->err : "no sim"; }
 
-int dsmc_sim_state(const dsmc_sim *sim, dsmc_state *st) {
-  if (!sim || !st) return DSMC_EINVAL;
-  double log_v0 = sim->log_scale + log(dsmc__internal_v0(sim));
-  *st = (dsmc_state){.dim = sim->d,
+/* Out-structs: the library writes min(caller's size, its own). */
+int dsmc__copy_out(void *out, size_t size, const void *full, size_t full_size) {
+  if (!out || !size) return DSMC_EINVAL;
+  memcpy(out, full, size < full_size ? size : full_size);
+  return 0;
+}
+
+int dsmc_sim_state_sized(const dsmc_sim *sim, dsmc_state *out, size_t size) {
+  if (!sim) return DSMC_EINVAL;
+  double log_v0 = dsmc__store_log_v0(&sim->store);
+  dsmc_state st = {.dim = sim->d,
                      .particles = sim->n,
                      .time = exp(sim->log_time),
                      .log_time = sim->log_time,
@@ -430,11 +423,10 @@ int dsmc_sim_state(const dsmc_sim *sim, dsmc_state *st) {
                      .accepted = sim->ncoll,
                      .energy_lost = sim->energy_lost,
                      .energy_injected = sim->energy_injected};
-  return 0;
+  return dsmc__copy_out(out, size, &st, sizeof st);
 }
 
-int dsmc_sim_work(const dsmc_sim *sim, dsmc_work *w) {
-  if (!sim || !w) return DSMC_EINVAL;
-  *w = sim->work;
-  return 0;
+int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *out, size_t size) {
+  if (!sim) return DSMC_EINVAL;
+  return dsmc__copy_out(out, size, &sim->work, sizeof sim->work);
 }

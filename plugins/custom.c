@@ -1,4 +1,5 @@
-/* Any power-law kernel g^nu |g_hat.n|^sigma, sigma > -1. */
+/* Any power-law kernel g^nu |g_hat.n|^sigma, sigma > -1.  The kernel states
+ * its law; the library checks it and runs the collision loop. */
 #include <dsmc-plugin.h>
 
 static const dsmc_param_spec params[] = {
@@ -8,7 +9,10 @@ static const dsmc_param_spec params[] = {
     DSMC_PARAM_END};
 
 static int custom_init(const dsmc_plugin_ctx *ctx, void **state) {
-  return dsmc_powerlaw_init(ctx, ctx->params[0], ctx->params[1], ctx->params[2], state);
+  const double *p = ctx->params;
+  *ctx->kinfo = (dsmc_kernel_info){.nu = p[0], .sigma = p[1], .gcut = p[2]};
+  *state = NULL;
+  return 0;
 }
 
 DSMC_PLUGIN(custom) = {DSMC_PLUGIN_HEADER,
@@ -16,6 +20,4 @@ DSMC_PLUGIN(custom) = {DSMC_PLUGIN_HEADER,
                        .name = "custom",
                        .summary = "any power law g^nu |g_hat.n|^sigma (sigma > -1)",
                        .params = params,
-                       .init = custom_init,
-                       .destroy = dsmc_powerlaw_destroy,
-                       .collide = dsmc_powerlaw_collide};
+                       .init = custom_init};

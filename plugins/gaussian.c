@@ -6,7 +6,7 @@
  * units.  The target is <v^2> = (d/2) v0^2 with v0 a parameter (physical
  * thermal speed, <v^2> = (d/2) v0^2); v0 = 0 (default) keeps the value at the
  * first sub-step.  Only log_scale changes; dv2 = the energy restored. */
-#include <dsmc-plugin.h>
+#include <dsmc-sdk.h>
 
 static const dsmc_param_spec params[] = {
     {"v0", 0.0, 0.0, 1e150,

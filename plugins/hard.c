@@ -1,10 +1,13 @@
-/* Inelastic hard spheres: rate ~ g, impact direction ~ |g_hat.n| (nu = sigma = 1). */
+/* Inelastic hard spheres: rate ~ g, impact direction ~ |g_hat.n| (nu = sigma = 1).
+ * The kernel states its law; the library runs the collision loop. */
 #include <dsmc-plugin.h>
 
 static const dsmc_param_spec params[] = {DSMC_PARAM_END};
 
 static int hard_init(const dsmc_plugin_ctx *ctx, void **state) {
-  return dsmc_powerlaw_init(ctx, 1.0, 1.0, 0.0, state);
+  *ctx->kinfo = (dsmc_kernel_info){.nu = 1, .sigma = 1, .gcut = 0};
+  *state = NULL;
+  return 0;
 }
 
 DSMC_PLUGIN(hard) = {DSMC_PLUGIN_HEADER,
@@ -12,6 +15,4 @@ DSMC_PLUGIN(hard) = {DSMC_PLUGIN_HEADER,
                      .name = "hard",
                      .summary = "inelastic hard spheres (nu = sigma = 1)",
                      .params = params,
-                     .init = hard_init,
-                     .destroy = dsmc_powerlaw_destroy,
-                     .collide = dsmc_powerlaw_collide};
+                     .init = hard_init};

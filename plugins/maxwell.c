@@ -1,5 +1,6 @@
 /* Maxwell molecules: rate independent of g (nu = 0), so every candidate
- * collides; angular exponent sigma a parameter (0: isotropic n). */
+ * collides; angular exponent sigma a parameter (0: isotropic n).  The
+ * kernel states its law; the library runs the collision loop. */
 #include <dsmc-plugin.h>
 
 static const dsmc_param_spec params[] = {
@@ -7,7 +8,9 @@ static const dsmc_param_spec params[] = {
     DSMC_PARAM_END};
 
 static int maxwell_init(const dsmc_plugin_ctx *ctx, void **state) {
-  return dsmc_powerlaw_init(ctx, 0.0, ctx->params[0], 0.0, state);
+  *ctx->kinfo = (dsmc_kernel_info){.nu = 0, .sigma = ctx->params[0], .gcut = 0};
+  *state = NULL;
+  return 0;
 }
 
 DSMC_PLUGIN(maxwell) = {DSMC_PLUGIN_HEADER,
@@ -15,6 +18,4 @@ DSMC_PLUGIN(maxwell) = {DSMC_PLUGIN_HEADER,
                         .name = "maxwell",
                         .summary = "Maxwell molecules (nu = 0), angular exponent sigma",
                         .params = params,
-                        .init = maxwell_init,
-                        .destroy = dsmc_powerlaw_destroy,
-                        .collide = dsmc_powerlaw_collide};
+                        .init = maxwell_init};

@@ -14,7 +14,7 @@
  * Runaway guard: if the physical thermal speed passes e^300 (b < 0, or the
  * marginal b = 0 heating for ever) advance returns DSMC_EUNSTABLE instead of
  * letting the physical energies overflow. */
-#include <dsmc-plugin.h>
+#include <dsmc-sdk.h>
 
 static const dsmc_param_spec params[] = {
     {"gamma", 1.0, 1e-300, 1e300, "friction strength (> 0): dv/dt = gamma |v|^(theta-1) v"},

@@ -1,6 +1,8 @@
 /* Soft spheres, potential U ~ r^-a: nu = 1 - 2(d-1)/a and sigma = nu
- * (seed, after Eq. 1).  Give either a or nu. */
+ * (seed, after Eq. 1).  Give either a or nu.  The kernel states its law;
+ * the library runs the collision loop. */
 #include <dsmc-plugin.h>
+#include <stdio.h>
 
 static const dsmc_param_spec params[] = {
     {"a", DSMC_PARAM_UNSET, 1e-3, 1e9, "potential exponent, U ~ r^-a (give a or nu)"},
@@ -22,7 +24,9 @@ static int soft_init(const dsmc_plugin_ctx *ctx, void **state) {
              ctx->dim, nu, (ctx->dim - 1.0));
     return DSMC_ERANGE;
   }
-  return dsmc_powerlaw_init(ctx, nu, nu, ctx->params[2], state);
+  *ctx->kinfo = (dsmc_kernel_info){.nu = nu, .sigma = nu, .gcut = ctx->params[2]};
+  *state = NULL;
+  return 0;
 }
 
 DSMC_PLUGIN(soft) = {DSMC_PLUGIN_HEADER,
@@ -30,6 +34,4 @@ DSMC_PLUGIN(soft) = {DSMC_PLUGIN_HEADER,
                      .name = "soft",
                      .summary = "soft spheres U ~ r^-a: nu = sigma = 1 - 2(d-1)/a",
                      .params = params,
-                     .init = soft_init,
-                     .destroy = dsmc_powerlaw_destroy,
-                     .collide = dsmc_powerlaw_collide};
+                     .init = soft_init};

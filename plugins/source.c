@@ -20,7 +20,7 @@
  * the injection happens to balance the loss; that drift acts like a
  * friction on the scaled tail and shifts its exponent, so the absolute mode
  * is the one that gives the seed's h ~ c^-(s*+d+nu). */
-#include <dsmc-plugin.h>
+#include <dsmc-sdk.h>
 
 static const dsmc_param_spec params[] = {
     {"rate", 1e-3, 1e-300, 1e300, "events per particle per unit physical time (> 0)"},

@@ -5,7 +5,7 @@
  * removed.  In internal units (v = exp(log_scale) u) the kick on u is
  * sqrt(2 D dt) exp(-log_scale) N(0,1).  On average <v^2> grows by
  * 2 d D (1 - 1/N) dt; dv2 reports the realised change. */
-#include <dsmc-plugin.h>
+#include <dsmc-sdk.h>
 
 static const dsmc_param_spec params[] = {
     {"D", 1.0, 1e-300, 1e300, "noise strength: kicks of variance 2 D dt per component (> 0)"},

@@ -11,7 +11,7 @@
  * Tolerance: every test point fails only when its p-value is below 1e-5
  * (about 4.4 sigma), so ~60 points give a false alarm rate < 1e-3 per run;
  * seeds are fixed anyway. */
-#include <dsmc-plugin.h>
+#include <dsmc-sdk.h>
 #include <gsl/gsl_cdf.h>
 #include <gsl/gsl_sort.h>
 #include <string.h>

@@ -1,7 +1,7 @@
 /* The collision rule, exactly: every collision conserves momentum to
  * rounding and removes exactly 2 p q (g.n)^2 from v1^2 + v2^2, for every
  * direction-sampling path (d = 1, 2, 3, 5; sigma = 0, 1, 0.37, -0.6). */
-#include <dsmc-plugin.h>
+#include <dsmc-sdk.h>
 #include <gsl/gsl_rng.h>
 
 #include "tap.h"

@@ -47,7 +47,7 @@ int main(void) {
   expect("[kernel nosymbol]\n", DSMC_EABI, "nosymbol", "nosymbol_LTX_dsmc_plugin", "test:4",
          "module without the descriptor symbol");
   expect("[kernel nocollide]\n", DSMC_EABI, "nocollide", "collide", "test:4",
-         "kernel without collide");
+         "kernel that states no law and has no collide");
   expect("[kernel misnamed]\n", DSMC_EABI, "misnamed", "calls itself 'hard'", "test:4",
          "a descriptor whose name differs from its file");
   expect("[kernel counting]\n", DSMC_EABI, "counting", "forcing", "not a kernel",
@@ -99,8 +99,9 @@ int main(void) {
                     strstr(c, "    sigma ") && strstr(c, "gcut") && strstr(text, "alpha");
     tap_ok(params_ok, "plugins_list shows each kernel's parameters (sigma, a, nu, gcut, alpha)");
     tap_ok(strstr(text, "counting (forcing)") != NULL && !strstr(text, "badabi") &&
-               !strstr(text, "shortdesc (") && !strstr(text, "nocollide ("),
-           "plugins_list shows the test forcing and skips the broken test plugins");
+               !strstr(text, "shortdesc (") && !strstr(text, "newdesc (") &&
+               strstr(text, "olddesc (kernel)") && strstr(text, "longdesc (kernel)"),
+           "plugins_list shows the test forcing and the older/newer-sized kernels, skips the broken test plugins");
     if (!params_ok) tap_diag("listing was:\n%s", text);
     free(text);
   }

@@ -11,8 +11,9 @@ CFLAGS ?= -O2 -g
 CFLAGS += -std=gnu11 -Wall -Wextra -fPIC
 # dsmc-plugin.h (libdsmc's Cflags; they include GSL's, as libdsmc requires gsl)
 PLUGIN_CFLAGS = $(shell $(PKG_CONFIG) --cflags libdsmc)
-# a plugin needs GSL and libm, not -ldsmc: everything it uses from
-# dsmc-plugin.h is static inline, and the host already has libdsmc loaded
+# a plugin needs GSL and libm, not -ldsmc: dsmc-plugin.h only declares the
+# ABI structs (dsmc-sdk.h, if used, is static inline), and the host already
+# has libdsmc loaded
 PLUGIN_LIBS = $(shell $(PKG_CONFIG) --libs gsl) -lm
 PLUGINDIR = $(shell $(PKG_CONFIG) --variable=plugindir libdsmc)
 BINDIR = $(shell $(PKG_CONFIG) --variable=prefix libdsmc)/bin

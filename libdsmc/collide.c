@@ -1,0 +1,183 @@
+/* The library's collision loop for power-law kernels (rate ~ g^nu, impact
+ * direction ~ |g_hat.n|^sigma): the candidate loop, its clock and majorant,
+ * specialised at compile time for the common (d, nu, sigma), with no
+ * indirect call per collision.  Kernels only state nu, sigma, gcut. */
+#include "internal.h"
+
+/* g^nu from g^2, with the cheap cases spelled out for constant nu. */
+static inline double pow_g(double g2, double nu) {
+  if (nu == 0) return 1;
+  if (nu == 1) return sqrt(g2);
+  if (nu == 2) return g2;
+  if (nu == -1) return 1 / sqrt(g2);
+  if (nu == -2) return 1 / g2;
+  return pow(g2, 0.5 * nu);
+}
+
+/* A true majorant of g^nu over all pairs.  nu > 0: g <= 2 vmax (momentum is
+ * zero in internal units, but the bound |v_i| + |v_j| <= 2 vmax needs no such
+ * assumption); nu = 0: 1; nu < 0: the rate is cut to zero below gcut, so
+ * gcut^nu bounds it. */
+static inline double majorant(double nu, double vmax, double gcut) {
+  if (nu == 0) return 1;
+  if (nu > 0) return pow(2 * vmax, nu);
+  return pow(gcut, nu);
+}
+
+/* Draws the number of candidates of a Poisson process of rate `rate` over a
+ * window `w`, and when the loop stops at candidate k of K (k <= K), the exact
+ * time of that candidate (k-th order statistic of K uniforms).  This must be
+ * drawn also for k == K: restarting from the stopping candidate's time is
+ * exact only if the rest of the window is always discarded; jumping to the
+ * window's end when k == K would keep the knowledge "no further candidate
+ * in this window" only in that case and bias the clock (time runs ~1% slow
+ * per stop at batches of N/2 collisions, measured by test-maxwell-cooling). */
+static inline double time_of_kth(gsl_rng *r, uint64_t k, uint64_t K, double w) {
+  if (k > K || K == 0) return w;
+  return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
+}
+
+/* A row of d doubles may straddle two cache lines: fetch both ends. */
+static inline void prefetch_row(const double *row, int d) {
+  __builtin_prefetch(row, 1);
+  __builtin_prefetch(row + d - 1, 1);
+}
+
+/* The candidate loop of the Kac/Bird process, exact in continuous time.
+ * Candidates form a Poisson process of rate N M / 2 (M = majorant of
+ * g^nu); each is a uniform distinct pair, accepted with g^nu / M.  Time is
+ * advanced in windows: the number of candidates in a window is Poisson, and
+ * when the loop stops inside a window (collision budget reached, or a
+ * collision raised vmax and so the majorant), the stopping candidate's time
+ * is drawn from its conditional law and the process restarts from there
+ * (strong Markov property), so no exponential deviate is needed per
+ * candidate.  nu, sigma are meant to be compile-time constants. */
+static inline __attribute__((always_inline)) int
+collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
+                      const double sigma, const double gcut, const double beta_sigma) {
+  gsl_rng *r = job->rng;
+  double *restrict v = job->v;
+  const size_t n = job->n;
+  const double p = job->p;
+  double vmax = job->vmax;
+  const double gcut_v = gcut * job->v0; /* gcut is in units of the current v0 */
+  const double gcut2 = gcut_v * gcut_v;
+  /* counters in locals: stores through job would alias v */
+  double tau = job->tau, gn2_sum = 0;
+  uint64_t ncoll = job->ncoll, ncand = 0;
+  const uint64_t max_coll = job->max_coll;
+  const double tau_max = job->tau_max;
+  /* candidate pairs are drawn DSMC_PREFETCH ahead and their rows prefetched,
+   * so that the cache misses of large N overlap; pairs are uniform and
+   * independent of the state, so drawing them early changes nothing */
+  enum { DSMC_PREFETCH = 32 };
+  size_t ring_i[DSMC_PREFETCH], ring_j[DSMC_PREFETCH];
+  if (n < 2) {
+    job->tau += job->tau_max;
+    return 0;
+  }
+  for (int k = 0; k < DSMC_PREFETCH; k++) {
+    size_t i = dsmc_rng_index(r, n), j = dsmc_rng_index(r, n - 1);
+    ring_i[k] = i;
+    ring_j[k] = j + (j >= i);
+    prefetch_row(v + ring_i[k] * (size_t)d, d);
+    prefetch_row(v + ring_j[k] * (size_t)d, d);
+  }
+  unsigned slot = 0;
+  while (tau < tau_max && ncoll < max_coll) {
+    double M = majorant(nu, vmax, gcut_v);
+    double rate = 0.5 * (double)n * beta_sigma * M; /* candidates per unit tau */
+    double remaining = tau_max - tau;
+    if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
+      if (isinf(remaining)) return DSMC_ENUMERIC;
+      tau = tau_max;
+      break;
+    }
+    /* window: about n/2 candidates, or the rest of the budget */
+    double w = 0.5 * (double)n / rate;
+    int last_window = 0;
+    if (w >= remaining) {
+      w = remaining;
+      last_window = 1;
+    }
+    uint64_t K = gsl_ran_poisson(r, rate * w);
+    uint64_t k = 0;
+    int stop = 0;
+    while (k < K) {
+      k++;
+      size_t i = ring_i[slot], j = ring_j[slot];
+      {
+        size_t ni = dsmc_rng_index(r, n), nj = dsmc_rng_index(r, n - 1);
+        nj += (nj >= ni);
+        ring_i[slot] = ni;
+        ring_j[slot] = nj;
+        prefetch_row(v + ni * (size_t)d, d);
+        prefetch_row(v + nj * (size_t)d, d);
+        slot = (slot + 1) % DSMC_PREFETCH;
+      }
+      double *v1 = v + i * (size_t)d, *v2 = v + j * (size_t)d;
+      double g[DSMC_MAX_DIM], g2 = 0;
+      for (int c = 0; c < d; c++) {
+        g[c] = v1[c] - v2[c];
+        g2 += g[c] * g[c];
+      }
+      if (nu == 1) { /* accept if u M < g, i.e. (u M)^2 < g^2: no sqrt on rejection */
+        double uM = dsmc_rng_u01(r) * M;
+        if (uM * uM >= g2) continue;
+      } else if (nu == 2) {
+        if (dsmc_rng_u01(r) * M >= g2) continue;
+      } else if (nu != 0) {
+        if (nu < 0 && g2 < gcut2) continue;
+        double acc = pow_g(g2, nu) / M;
+        if (dsmc_rng_u01(r) >= acc) continue;
+      }
+      double dv[DSMC_MAX_DIM];
+      gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
+      dsmc_apply_kick(v1, v2, dv, d);
+      ncoll++;
+      if (nu > 0) {
+        double a2 = 0, b2 = 0;
+        for (int c = 0; c < d; c++) {
+          a2 += v1[c] * v1[c];
+          b2 += v2[c] * v2[c];
+        }
+        double m2 = a2 > b2 ? a2 : b2;
+        if (m2 > vmax * vmax) {
+          vmax = sqrt(m2);
+          stop = 1; /* majorant must grow: restart the window */
+        }
+      }
+      if (ncoll >= max_coll) stop = 1;
+      if (stop) break;
+    }
+    ncand += k;
+    if (stop) { /* also for k == K: see time_of_kth (clock bias otherwise) */
+      tau += time_of_kth(r, k, K, w);
+    } else {
+      tau += w;
+      if (last_window) tau = tau_max; /* exact end, no rounding drift */
+    }
+  }
+  job->tau = tau;
+  job->ncoll = ncoll;
+  job->ncand += ncand;
+  job->gn2_sum += gn2_sum;
+  job->vmax = vmax;
+  return 0;
+}
+
+int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma) {
+  const double nu = k->nu, sigma = k->sigma, gcut = k->gcut;
+#define DSMC_CASE_(D, NU, SIG) \
+  if (job->dim == D && nu == NU && sigma == SIG) \
+    return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma);
+  DSMC_CASE_(3, 1.0, 1.0) DSMC_CASE_(2, 1.0, 1.0) DSMC_CASE_(1, 1.0, 1.0)
+  DSMC_CASE_(3, 0.0, 0.0) DSMC_CASE_(2, 0.0, 0.0) DSMC_CASE_(1, 0.0, 0.0)
+  DSMC_CASE_(3, 0.0, 1.0) DSMC_CASE_(2, 0.0, 1.0)
+#undef DSMC_CASE_
+  if (job->dim == 1) return collide_powerlaw(job, 1, nu, 0.0, gcut, beta_sigma);
+  if (job->dim == 2) return collide_powerlaw(job, 2, nu, sigma, gcut, beta_sigma);
+  if (job->dim == 3) return collide_powerlaw(job, 3, nu, sigma, gcut, beta_sigma);
+  return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma);
+}
+

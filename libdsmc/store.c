@@ -1,0 +1,69 @@
+/* The particle store: see store.h. */
+#include "store.h"
+
+#include "dsmc-sdk.h"
+
+#include <stdlib.h>
+
+int dsmc__store_init(dsmc_store *s, int d, size_t n) {
+  *s = (dsmc_store){.d = d, .n = n};
+  s->v = malloc(n * (size_t)d * sizeof *s->v);
+  return s->v ? 0 : DSMC_ENOMEM;
+}
+
+void dsmc__store_free(dsmc_store *s) {
+  free(s->v);
+  s->v = NULL;
+}
+
+/* Two passes, the inner loop over a constant d where it matters: the sums,
+ * then shift, scale and the new max |v|. */
+static inline __attribute__((always_inline)) double normalise_d(dsmc_store *s, const int d) {
+  const size_t n = s->n;
+  double *restrict v = s->v;
+  double sum[DSMC_MAX_DIM] = {0}, sumsq = 0, vmax2 = 0;
+  for (size_t i = 0; i < n; i++)
+    for (int k = 0; k < d; k++) {
+      double x = v[i * d + k];
+      sum[k] += x;
+      sumsq += x * x;
+    }
+  double mean2 = 0;
+  for (int k = 0; k < d; k++) {
+    sum[k] /= (double)n;
+    mean2 += sum[k] * sum[k];
+  }
+  double v2 = sumsq / (double)n - mean2; /* mean is rounding-small: no cancellation */
+  if (!(v2 > 0) || !isfinite(v2)) return v2 == 0 ? 0 : NAN;
+  double f = sqrt(0.5 * d / v2); /* internal <v^2> = d/2, i.e. v0 = 1 */
+  for (size_t i = 0; i < n; i++) {
+    double s2 = 0;
+    for (int k = 0; k < d; k++) {
+      double x = (v[i * d + k] - sum[k]) * f;
+      v[i * d + k] = x;
+      s2 += x * x;
+    }
+    vmax2 = s2 > vmax2 ? s2 : vmax2;
+  }
+  s->log_scale -= log(f);
+  s->u2 = 0.5 * d;
+  s->since_normalise = 0;
+  s->dirty = 0;
+  return sqrt(vmax2);
+}
+
+double dsmc__store_normalise(dsmc_store *s) {
+  double vmax;
+  switch (s->d) {
+  case 1: vmax = normalise_d(s, 1); break;
+  case 2: vmax = normalise_d(s, 2); break;
+  case 3: vmax = normalise_d(s, 3); break;
+  default: vmax = normalise_d(s, s->d);
+  }
+  s->vmax = vmax;
+  return vmax;
+}
+
+double dsmc__store_v0(const dsmc_store *s) { return sqrt(2 * dsmc_mean_v2(s->v, s->n, s->d) / s->d); }
+
+double dsmc__store_log_v0(const dsmc_store *s) { return s->log_scale + log(dsmc__store_v0(s)); }

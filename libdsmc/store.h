@@ -1,0 +1,37 @@
+/* The particle store: internal velocities and their physical scale, the
+ * tracked internal energy and speed bound, and renormalisation.  The sim
+ * (which moves particles) and the observers (which only read them) both sit
+ * on top of it; it knows neither.  Not installed. */
+#ifndef DSMC_STORE_H
+#define DSMC_STORE_H
+
+#include <stddef.h>
+
+typedef struct dsmc_store {
+  int d;
+  size_t n;
+  double *v;           /* internal velocities, n x d, row-major */
+  double log_scale;    /* physical v = exp(log_scale) v */
+  double u2;           /* internal <v^2>, tracked exactly between normalisations */
+  double vmax;         /* upper bound of internal max |v_i| */
+  int since_normalise; /* collision batches since the last full pass */
+  int dirty;           /* a forcing or the host changed v: normalise before colliding */
+} dsmc_store;
+
+/* Allocates n x d velocities (uninitialised); returns 0 or DSMC_ENOMEM. */
+int dsmc__store_init(dsmc_store *s, int d, size_t n);
+void dsmc__store_free(dsmc_store *s);
+
+/* Brings the internal velocities to zero momentum and <v^2> = d/2, moving
+ * the scale into log_scale; sets and returns max |v| (0 for a gas at rest,
+ * NaN for non-finite velocities). */
+double dsmc__store_normalise(dsmc_store *s);
+
+/* The internal thermal speed sqrt(2 <v^2> / d) as the velocities are now
+ * (one pass: a step may end between normalisations). */
+double dsmc__store_v0(const dsmc_store *s);
+
+/* ln of the physical thermal speed, from the same pass. */
+double dsmc__store_log_v0(const dsmc_store *s);
+
+#endif

@@ -1,0 +1,84 @@
+/* The ABI can evolve: a plugin built against an older, shorter descriptor
+ * (struct_size = DSMC_PLUGIN_V1_SIZE) loads and runs, one built against a
+ * newer, longer descriptor loads when its extra fields are zero and is
+ * refused, with a message naming plugin and cause, when one is set; both
+ * running ones declare the hard-sphere law and must give exactly the run of
+ * [kernel hard].  The public out-structs are written only as far as the
+ * caller's size. */
+#include <dsmc.h>
+#include <dsmc-plugin.h>
+#include <string.h>
+
+#include "tap.h"
+#include "testutil.h"
+
+static const char *SCENE = "[system]\ndim = 3\nparticles = 1000\nseed = 5\n"
+                           "[kernel %s]\nalpha = 0.8\n[run]\ncollisions = 1\n";
+
+static int run(const char *kernel, dsmc_state *out) {
+  char text[512], msg[1024];
+  snprintf(text, sizeof text, SCENE, kernel);
+  int st = test_scene_error(text, msg, sizeof msg);
+  if (st) {
+    tap_diag("%s: %s", kernel, msg);
+    return st;
+  }
+  dsmc_sim *sim = test_sim(text);
+  st = dsmc_sim_step_collisions(sim, 5);
+  dsmc_sim_state(sim, out);
+  dsmc_sim_free(sim);
+  return st;
+}
+
+int main(void) {
+  tap_ok(DSMC_PLUGIN_V1_SIZE < sizeof(dsmc_plugin),
+         "the descriptor has grown past the frozen v1 size (%zu < %zu)",
+         (size_t)DSMC_PLUGIN_V1_SIZE, sizeof(dsmc_plugin));
+  dsmc_state hard, old, longer;
+  tap_ok(run("hard", &hard) == 0, "hard runs");
+  tap_ok(run("olddesc", &old) == 0, "a v1-sized descriptor loads and runs");
+  tap_ok(old.accepted == hard.accepted && old.candidates == hard.candidates &&
+             old.log_v0 == hard.log_v0 && old.log_time == hard.log_time,
+         "v1-sized descriptor: the same run as hard (%.0f vs %.0f collisions, ln v0 %.17g vs "
+         "%.17g)", old.accepted, hard.accepted, old.log_v0, hard.log_v0);
+  tap_ok(run("longdesc", &longer) == 0, "a longer descriptor with zero extra fields loads, runs");
+  tap_ok(longer.accepted == hard.accepted && longer.log_v0 == hard.log_v0 &&
+             longer.log_time == hard.log_time,
+         "longer descriptor: the same run as hard");
+
+  char msg[1024];
+  int st = test_scene_error("[system]\ndim = 3\nparticles = 10\n[kernel newdesc]\n"
+                            "[run]\ncollisions = 1\n", msg, sizeof msg);
+  tap_ok(st == DSMC_EABI && strstr(msg, "newdesc") && strstr(msg, "newer libdsmc") &&
+             strstr(msg, "test:4"),
+         "a longer descriptor with an extra field set is refused: %s", msg);
+
+  /* out-structs: a caller with an older, shorter dsmc_state */
+  dsmc_sim *sim = test_sim("[system]\ndim = 2\nparticles = 100\n[kernel hard]\n"
+                           "[run]\ncollisions = 1\n");
+  dsmc_sim_step_collisions(sim, 1);
+  dsmc_state full, part;
+  dsmc_sim_state(sim, &full);
+  size_t cut = offsetof(dsmc_state, collisions);
+  memset(&part, 0xab, sizeof part);
+  tap_ok(dsmc_sim_state_sized(sim, &part, cut) == 0, "state into a shorter struct");
+  const unsigned char *raw = (const unsigned char *)&part;
+  int untouched = 1;
+  for (size_t k = cut; k < sizeof part; k++) untouched &= raw[k] == 0xab;
+  tap_ok(memcmp(&part, &full, cut) == 0 && untouched,
+         "state: the first %zu bytes written, the %zu after them untouched", cut,
+         sizeof part - cut);
+  dsmc_work w;
+  memset(&w, 0xab, sizeof w);
+  tap_ok(dsmc_sim_work_sized(sim, &w, offsetof(dsmc_work, forcing_calls)) == 0 &&
+             w.batches > 0 && w.forcing_calls == (uint64_t)0xabababababababababULL,
+         "work: only the fields the caller has (%llu batches)", (unsigned long long)w.batches);
+  dsmc_stability sb;
+  memset(&sb, 0xab, sizeof sb);
+  tap_ok(dsmc_sim_stability_sized(sim, &sb, offsetof(dsmc_stability, samples)) == 0 &&
+             sb.verdict == DSMC_STABILITY_UNDETERMINED && sb.samples == (size_t)0xababababababababULL,
+         "stability: only the fields the caller has");
+  tap_ok(dsmc_sim_state_sized(sim, &part, 0) == DSMC_EINVAL, "size 0 is refused");
+  dsmc_sim_free(sim);
+  return tap_done();
+}
