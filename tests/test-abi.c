@@ -61,22 +61,26 @@ int main(void) {
   dsmc_sim_state(sim, &full);
   size_t cut = offsetof(dsmc_state, collisions);
   memset(&part, 0xab, sizeof part);
-  tap_ok(dsmc_sim_state_sized(sim, &part, cut) == 0, "state into a shorter struct");
+  st = dsmc_sim_state_sized(sim, &part, cut);
+  tap_ok(st == 0, "state into a shorter struct");
   const unsigned char *raw = (const unsigned char *)&part;
   int untouched = 1;
   for (size_t k = cut; k < sizeof part; k++) untouched &= raw[k] == 0xab;
   tap_ok(memcmp(&part, &full, cut) == 0 && untouched,
          "state: the first %zu bytes written, the %zu after them untouched", cut,
          sizeof part - cut);
-  dsmc_work w;
+  dsmc_work w, wfull;
+  dsmc_sim_work(sim, &wfull);
   memset(&w, 0xab, sizeof w);
-  tap_ok(dsmc_sim_work_sized(sim, &w, offsetof(dsmc_work, forcing_calls)) == 0 &&
-             w.batches > 0 && w.forcing_calls == (uint64_t)0xabababababababababULL,
+  st = dsmc_sim_work_sized(sim, &w, offsetof(dsmc_work, forcing_calls));
+  tap_ok(st == 0 && w.batches == wfull.batches && wfull.batches > 0 &&
+             w.forcing_calls == (uint64_t)0xabababababababababULL,
          "work: only the fields the caller has (%llu batches)", (unsigned long long)w.batches);
   dsmc_stability sb;
   memset(&sb, 0xab, sizeof sb);
-  tap_ok(dsmc_sim_stability_sized(sim, &sb, offsetof(dsmc_stability, samples)) == 0 &&
-             sb.verdict == DSMC_STABILITY_UNDETERMINED && sb.samples == (size_t)0xababababababababULL,
+  st = dsmc_sim_stability_sized(sim, &sb, offsetof(dsmc_stability, samples));
+  tap_ok(st == 0 && sb.verdict == DSMC_STABILITY_UNDETERMINED &&
+             sb.samples == (size_t)0xababababababababULL,
          "stability: only the fields the caller has");
   tap_ok(dsmc_sim_state_sized(sim, &part, 0) == DSMC_EINVAL, "size 0 is refused");
   dsmc_sim_free(sim);
