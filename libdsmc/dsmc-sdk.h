@@ -35,6 +35,12 @@ extern "C" {
 #define DSMC_MAX_DIM 16
 
 #define DSMC_PI_ 3.14159265358979323846
+/* The fast paths of the kick must be inlined into a caller's loop. */
+#if defined(__GNUC__)
+#define DSMC_ALWAYS_INLINE_ __attribute__((always_inline))
+#else
+#define DSMC_ALWAYS_INLINE_
+#endif
 #define DSMC_2POW_M53_ (1.0 / 9007199254740992.0)
 
 /* Host side (exported by libdsmc, for tests and hosts that drive the
@@ -153,39 +159,11 @@ static inline void dsmc_apply_kick(double *v1, double *v2, const double *dv, int
   }
 }
 
-/* Computes dv = p (g.n) n for the pair's relative velocity g (|g|^2 = g2),
- * with n drawn from the |g_hat.n|^sigma law.  Returns (g.n)^2.
- * Fast exact paths: d = 1 (n = 1); sigma = 0 (n isotropic, independent of g);
- * d = 3, sigma = 1 (hard spheres: elastic post-collision relative velocity is
- * isotropic, so (g.n) n = (g - |g| w) / 2 with w uniform on the sphere). */
-static inline double dsmc_sample_kick(gsl_rng *r, int d, double sigma, double p,
-                                      const double *g, double g2, double *dv) {
-  if (d == 1) {
-    dv[0] = p * g[0];
-    return g2;
-  }
-  if (sigma == 0) {
-    double nn[DSMC_MAX_DIM], gn = 0;
-    dsmc_unit(r, d, nn);
-    for (int k = 0; k < d; k++) gn += g[k] * nn[k];
-    for (int k = 0; k < d; k++) dv[k] = p * gn * nn[k];
-    return gn * gn;
-  }
-  double gabs = sqrt(g2);
-  if (gabs == 0) {
-    for (int k = 0; k < d; k++) dv[k] = 0;
-    return 0;
-  }
-  if (d == 3 && sigma == 1) {
-    double w[3], gn2 = 0;
-    dsmc_unit3(r, w);
-    for (int k = 0; k < 3; k++) {
-      double h = 0.5 * (g[k] - gabs * w[k]); /* = (g.n) n */
-      dv[k] = p * h;
-      gn2 += h * h;
-    }
-    return gn2;
-  }
+/* The oblique part of dsmc_sample_kick (d >= 2, sigma != 0, g != 0, not the
+ * d = 3 hard-sphere case): u from the angular law, then n about g_hat. */
+static inline double dsmc_sample_kick_oblique_(gsl_rng *r, int d, double sigma, double p,
+                                               const double *g, double g2, double gabs,
+                                               double *dv) {
   double u = dsmc_sample_u(r, d, sigma);
   double s = sqrt(fmax(0.0, 1 - u * u));
   if (d == 2) {
@@ -213,6 +191,43 @@ static inline double dsmc_sample_kick(gsl_rng *r, int d, double sigma, double p,
   en = 1 / sqrt(en);
   for (int k = 0; k < d; k++) dv[k] = p * gabs * u * (u * g[k] / gabs + s * e[k] * en);
   return u * u * g2;
+}
+
+/* Computes dv = p (g.n) n for the pair's relative velocity g (|g|^2 = g2),
+ * with n drawn from the |g_hat.n|^sigma law.  Returns (g.n)^2.
+ * Fast exact paths: d = 1 (n = 1); sigma = 0 (n isotropic, independent of g);
+ * d = 3, sigma = 1 (hard spheres: elastic post-collision relative velocity is
+ * isotropic, so (g.n) n = (g - |g| w) / 2 with w uniform on the sphere). */
+static inline DSMC_ALWAYS_INLINE_ double dsmc_sample_kick(gsl_rng *r, int d, double sigma,
+                                                         double p, const double *g, double g2,
+                                                         double *dv) {
+  if (d == 1) {
+    dv[0] = p * g[0];
+    return g2;
+  }
+  if (sigma == 0) {
+    double nn[DSMC_MAX_DIM], gn = 0;
+    dsmc_unit(r, d, nn);
+    for (int k = 0; k < d; k++) gn += g[k] * nn[k];
+    for (int k = 0; k < d; k++) dv[k] = p * gn * nn[k];
+    return gn * gn;
+  }
+  double gabs = sqrt(g2);
+  if (gabs == 0) {
+    for (int k = 0; k < d; k++) dv[k] = 0;
+    return 0;
+  }
+  if (d == 3 && sigma == 1) {
+    double w[3], gn2 = 0;
+    dsmc_unit3(r, w);
+    for (int k = 0; k < 3; k++) {
+      double h = 0.5 * (g[k] - gabs * w[k]); /* = (g.n) n */
+      dv[k] = p * h;
+      gn2 += h * h;
+    }
+    return gn2;
+  }
+  return dsmc_sample_kick_oblique_(r, d, sigma, p, g, g2, gabs, dv);
 }
 
 /* ---- forcing building blocks ---- */
