@@ -3,15 +3,6 @@
  * init fills nu, sigma, gcut), so a host never keeps a table of kernels. */
 #include "internal.h"
 
-#include <string.h>
-
-/* Copies min(size, sizeof) of m: a host built against an older header,
- * with a shorter struct, is never overrun. */
-static int copy_out(const dsmc_model *m, dsmc_model *out, size_t size) {
-  if (!out || size == 0) return DSMC_EINVAL;
-  memcpy(out, m, size < sizeof *m ? size : sizeof *m);
-  return 0;
-}
 
 int dsmc_sim_kernel_info_sized(const dsmc_sim *sim, dsmc_model *out, size_t size) {
   if (!sim) return DSMC_EINVAL;
@@ -23,7 +14,7 @@ int dsmc_sim_kernel_info_sized(const dsmc_sim *sim, dsmc_model *out, size_t size
                   .sigma = sim->kinfo.sigma,
                   .gcut = sim->kinfo.gcut,
                   .forcings = sim->nforcings};
-  return copy_out(&m, out, size);
+  return dsmc__copy_out(out, size, &m, sizeof m); /* never past the caller's size */
 }
 
 int dsmc_scene_kernel_info_sized(const dsmc_scene *sc, dsmc_model *out, size_t size) {
@@ -35,9 +26,10 @@ int dsmc_scene_kernel_info_sized(const dsmc_scene *sc, dsmc_model *out, size_t s
   if (!sp) return DSMC_ESCENE;
   /* the kernel states its law at init: run it on the scene's parameters,
    * with no particles, and let it go again */
-  dsmc_kernel_info ki = {0};
+  dsmc_kernel_info ki = {.nu = NAN, .sigma = NAN, .gcut = 0};
   char perr[DSMC_ERRLEN] = "";
-  dsmc_plugin_ctx ctx = {.dim = sc->dim,
+  dsmc_plugin_ctx ctx = {.struct_size = sizeof ctx,
+                         .dim = sc->dim,
                          .particles = sc->particles,
                          .params = sp->params,
                          .alpha = sc->alpha,
@@ -48,6 +40,10 @@ int dsmc_scene_kernel_info_sized(const dsmc_scene *sc, dsmc_model *out, size_t s
   int st = sp->lp.desc->init(&ctx, &state);
   if (st) return st < 0 ? st : DSMC_EINVAL;
   if (sp->lp.desc->destroy && state) sp->lp.desc->destroy(state);
+  if (isnan(ki.nu) || isnan(ki.sigma)) return DSMC_EABI; /* states no law */
+  /* as the sim uses the law: no cut-off for nu >= 0, no angle in d = 1 */
+  if (ki.nu >= 0) ki.gcut = 0;
+  if (sc->dim == 1) ki.sigma = 0;
   dsmc_model m = {.dim = sc->dim,
                   .particles = sc->particles,
                   .kernel = sp->name,
@@ -56,5 +52,5 @@ int dsmc_scene_kernel_info_sized(const dsmc_scene *sc, dsmc_model *out, size_t s
                   .sigma = ki.sigma,
                   .gcut = ki.gcut,
                   .forcings = dsmc_scene_plugin_count(sc, "forcing")};
-  return copy_out(&m, out, size);
+  return dsmc__copy_out(out, size, &m, sizeof m);
 }

@@ -65,12 +65,12 @@ static int put_plugin_state(FILE *fp, const dsmc_plugin *desc, const void *state
 static int put_state(FILE *fp, const dsmc_sim *sim) {
   put_i32(fp, sim->d);
   put_u64(fp, sim->n);
-  put_f64(fp, sim->log_scale);
-  put_f64(fp, sim->u2);
-  put_f64(fp, sim->vmax);
-  put_i32(fp, sim->since_normalise);
-  put_i32(fp, sim->dirty);
-  put(fp, sim->v, sim->n * (size_t)sim->d * sizeof *sim->v);
+  put_f64(fp, sim->store.log_scale);
+  put_f64(fp, sim->store.u2);
+  put_f64(fp, sim->store.vmax);
+  put_i32(fp, sim->store.since_normalise);
+  put_i32(fp, sim->store.dirty);
+  put(fp, sim->store.v, sim->n * (size_t)sim->d * sizeof *sim->store.v);
   put_f64(fp, sim->log_time);
   put_f64(fp, sim->ncoll);
   put_f64(fp, sim->ncand);
@@ -253,12 +253,12 @@ static int apply_state(dsmc_sim *sim, reader *r, char *err, const char *path) {
     return dsmc__fail(err, DSMC_EIO,
                       "%s: corrupt: the state has d = %d, N = %llu, its scene d = %d, N = %zu",
                       path, (int)d, (unsigned long long)n, sim->d, sim->n);
-  sim->log_scale = get_f64(r);
-  sim->u2 = get_f64(r);
-  sim->vmax = get_f64(r);
-  sim->since_normalise = get_i32(r);
-  sim->dirty = get_i32(r);
-  get(r, sim->v, sim->n * (size_t)sim->d * sizeof *sim->v);
+  sim->store.log_scale = get_f64(r);
+  sim->store.u2 = get_f64(r);
+  sim->store.vmax = get_f64(r);
+  sim->store.since_normalise = get_i32(r);
+  sim->store.dirty = get_i32(r);
+  get(r, sim->store.v, sim->n * (size_t)sim->d * sizeof *sim->store.v);
   sim->log_time = get_f64(r);
   sim->ncoll = get_f64(r);
   sim->ncand = get_f64(r);

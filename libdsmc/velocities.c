@@ -16,24 +16,24 @@
 int dsmc_sim_velocities(const dsmc_sim *sim, double *v, size_t len) {
   if (!sim || !v || len < sim->n * (size_t)sim->d) return DSMC_EINVAL;
   /* the largest internal speed is a few v0: keep the product finite and normal */
-  if (!(sim->log_scale < LOG_DBL_MAX - 20 && sim->log_scale > LOG_DBL_MIN + 20))
+  if (!(sim->store.log_scale < LOG_DBL_MAX - 20 && sim->store.log_scale > LOG_DBL_MIN + 20))
     return DSMC_ERANGE;
-  double s = exp(sim->log_scale);
-  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) v[i] = sim->v[i] * s;
+  double s = exp(sim->store.log_scale);
+  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) v[i] = sim->store.v[i] * s;
   return 0;
 }
 
 int dsmc_sim_velocities_internal(const dsmc_sim *sim, double *u, size_t len, double *log_scale) {
   if (!sim || !u || !log_scale || len < sim->n * (size_t)sim->d) return DSMC_EINVAL;
-  memcpy(u, sim->v, sim->n * (size_t)sim->d * sizeof *u);
-  *log_scale = sim->log_scale;
+  memcpy(u, sim->store.v, sim->n * (size_t)sim->d * sizeof *u);
+  *log_scale = sim->store.log_scale;
   return 0;
 }
 
 int dsmc_sim_scaled_velocities(const dsmc_sim *sim, double *c, size_t len) {
   if (!sim || !c || len < sim->n * (size_t)sim->d) return DSMC_EINVAL;
-  double f = 1 / dsmc__internal_v0(sim);
-  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) c[i] = sim->v[i] * f;
+  double f = 1 / dsmc__store_v0(&sim->store);
+  for (size_t i = 0; i < sim->n * (size_t)sim->d; i++) c[i] = sim->store.v[i] * f;
   return 0;
 }
 
@@ -103,9 +103,9 @@ static int check_velocities(dsmc_sim *sim, const char *what, const double *u, si
 static void replace_velocities(dsmc_sim *sim, const double *u, const checked *c,
                                double log_scale) {
   const int d = sim->d;
-  for (size_t i = 0; i < sim->n * (size_t)d; i++) sim->v[i] = ldexp(u[i], -c->e) - c->mean[i % d];
-  sim->log_scale = log_scale + c->e * M_LN2;
-  dsmc__sim_normalise(sim);
+  for (size_t i = 0; i < sim->n * (size_t)d; i++) sim->store.v[i] = ldexp(u[i], -c->e) - c->mean[i % d];
+  sim->store.log_scale = log_scale + c->e * M_LN2;
+  dsmc__store_normalise(&sim->store);
 }
 
 int dsmc_sim_set_velocities(dsmc_sim *sim, const double *v, size_t len) {

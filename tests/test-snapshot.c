@@ -14,6 +14,7 @@
  *   and the problem, and no sim.
  * - Writing is atomic: no temporary file is left beside the snapshot, and a
  *   snapshot into a missing folder fails clearly and creates nothing. */
+#define _GNU_SOURCE /* memmem */
 #include <dirent.h>
 #include <dsmc.h>
 #include <string.h>
