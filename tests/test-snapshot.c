@@ -206,34 +206,25 @@ static void bad_files(const char *dir) {
   spit(bad, c, len + 4);
   refused(bad, DSMC_EIO, "after the checksum", "bytes appended");
 
-  uint32_t x;
-  memcpy(c, b, len);
-  memcpy(&x, c + 16, 4);
-  x += 1; /* the next patch release */
-  memcpy(c + 16, &x, 4);
-  reseal(c, len);
-  spit(bad, c, len);
-  refused(bad, DSMC_EVERSION, "written by libdsmc", "another library version (CRC valid)");
-  memcpy(c, b, len);
-  memcpy(&x, c + 20, 4);
-  x += 1;
-  memcpy(c + 20, &x, 4);
-  reseal(c, len);
-  spit(bad, c, len);
-  refused(bad, DSMC_EVERSION, "plugin ABI", "another plugin ABI version (CRC valid)");
-  memcpy(c, b, len);
-  memcpy(&x, c + 8, 4);
-  x += 1;
-  memcpy(c + 8, &x, 4);
-  reseal(c, len);
-  spit(bad, c, len);
-  refused(bad, DSMC_EVERSION, "snapshot format", "another snapshot format");
-  memcpy(c, b, len);
-  x = 0x04030201;
-  memcpy(c + 12, &x, 4);
-  reseal(c, len);
-  spit(bad, c, len);
-  refused(bad, DSMC_EIO, "byte order", "the other byte order");
+  /* header fields changed, the CRC made valid again: the version checks */
+  static const struct {
+    size_t offset;
+    int status;
+    const char *message, *what;
+  } fields[] = {{16, DSMC_EVERSION, "written by libdsmc", "another library version (CRC valid)"},
+                {20, DSMC_EVERSION, "plugin ABI", "another plugin ABI version (CRC valid)"},
+                {8, DSMC_EVERSION, "snapshot format", "another snapshot format"},
+                {12, DSMC_EIO, "byte order", "the other byte order"}};
+  for (size_t k = 0; k < sizeof fields / sizeof fields[0]; k++) {
+    uint32_t x;
+    memcpy(c, b, len);
+    memcpy(&x, c + fields[k].offset, 4);
+    x = fields[k].offset == 12 ? 0x04030201u : x + 1; /* the marker read the other way */
+    memcpy(c + fields[k].offset, &x, 4);
+    reseal(c, len);
+    spit(bad, c, len);
+    refused(bad, fields[k].status, fields[k].message, fields[k].what);
+  }
   free(c);
   unlink(bad);
 
