@@ -1,5 +1,5 @@
 /* dsmc's random number generator: xoshiro256++ (Blackman & Vigna) exposed
- * as a gsl_rng_type, so gsl_ran_* works on it, while dsmc-plugin.h reads the
+ * as a gsl_rng_type, so gsl_ran_* works on it, while dsmc-sdk.h reads the
  * same state inline on the hot path.  Streams are made independent by the
  * generator's jump function (2^128 steps apart). */
 #include "internal.h"
