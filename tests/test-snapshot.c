@@ -7,7 +7,8 @@
  *   dt_collisions; the Gaussian thermostat (its target is fixed at the
  *   first sub-step: mutable plugin state, carried by its save/restore);
  *   nonlinear friction with a stability limit (no merged half steps) plus
- *   the Poisson energy source (two forcings, two streams).
+ *   the Poisson energy source (two forcings, two streams); a kernel with
+ *   its own collide loop (test plugin damped).
  * - A missing, empty, foreign, truncated (at every length class), corrupt
  *   (a flipped byte in the scene or the state), wrong-version, wrong-format
  *   or wrong-byte-order file is refused with a message that names the file
@@ -40,6 +41,8 @@ static const struct {
      "[system]\ndim = 2\nparticles = 300\nseed = 6\n[kernel custom]\nalpha = 0.6\nnu = 0.5\n"
      "[forcing nf]\ngamma = 0.5\ntheta = 1.2\n[forcing source]\nrate = 0.05\nV = 10\n"
      "[run]\ndt = 0.05\n"},
+    {"a kernel with its own collide (test plugin damped)",
+     "[system]\ndim = 3\nparticles = 300\nseed = 7\n[kernel damped]\nalpha = 0.9\ng1 = 0.5\n"},
 };
 
 #define STEPS 6
