@@ -234,7 +234,8 @@ int dsmc_scene_kernel_info_sized(const dsmc_scene *sc, dsmc_model *out, size_t s
  * The file carries a magic, its format, a byte-order marker, the library and
  * plugin ABI versions and a CRC-32; it is written to a temporary name beside
  * `path` and renamed, so `path` holds the previous snapshot or the new one,
- * never a mix.  A missing, foreign, truncated or corrupt file, one from
+ * never a mix (its mode is 0600, as mkstemp creates it: reading the umask
+ * would change it, process-wide).  A missing, foreign, truncated or corrupt file, one from
  * another library version (the continuation would not be the saved run) or
  * byte order, is refused with DSMC_EIO or DSMC_EVERSION and a message in
  * err naming the file and the problem.  The plugins the scene names must be
