@@ -20,7 +20,7 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/monitor.c \
 	$(THEORY_SOURCES)
 THEORY_SOURCES = libdsmc/theory.c libdsmc/theory-lambda.c libdsmc/theory-roots.c \
-	libdsmc/theory-tails.c libdsmc/theory-maxwell.c
+	libdsmc/theory-tails.c libdsmc/theory-maxwell.c libdsmc/theory-sonine.c
 libdsmc_libdsmc_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS)
 libdsmc_libdsmc_la_LIBADD = $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lm
 # -version-info current:revision:age (libtool rules); only dsmc_* is exported
@@ -100,7 +100,7 @@ DSMC_TESTS = \
 	$(CORE_TESTS) \
 	$(FORCING_TESTS) \
 	$(THEORY_TESTS)
-THEORY_TESTS = tests/test-theory
+THEORY_TESTS = tests/test-theory tests/test-theory-chi tests/test-theory-sonine
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
 	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu

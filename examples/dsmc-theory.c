@@ -110,18 +110,35 @@ static void print_tail(FILE *out, const model *m, const dsmc_theory_tail *t, int
   if (t->beta_prime_zero) fprintf(out, "  beta' = 0\n");
   else fprintf(out, "  b' = b (1 - sigma)/2 = %.10g, beta' != 0 (~ beta K_sigma, not given by the seed)\n",
                t->b_prime);
-  const char *src = t->regime == DSMC_THEORY_SIGMA_1 ? "seed Eq. chi"
-                    : t->regime == DSMC_THEORY_SIGMA_ABOVE_1 ? "seed, sigma > 1"
-                                                             : "seed, sigma < 1";
-  fprintf(out, "  chi = %.10g   [%s]\n", t->chi, src);
-  double alt;
-  if (wn && t->regime == DSMC_THEORY_SIGMA_1 && m->d > 1 &&
-      !dsmc_theory_chi_wn_alt(m->d, m->alpha, m->nu, &alt))
-    fprintf(out, "  chi = %.10g by an independent analysis (open point, physics.md): measure it\n", alt);
+  if (wn && t->regime == DSMC_THEORY_SIGMA_1 && m->d > 1) {
+    /* the one place where the seed's printed value and the analysis differ */
+    fprintf(out, "  chi = %.10g   [large-c analysis, doc/theory.md; favoured by DSMC, doc/results.md]\n",
+            t->chi);
+    fprintf(out, "  chi = %.10g is the seed's Eq. chi (q-term of the other sign)\n", t->chi_seed);
+  } else {
+    const char *src = t->regime == DSMC_THEORY_SIGMA_1 ? "seed Eq. chi"
+                      : t->regime == DSMC_THEORY_SIGMA_ABOVE_1 ? "seed, sigma > 1"
+                                                               : "seed, sigma < 1";
+    fprintf(out, "  chi = %.10g   [%s; the large-c analysis agrees]\n", t->chi, src);
+  }
+}
+
+/* Hard spheres: the first Sonine approximation of a2 (van Noije and Ernst). */
+static void sonine_a2(FILE *out, const model *m, int wn) {
+  double a2;
+  int st = wn ? dsmc_theory_sonine_a2_wn(m->d, m->alpha, &a2)
+              : dsmc_theory_sonine_a2_cooling(m->d, m->alpha, &a2);
+  if (st) fprintf(out, "  Sonine a2: not defined (d = 1, alpha = 1: elastic rods select no state)\n");
+  else fprintf(out, "  a2 = %.6g   [first Sonine approximation, van Noije and Ernst 1998; "
+               "doc/theory.md]\n", a2);
 }
 
 static void maxwell_moments(FILE *out, const model *m, int wn) {
   dsmc_theory_maxwell mx;
+  if (m->nu == 1.0 && m->sigma == 1.0) {
+    sonine_a2(out, m, wn);
+    return;
+  }
   if (m->nu != 0.0) {
     fprintf(out, "  exact <c^4>: does not apply (nu = %g; the moment equations close only for nu = 0)\n",
             m->nu);

@@ -3,7 +3,7 @@
  * It builds a scene key by key (free cooling of 3D Maxwell molecules),
  * creates a sim, advances it one collision per particle at a time, copies
  * the observables into its own memory, and compares the cooling with the
- * exact law for Maxwell molecules (physics.md):
+ * exact law for Maxwell molecules (doc/theory.md):
  *     d<v^2>/dt = -lambda_2 N/(N-1) <v^2>,   lambda_2 = 2 p q beta_(sigma+2).
  * Every call's status is checked; on failure the program prints
  * dsmc_strerror() and the object's message and exits with status 1.

@@ -497,7 +497,7 @@ static inline double dsmc_remove_momentum(double *v, size_t n, int d) {
   return s / (double)n;
 }
 
-/* beta_s = <|a_hat.n|^s> over the d-sphere (physics.md); 1 in d = 1. */
+/* beta_s = <|a_hat.n|^s> over the d-sphere (doc/theory.md); 1 in d = 1. */
 static inline double dsmc_beta_s(int d, double s) {
   if (d == 1) return 1;
   return exp(lgamma(0.5 * d) + lgamma(0.5 * (s + 1)) - 0.5 * log(M_PI) - lgamma(0.5 * (s + d)));

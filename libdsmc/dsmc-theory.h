@@ -110,7 +110,12 @@ typedef struct dsmc_theory_tail {
   double beta;                     /* beta_b / b */
   double b_prime;                  /* b' (sigma < 1, d >= 2), NaN where there is no such term */
   int beta_prime_zero;             /* 1: beta' = 0; 0: beta' != 0, value not known (~ beta K_sigma) */
-  double chi;                      /* coefficient of ln c (the seed's formula) */
+  /* coefficient of ln c: the prediction of the large-c analysis in
+   * doc/theory.md.  It equals the seed's value everywhere except WN at
+   * sigma = 1 in d >= 2, where the seed's Eq. (chi) has the q-term with the
+   * wrong sign (and the project's runs exclude the seed's value). */
+  double chi;
+  double chi_seed;                 /* the seed's printed value, for comparison */
 } dsmc_theory_tail;
 
 /* Fill *out for WN (white noise) or NF (negative friction, exponent theta).
@@ -125,18 +130,32 @@ int dsmc_theory_tail_wn(int d, double sigma, double alpha, double nu, double g_m
 int dsmc_theory_tail_nf(int d, double sigma, double alpha, double nu, double theta,
                         double g_moment, double c_moment, dsmc_theory_tail *out);
 
-/* The alternative chi for WN at sigma = 1 from an independent asymptotic
- * analysis (physics.md, open points): chi = -nu/4 + (d-1) q^2 / (2 (1-q^2)),
- * the seed's q-term with the opposite sign.  Not the seed's result: measure. */
+/* chi for WN at sigma = 1, from the large-c analysis (doc/theory.md):
+ *   chi_WN = -nu/4 + (d-1) q^2 / (2 (1-q^2)).
+ * The same algebra gives the seed's chi_NF and its sigma > 1 row; for WN the
+ * seed prints the q-term with a minus sign (dsmc_theory_chi_wn_seed).
+ * DSMC_ERANGE at alpha = 1 (elastic: the steady state is Maxwellian). */
+int dsmc_theory_chi_wn(int d, double alpha, double nu, double *chi);
+/* The seed's Eq. (chi), WN row as printed: -nu/4 - (d-1) q^2 / (2 (1-q^2)). */
+int dsmc_theory_chi_wn_seed(int d, double alpha, double nu, double *chi);
+/* Former name of dsmc_theory_chi_wn(), kept for existing callers. */
 int dsmc_theory_chi_wn_alt(int d, double alpha, double nu, double *chi);
+
+/* K_sigma of the seed's Eq. (I-asympt), I ~ -beta_sigma c^nu [1 - K_sigma
+ * c^(-b (sigma+1)/2)] f for f ~ exp(-beta c^b): the gain from grazing
+ * collisions with the bulk, to leading order (doc/theory.md),
+ *   K_sigma = w_d(0) Gamma((sigma+1)/2) / (2 beta_sigma) (2 / ((1-q^2) beta b))^((sigma+1)/2),
+ * w_d(0) = 2 / B(1/2, (d-1)/2) (= (d-1) beta_1); K_1 = (d-1) / ((1-q^2) beta b).
+ * K = 0 in d = 1.  beta_b > 0 is the leading coefficient beta b. */
+int dsmc_theory_k_sigma(int d, double sigma, double alpha, double beta_b, double *k);
 
 /* ---- power laws at marginal stability (seed Eq. TE, energy source) -------- */
 
 /* The threshold equations as functions G(s) whose roots are wanted:
  *   WN:  G(s) = lambda_s - s (s+d-2) lambda_2 / (4d)
  *   NF:  G(s) = lambda_s - (s/2) lambda_2 Gamma,  Gamma = Gamma(theta) > 0
- * Gamma(theta) = <<g^(theta+1)>> / (2 <c^(theta+1)>) (physics.md; the seed's
- * shorthand drops the 2), Gamma(1) = 1.  For the energy source G = lambda_s. */
+ * Gamma(theta) = <<g^(theta+1)>> / (2 <c^(theta+1)>) (doc/theory.md; the
+ * seed's shorthand drops the 2), Gamma(1) = 1.  For the energy source G = lambda_s. */
 int dsmc_theory_te_wn(int d, double sigma, double alpha, double s, double *g);
 int dsmc_theory_te_nf(int d, double sigma, double alpha, double gamma_theta, double s,
                       double *g);
@@ -199,6 +218,20 @@ typedef struct dsmc_theory_maxwell {
  * moment is infinite: hcs_finite = 0, R_hcs = a2_hcs = NaN, status still 0.
  * DSMC_ENUMERIC when A <= 0 (d = 1, alpha = 1: collisions change nothing). */
 int dsmc_theory_maxwell_moments(int d, double sigma, double alpha, dsmc_theory_maxwell *out);
+
+/* ---- hard spheres (nu = sigma = 1): first Sonine approximation ---------- */
+
+/* a2 = d <c^4> / ((d+2) <c^2>^2) - 1 in the first Sonine approximation
+ * (van Noije and Ernst 1998), any d >= 1 and 0 <= alpha <= 1:
+ *   cooling state (free cooling, Gaussian thermostat):
+ *     a2 = 16 (1-alpha)(1-2 alpha^2) / (9 + 24d - alpha (41 - 8d) + 30 (1-alpha) alpha^2)
+ *   white noise:
+ *     a2 = 16 (1-alpha)(1-2 alpha^2) / (73 + 56d - 3 alpha (35 + 8d) + 30 (1-alpha) alpha^2)
+ * a2 = 0 at alpha = 1 and at alpha = 1/sqrt 2.  In d = 1 the common factor
+ * 1 - alpha is cancelled, and alpha = 1 gives DSMC_ERANGE (elastic rods only
+ * swap velocities, so no state is selected). */
+int dsmc_theory_sonine_a2_cooling(int d, double alpha, double *a2);
+int dsmc_theory_sonine_a2_wn(int d, double alpha, double *a2);
 
 #ifdef __cplusplus
 }

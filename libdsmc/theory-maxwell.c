@@ -1,7 +1,7 @@
 /* Maxwell kernels (nu = 0): the second and fourth moment equations close,
  *   dm2/dt = -lambda_2 m2,   dm4/dt = -A m4 + B m2^2,
- * so the stationary R = <c^4>/<c^2>^2 is exact (physics.md, "Exact moments
- * for Maxwell kernels"). */
+ * so the stationary R = <c^4>/<c^2>^2 is exact (doc/theory.md, "Maxwell kernels:
+ * exact fourth moment"). */
 #include <math.h>
 #include <gsl/gsl_math.h>
 

@@ -1,4 +1,4 @@
-/* The impact direction n follows the |g_hat.n|^sigma law (physics.md):
+/* The impact direction n follows the |g_hat.n|^sigma law (doc/theory.md):
  * u = |g_hat.n| has density ~ u^sigma (1-u^2)^((d-3)/2) on [0,1], i.e.
  * u^2 ~ Beta((sigma+1)/2, (d-1)/2).  Kolmogorov-Smirnov tests of u^2 against
  * that CDF, both from dsmc_sample_u and from the full kick dsmc_sample_kick

@@ -1,8 +1,8 @@
 /* Steady-state energy balance, every forcing x every kernel.
  *
  * In a steady state the forcing's injection rate I (sum of the dv2 it
- * reports, per unit time) balances the collisional loss, which physics.md
- * gives for any state as
+ * reports, per unit time) balances the collisional loss, which for any
+ * state is (doc/theory.md)
  *     L = (lambda_2 / 2) <<g^(nu+2)>>,   lambda_2 = 2 p q beta_(sigma+2),
  * with <<.>> over distinct pairs of physical relative speeds.  L is measured
  * independently of the engine's loss bookkeeping: from random pairs

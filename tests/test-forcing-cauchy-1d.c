@@ -1,6 +1,6 @@
 /* d = 1, Maxwell molecules, Gaussian thermostat: the scaled state is the
  * exact homogeneous cooling state f(c) = 2 / (pi (1 + c^2)^2) (in units where
- * <c^2> = 1; physics.md).  Its fourth moment is infinite, so the check is
+ * <c^2> = 1; doc/theory.md).  Its fourth moment is infinite, so the check is
  * scale free: ratios of quantiles of |c| in each snapshot (independent of
  * the normalisation), averaged over snapshots, against the exact ratios from
  * P(|c| < x) = (2/pi) (atan x + x / (1 + x^2)).  Goodness of fit: each ratio

@@ -1,6 +1,6 @@
 /* Maxwell molecules (nu = 0) under the Gaussian thermostat and under white
  * noise: the stationary <c^4> against the exact closed moment equations
- * (physics.md):
+ * (doc/theory.md):
  *   dm4/dt = -A m4 + B m2^2,  A = 2p(1+q) B2 - 2p^2 (1+q^2) B4,
  *   B = 2p^2 B2 + (4p^2/d)(B2 - B4) - 2p^2 B4 (1 - q^2 (1 + 2/d)),
  *   R_HCS = B / (A - 2 lambda_2),  R_WN = (B + 2(d+2) lambda_2 / d) / A,
@@ -66,7 +66,7 @@ static void run_case(int d, double alpha, double sigma, int wn, size_t n, double
 }
 
 int main(void) {
-  /* the test's own formulas against physics.md's checked values */
+  /* the test's own formulas against the checked values of doc/theory.md */
   double A, B, lam2;
   closed(3, 0.5, 0, &A, &B, &lam2);
   tap_near(A, 0.3859375, 1e-12, "A (d=3, alpha=0.5, sigma=0)");

@@ -1,6 +1,6 @@
 /* nf with theta = 1 (dv/dt = gamma v, a uniform rescaling) and the Gaussian
  * thermostat sample the same scaled distribution: the homogeneous cooling
- * state (physics.md).  Inelastic hard disks, d = 2, alpha = 0.7 (b = 1 for
+ * state (doc/theory.md).  Inelastic hard disks, d = 2, alpha = 0.7 (b = 1 for
  * nf: the temperature is steady; the thermostat holds it fixed).  Two runs
  * with different seeds; <c^4> and <c^6> averaged over snapshots one
  * collision per particle apart, errors from 10 batch means; the difference

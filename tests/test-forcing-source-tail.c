@@ -1,7 +1,7 @@
 /* Energy source at infinity, d = 1, Maxwell molecules (alpha = 0.5): between
  * the bulk and V the speed distribution falls as c^-2 (the seed's
  * h ~ c^-(2+nu), s* = 1; in d = 1 the Cauchy law is an exact stationary law
- * of the collision operator, physics.md).  rate = 2e-4 per particle, V = 100
+ * of the collision operator, doc/theory.md).  rate = 2e-4 per particle, V = 100
  * (physical): in the steady state V ~ 30 v0 and the bulk width ~ 0.02 v0, so
  * the fit window c in [0.1, 3] lies well inside the power-law range.
  * The exponent is fitted (least squares of ln f on ln c, Poisson weights)

@@ -2,7 +2,7 @@
  * collisions is second order in dt.
  *
  * Oracle: for Maxwell molecules both sub-flows act exactly and in closed
- * form on (m2, m4) (mean field, physics.md):
+ * form on (m2, m4) (mean field, doc/theory.md):
  *   C(t): m2 -> m2 e^(-l t), m4 -> e^(-A t) m4 + B m2^2 (e^(-2 l t) - e^(-A t)) / (A - 2 l)
  *   F(h): v -> v + w, w ~ N(0, 2 D h) per component:
  *         m2 -> m2 + 2 d D h, m4 -> m4 + 2(d+2)(2 D h) m2 + d(d+2)(2 D h)^2

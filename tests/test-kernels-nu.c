@@ -3,7 +3,7 @@
  * With the cut, a pair collides at rate beta_sigma g^nu 1{g > gcut v0}/(N-1), so
  * - collisions per particle grow at beta_sigma <<g^nu 1{g>gcut}>>,
  * - d<v^2>/dt|coll = -(lambda_2/2) <<g^(nu+2) 1{g>gcut}>>, lambda_2 = 2pq beta_(sigma+2)
- * (physics.md; physical g, the cut in units of v0).  Both are checked over
+ * (doc/theory.md; physical g, the cut in units of v0).  Both are checked over
  * many short steps against exact pair averages of the scaled velocities
  * (all N(N-1)/2 pairs, cut applied by hand), trapezoid over each step, for
  * custom nu = -1 (d = 2, sigma = 1, gcut = 0.05 and 0.3), nu = -2 (d = 2,

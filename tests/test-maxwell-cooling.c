@@ -1,7 +1,7 @@
 /* Maxwell kernels (nu = 0), free cooling, zero total momentum: the mean
  * kinetic energy decays exactly as
  *     E[<v^2>(t+T) | state at t] = <v^2>(t) exp(-lambda_2 N/(N-1) T),
- *     lambda_2 = 2 p q beta_(sigma+2)           (physics.md)
+ *     lambda_2 = 2 p q beta_(sigma+2)           (doc/theory.md)
  * for every N, because sum over pairs of g^2 = N sum v^2 when P = 0.
  *
  * Method: a sim with N = 50 runs K windows of length T; the ratios

@@ -123,7 +123,7 @@ static void test_closed_forms(void) {
   tap_near(l2, 2 / (3 * M_PI), EXACT_TOL, "d = 2, sigma = 1, alpha = 0: lambda_2 = 2/(3 pi)");
   tap_near(l4, 4 / (3 * M_PI), EXACT_TOL, "... lambda_4 = 4/(3 pi)");
 
-  /* Maxwell A = lambda_4 (physics.md): a polynomial 2F1, independent formula */
+  /* Maxwell A = lambda_4 (doc/theory.md): a polynomial 2F1, independent formula */
   dsmc_theory_maxwell m;
   dsmc_theory_maxwell_moments(5, 0.7, 0.35, &m);
   dsmc_theory_lambda(5, 0.7, 0.35, 4, &l4);
@@ -220,11 +220,15 @@ static void test_stability_and_tails(void) {
   for (int d = 1; d <= 3; d++) {
     dsmc_theory_tail_wn(d, 1, a, 0.4, g, &t);
     tap_near(t.beta_b, sqrt(d * (d + 1) / (p * q * g)), EXACT_TOL, "WN sigma = 1: (beta b) of Eq. beta");
-    tap_near(t.chi, -0.1 - (d - 1) * q * q / (2 * (1 - q * q)), EXACT_TOL, "WN sigma = 1: chi of Eq. chi");
+    tap_near(t.chi, -0.1 + (d - 1) * q * q / (2 * (1 - q * q)), EXACT_TOL,
+             "WN sigma = 1: chi of the large-c analysis");
+    tap_near(t.chi_seed, -0.1 - (d - 1) * q * q / (2 * (1 - q * q)), EXACT_TOL,
+             "WN sigma = 1: the seed's Eq. chi beside it");
     tap_ok(t.beta_prime_zero, "WN sigma = 1: beta' = 0");
     dsmc_theory_tail_nf(d, 1, a, 1.2, 0.5, g, cm, &t);
     tap_near(t.beta_b, (d + 1) * cm / (p * q * g), EXACT_TOL, "NF sigma = 1: (beta b) of Eq. beta");
-    tap_near(t.chi, -0.5 + (d - 1) * q * q / (1 - q * q), EXACT_TOL, "NF sigma = 1: chi of Eq. chi");
+    tap_ok(t.chi == -0.5 + (d - 1) * q * q / (1 - q * q) && t.chi_seed == t.chi,
+           "NF sigma = 1: chi of Eq. chi (analysis and seed agree)");
   }
   dsmc_theory_tail_wn(3, 2, a, 0.4, g, &t);
   tap_near(t.chi, -1 - 0.1, EXACT_TOL, "WN sigma > 1: chi = (1-d)/2 - nu/4");
@@ -233,11 +237,9 @@ static void test_stability_and_tails(void) {
   dsmc_theory_tail_wn(1, -0.5, a, 0.4, g, &t);
   tap_ok(t.regime == DSMC_THEORY_SIGMA_1 && t.beta_prime_zero,
          "d = 1: sigma is irrelevant, no c^b' correction");
-  double chi;
-  dsmc_theory_chi_wn_alt(2, 0, 1, &chi);
-  tap_near(chi, -0.25 + 0.25 / (2 * 0.75), EXACT_TOL, "alternative chi_WN, d = 2, alpha = 0, nu = 1");
   dsmc_theory_tail_wn(2, 1, 0, 1, g, &t);
-  tap_near(chi - t.chi, 1.0 / 3, EXACT_TOL, "... differs from the seed's by 1/3 (physics.md: 0.33)");
+  tap_near(t.chi, -1.0 / 12, EXACT_TOL, "WN hard disks, alpha = 0: chi = -1/12");
+  tap_near(t.chi - t.chi_seed, 1.0 / 3, EXACT_TOL, "... 1/3 above the seed's -5/12");
 
   tap_ok(dsmc_theory_tail_wn(2, 1, 0.5, -2.5, g, &t) == DSMC_EUNSTABLE && isnan(t.beta),
          "b < 0 reported (DSMC_EUNSTABLE), not turned into numbers");
@@ -343,7 +345,7 @@ static void test_roots_grid(void) {
 /* ---------------------------------------------------------------------- */
 static void test_maxwell(void) {
   dsmc_theory_maxwell m;
-  /* physics.md values are quoted to 6 digits: 5e-6 is half their last digit */
+  /* doc/theory.md quotes these values to 6 digits: 5e-6 is half their last digit */
   int st = dsmc_theory_maxwell_moments(3, 0, 0.5, &m);
   tap_ok(!st && fabs(m.A - 0.3859375) < EXACT_TOL && fabs(m.B - 0.2734375) < EXACT_TOL,
          "d = 3, alpha = 1/2, sigma = 0: A = 0.3859375, B = 0.2734375");
