@@ -1,0 +1,175 @@
+#!/usr/bin/python3
+"""Local exponents of the tail figures against c, with error bands.
+
+Usage: local.py WORKDIR [RESULTSDIR]   (default RESULTSDIR: doc/results)
+
+A single fit of a tail over a window mixes the approach to the asymptote with
+the asymptote itself.  Here the exponent is measured locally, in a sliding
+window of WIDTH adjacent histogram bins:
+  stretched exponential  f ~ c^chi exp(-beta c^b), b and chi known:
+      local beta(c) = -d [ln f - chi ln c] / d(c^b)
+  power law  f ~ c^-a:
+      local a(c)    = -d ln f / d ln c
+each a weighted least-squares slope over the window (weights from the
+binned counts).  Error bands: the standard error of the mean over
+independent replicas (examples/figures/replicas.sh, WORKDIR/rep/NAME-rI/),
+which includes the correlation of snapshots within a run; for runs without
+replicas (fig. 2) the Poisson error of the binned counts, which ignores that
+correlation and is optimistic, and is labelled so.
+Window fits c >= c_min use the replicas' pooled histogram; their error is
+the replica spread of the per-replica fits.
+
+Writes local-exponents.tsv (one row per study, parameter and window centre)
+and local-fits.tsv (fits with their window), and prints both."""
+import glob, math, os, sys
+import numpy as np
+
+W = sys.argv[1]
+HERE = os.path.dirname(os.path.abspath(__file__))
+R = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "..", "..", "doc", "results")
+os.makedirs(R, exist_ok=True)
+WIDTH = 5          # bins per local window
+MINCOUNT = 20      # bins with fewer counts are not used
+
+
+def read_tsv(path):
+    with open(path) as f:
+        head = f.readline().rstrip("\n").split("\t")
+        data = np.array([[float(x) for x in l.split("\t")] for l in f if l.strip()])
+    return head, data
+
+
+def histogram(run):
+    """c, f, f_err, count of one run (bins with count >= MINCOUNT)."""
+    h, d = read_tsv(os.path.join(run, "histogram.tsv"))
+    c, f, fe, n = (d[:, h.index(k)] for k in ("c", "f", "f_err", "count"))
+    keep = (n >= MINCOUNT) & (f > 0)
+    return c[keep], f[keep], fe[keep], n[keep]
+
+
+def time_mean(run, col, t0):
+    h, d = read_tsv(os.path.join(run, "timeseries.tsv"))
+    return d[d[:, h.index("t")] >= t0, h.index(col)].mean()
+
+
+def slope(x, y, w):
+    """weighted least-squares slope of y on x and its error"""
+    sw = w.sum(); xm = (w * x).sum() / sw; ym = (w * y).sum() / sw
+    sxx = (w * (x - xm) ** 2).sum()
+    return (w * (x - xm) * (y - ym)).sum() / sxx, 1 / math.sqrt(sxx)
+
+
+def local_curve(c, f, fe, transform):
+    """(c_centre, local exponent, Poisson error) over sliding windows.
+    transform(c, f) -> (x, y) with exponent = -dy/dx."""
+    x, y = transform(c, f)
+    w = (f / fe) ** 2                      # 1 / var(ln f)
+    out = []
+    for i in range(len(c) - WIDTH + 1):
+        s, e = slope(x[i:i + WIDTH], y[i:i + WIDTH], w[i:i + WIDTH])
+        out.append((math.exp(np.log(c[i:i + WIDTH]).mean()), -s, e))
+    return out
+
+
+def replicas(pattern):
+    return sorted(d for d in glob.glob(os.path.join(W, "rep", pattern)) if
+                  os.path.exists(os.path.join(d, "histogram.tsv")))
+
+
+def study(name, param, runs, transform, fits, theory):
+    """Local exponents over replicas; rows for the two output tables."""
+    curves = {}
+    for r in runs:
+        c, f, fe, n = histogram(r)
+        for cc, v, e in local_curve(c, f, fe, transform):
+            curves.setdefault(round(cc, 6), []).append((v, e))
+    rows = []
+    for cc in sorted(curves):
+        vals = np.array([v for v, _ in curves[cc]])
+        k = len(vals)
+        if k == len(runs) and k >= 2:     # every replica reaches this c
+            rows.append([name, param, cc, vals.mean(), vals.std(ddof=1) / math.sqrt(k),
+                         math.sqrt(sum(e * e for _, e in curves[cc])) / k, k, theory])
+        elif len(runs) == 1:
+            rows.append([name, param, cc, vals[0], float("nan"), curves[cc][0][1], 1, theory])
+    frows = []
+    for cmin, cmax in fits:
+        per = []
+        for r in runs:
+            c, f, fe, n = histogram(r)
+            m = (c >= cmin) & (c <= cmax)
+            if m.sum() < 3: continue
+            x, y = transform(c[m], f[m])
+            per.append(-slope(x, y, (f[m] / fe[m]) ** 2)[0])
+        if not per: continue
+        per = np.array(per)
+        err = per.std(ddof=1) / math.sqrt(len(per)) if len(per) > 1 else float("nan")
+        hi = max(histogram(r)[0].max() for r in runs)
+        frows.append([name, param, cmin, min(cmax, hi), per.mean(), err, len(per), theory,
+                      per.mean() / theory])
+    return rows, frows
+
+
+def fmt(x):
+    return x if isinstance(x, str) else f"{x:.6g}"
+
+
+def write(fname, header, rows):
+    with open(os.path.join(R, fname), "w") as f:
+        f.write("\t".join(header) + "\n")
+        for r in rows: f.write("\t".join(fmt(x) for x in r) + "\n")
+    print(f"== {fname}")
+    print("\t".join(header))
+    for r in rows: print("\t".join(fmt(x) for x in r))
+
+
+rows, frows = [], []
+BIG = 1e9
+
+# Fig. 1 right: NF, d = 1, alpha = 0, nu = 1/2; chi_NF = -theta (no q-term in
+# d = 1); beta from (beta b)_NF = (d+1) <c^(theta+1)> / (pq <<g^(nu+2)>>)
+# with the replicas' mean moments.
+for th in (0.0, 0.5, 1.0):
+    runs = replicas(f"fig1r-theta{th:g}-r*")
+    if not runs: continue
+    b = 1.5 - th
+    cm = np.mean([time_mean(r, f"c^{th + 1:g}", 50) for r in runs])
+    gm = np.mean([time_mean(r, "g^2.5", 50) for r in runs])
+    beta = 2 * cm / (0.25 * gm) / b
+    tr = lambda c, f, b=b, th=th: (c ** b, np.log(f) + th * np.log(c))
+    r1, f1 = study("fig1r_beta", th, runs, tr, [(1.7, BIG), (3, BIG), (5, BIG)], beta)
+    rows += r1; frows += f1
+
+# chi_WN run (hard disks, d = 2, alpha = 0, WN): local beta with the
+# predicted chi = -1/12, and with the seed's -5/12 for comparison.
+runs = replicas("chi-hard-2d-r*")
+if runs:
+    gm = np.mean([time_mean(r, "g^3", 60) for r in runs])
+    beta = math.sqrt(2 * 3 / (0.25 * gm)) / 1.5
+    for chi, label in ((-1 / 12, "chi_beta_pred"), (-5 / 12, "chi_beta_seed")):
+        tr = lambda c, f, chi=chi: (c ** 1.5, np.log(f) - chi * np.log(c))
+        r1, f1 = study(label, chi, runs, tr, [(2, BIG), (2.5, BIG), (3, BIG)], beta)
+        rows += r1; frows += f1
+
+# Energy source, d = 1: h ~ c^-2 between bulk and source.
+runs = replicas("source-1d-r*")
+if runs:
+    tr = lambda c, f: (np.log(c), np.log(f))
+    r1, f1 = study("source_a", 0, runs, tr, [(0.3, 10), (1, 10), (0.3, 3)], 2.0)
+    rows += r1; frows += f1
+
+# Fig. 2 (WN at nu = -2, d = 2): replicas if made, otherwise the single runs
+# of run.sh (Poisson errors only).
+TE = {"0.2": 4.148901946, "0.5": 4.646183825, "0.8": 6.557762121}
+for a in ("0.2", "0.5", "0.8"):
+    runs = replicas(f"fig2-alpha{a}-r*") or \
+        [d for d in [os.path.join(W, f"fig2-alpha{a}")] if os.path.exists(os.path.join(d, "histogram.tsv"))]
+    if not runs: continue
+    tr = lambda c, f: (np.log(c), np.log(f))
+    r1, f1 = study("fig2_a", float(a), runs, tr, [(3, BIG), (5, BIG), (2, 7)], TE[a])
+    rows += r1; frows += f1
+
+write("local-exponents.tsv", ["study", "param", "c", "local", "err_replicas", "err_poisson",
+                              "replicas", "theory"], rows)
+write("local-fits.tsv", ["study", "param", "fit_cmin", "fit_cmax", "exponent", "err_replicas",
+                         "replicas", "theory", "ratio"], frows)
