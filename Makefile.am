@@ -139,3 +139,11 @@ bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES = $(EXTRA_PROGRAMS)
 .PHONY: bench
+
+# ---- every number and plot of doc/results.md (make figures; ~12 CPU minutes) ----
+# Into $(FIGURES_DIR) (default: figures/ in the build folder); the tracked
+# doc/results and doc/figures are rewritten only with FIGURES_DIR=$(abs_top_srcdir)/doc.
+FIGURES_DIR = $(abs_top_builddir)/figures
+figures: all
+	sh $(srcdir)/examples/figures/regenerate.sh $(abs_top_builddir) $(FIGURES_DIR) $(FIGURES_STAGES)
+.PHONY: figures

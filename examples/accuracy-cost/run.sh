@@ -5,7 +5,8 @@
 #   dt  (splitting step) at N = 1e4, T = 1000
 #   T   (run length) at N = 1e4, dt = 0.5
 # Writes doc/results/accuracy-cost.tsv (CPU seconds from /usr/bin/time).
-# Usage: examples/accuracy-cost/run.sh DSMC_BINARY [OUTDIR]   (~2 CPU minutes)
+# Usage: examples/accuracy-cost/run.sh DSMC_BINARY [WORKDIR [RESULTSDIR]]   (~2 CPU minutes)
+#   RESULTSDIR (default doc/results) receives accuracy-cost.tsv
 set -e
 DSMC=${1:?usage: run.sh path/to/dsmc [workdir]}
 W=${2:-/tmp/accuracy-cost}
@@ -14,8 +15,9 @@ TOP=$(cd "$HERE/../.." && pwd)
 SC=$HERE/wn-maxwell-3d.ini
 REX=1.788124157
 T0=80                    # discard the transient (R relaxes at rate ~ lambda_2 = 0.125)
-mkdir -p "$W" "$TOP/doc/results"
-OUT=$TOP/doc/results/accuracy-cost.tsv
+RES=${3:-$TOP/doc/results}
+mkdir -p "$W" "$RES"
+OUT=$RES/accuracy-cost.tsv
 printf 'knob\tN\tdt\tT\tcpu_s\tR\tR_err\tR_minus_exact\tsplit_bias\n' > "$OUT"
 one() { # knob N dt T seed
   d=$W/$1-N$2-dt$3-T$4-s$5

@@ -39,8 +39,16 @@ def read_tsv(path):
     return head, data
 
 
+CURVES = {}   # pseudo-runs read from a curves TSV of analyze.py: name -> (c, f, f_err)
+
+
 def histogram(run):
     """c, f, f_err, count of one run (bins with count >= MINCOUNT)."""
+    if run in CURVES:
+        c, f, fe = CURVES[run]
+        n = (f / fe) ** 2               # Poisson: f_err / f = 1/sqrt(count)
+        keep = n >= MINCOUNT
+        return c[keep], f[keep], fe[keep], n[keep]
     h, d = read_tsv(os.path.join(run, "histogram.tsv"))
     c, f, fe, n = (d[:, h.index(k)] for k in ("c", "f", "f_err", "count"))
     keep = (n >= MINCOUNT) & (f > 0)
@@ -150,6 +158,10 @@ if runs:
         tr = lambda c, f, chi=chi: (c ** 1.5, np.log(f) - chi * np.log(c))
         r1, f1 = study(label, chi, runs, tr, [(2, BIG), (2.5, BIG), (3, BIG)], beta)
         rows += r1; frows += f1
+    # local chi with beta at its theory value: d [ln f + beta c^b] / d ln c
+    tr = lambda c, f: (np.log(c), -(np.log(f) + beta * c ** 1.5))
+    r1, f1 = study("chi_local", beta, runs, tr, [(2, BIG), (2.5, BIG), (3, BIG), (2, 4)], -1 / 12)
+    rows += r1; frows += f1
 
 # Energy source, d = 1: h ~ c^-2 between bulk and source.
 runs = replicas("source-1d-r*")
@@ -158,12 +170,20 @@ if runs:
     r1, f1 = study("source_a", 0, runs, tr, [(0.3, 10), (1, 10), (0.3, 3)], 2.0)
     rows += r1; frows += f1
 
-# Fig. 2 (WN at nu = -2, d = 2): replicas if made, otherwise the single runs
-# of run.sh (Poisson errors only).
+# Fig. 2 (WN at nu = -2, d = 2, gcut = 0.05): replicas if made, else the
+# single run of run.sh, else the tracked doc/results/fig2-curves.tsv (both
+# with Poisson errors only).
 TE = {"0.2": 4.148901946, "0.5": 4.646183825, "0.8": 6.557762121}
+tracked = os.path.join(HERE, "..", "..", "doc", "results", "fig2-curves.tsv")
+if os.path.exists(tracked):
+    h, d = read_tsv(tracked)
+    for a in TE:
+        m = (np.abs(d[:, 0] - float(a)) < 1e-9) & (np.abs(d[:, 1] - 0.05) < 1e-9) & (d[:, 3] > 0)
+        if m.any(): CURVES["tracked-fig2-" + a] = (d[m, 2], d[m, 3], d[m, 4])
 for a in ("0.2", "0.5", "0.8"):
     runs = replicas(f"fig2-alpha{a}-r*") or \
-        [d for d in [os.path.join(W, f"fig2-alpha{a}")] if os.path.exists(os.path.join(d, "histogram.tsv"))]
+        [d for d in [os.path.join(W, f"fig2-alpha{a}")] if os.path.exists(os.path.join(d, "histogram.tsv"))] or \
+        [k for k in ["tracked-fig2-" + a] if k in CURVES]
     if not runs: continue
     tr = lambda c, f: (np.log(c), np.log(f))
     r1, f1 = study("fig2_a", float(a), runs, tr, [(3, BIG), (5, BIG), (2, 7)], TE[a])

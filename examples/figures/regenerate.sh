@@ -1,0 +1,42 @@
+#!/bin/sh
+# Regenerates every number and plot of doc/results.md into OUTDIR (results/
+# for the TSVs, figures/ for the PNGs, work/ for the raw runs), never over the
+# tracked doc/ unless OUTDIR is the doc folder itself.  `make figures` runs it
+# with OUTDIR = BUILD/figures.  About 12 CPU minutes.
+# Usage: examples/figures/regenerate.sh BUILD_DIR OUTDIR [STAGE ...]
+#   stages: demo accuracy figures inset replicas local (default: all)
+set -e
+B=${1:?usage: regenerate.sh build_dir outdir [stage ...]}
+O=${2:?usage: regenerate.sh build_dir outdir [stage ...]}
+shift 2
+HERE=$(cd "$(dirname "$0")" && pwd)
+TOP=$(cd "$HERE/../.." && pwd)
+B=$(cd "$B" && pwd)
+DSMC=$B/examples/dsmc
+PY=/usr/bin/python3              # Debian's, which has numpy
+[ -x "$PY" ] || PY=python3
+[ -x "$DSMC" ] || { echo "regenerate.sh: $DSMC not found: build first" >&2; exit 1; }
+mkdir -p "$O/work" "$O/results" "$O/figures"
+O=$(cd "$O" && pwd)
+cd "$TOP"
+for st in ${*:-demo accuracy figures inset replicas local}; do
+  echo "== $st"
+  case $st in
+  demo)     "$DSMC" run examples/scenes/demo-hcs-disks.ini -o "$O/work/demo" >"$O/work/demo.log"
+            gnuplot -e "outdir='$O/work/demo'" examples/plot-demo.gp
+            cp "$O/work/demo/demo.png" "$O/figures/demo.png" ;;
+  accuracy) sh examples/accuracy-cost/run.sh "$DSMC" "$O/work/accuracy-cost" "$O/results" >/dev/null
+            python3 examples/accuracy-cost/summarize.py "$O/results/accuracy-cost.tsv"
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/accuracy-cost/plot.gp ;;
+  figures)  sh examples/figures/run.sh "$DSMC" "$O/work/figures"
+            python3 examples/figures/analyze.py "$O/work/figures" "$O/results"
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/plots.gp ;;
+  inset)    sh examples/figures/fig2-inset.sh "$B" "$O/results/fig2-inset.tsv"
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2-inset.gp ;;
+  replicas) sh examples/figures/replicas.sh "$DSMC" "$O/work/figures" 4 ;;
+  local)    "$PY" examples/figures/local.py "$O/work/figures" "$O/results"
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/local.gp ;;
+  *) echo "regenerate.sh: unknown stage '$st'" >&2; exit 2 ;;
+  esac
+done
+echo "regenerate.sh: results in $O/results, plots in $O/figures"
