@@ -40,7 +40,7 @@ check "dsmc theory: chi_WN prediction -0.2167 with the seed's -0.2833 beside it"
 check "dsmc theory: Sonine a2 for WN hard disks" "grep -q '^  a2 = 0.0356347 ' '$tmp/theory'"
 $dsmc theory "$scenes/demo-hcs-disks.ini" >"$tmp/theory-hcs" 2>&1
 check "dsmc theory: Sonine a2 of the cooling state (demo)" "grep -q '^  a2 = -0.0219393 ' '$tmp/theory-hcs'"
-check "dsmc theory output names no notes outside the project" "! grep -qi 'physics.md' '$tmp/theory' '$tmp/theory-hcs'"
+check "dsmc theory output names no notes outside the project" "! grep -qE 'physics[.]md|DESIGN[.]md' '$tmp/theory' '$tmp/theory-hcs'"
 
 printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\nalpah = 0.5\n[run]\ncollisions = 1\n' >"$tmp/bad.ini"
 $dsmc run "$tmp/bad.ini" -o "$tmp/bad" >"$tmp/bad.out" 2>&1
