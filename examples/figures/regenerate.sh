@@ -2,7 +2,7 @@
 # Regenerates every number and plot of doc/results.md into OUTDIR (results/
 # for the TSVs, figures/ for the PNGs, work/ for the raw runs), never over the
 # tracked doc/ unless OUTDIR is the doc folder itself.  `make figures` runs it
-# with OUTDIR = BUILD/figures.  About 12 CPU minutes.
+# with OUTDIR = BUILD/figures.  About 10 CPU minutes.
 # Usage: examples/figures/regenerate.sh BUILD_DIR OUTDIR [STAGE ...]
 #   stages: demo accuracy figures inset replicas local (default: all)
 set -e
