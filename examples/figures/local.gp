@@ -4,13 +4,13 @@
 #   optional: -e "res='doc/results'; out='doc/figures'"
 if (!exists("res")) res = "doc/results"
 if (!exists("out")) out = "doc/figures"
-set terminal pngcairo size 1200,900 font ",11"
+set terminal pngcairo size 1200,1300 font ",11"
 set output out."/local-exponents.png"
 set datafile separator "\t"
 f = res."/local-exponents.tsv"
 # error: replicas where there are several, else Poisson (column 6)
 err(r) = (column(7) > 1 ? column(5) : column(6)) / column(8)
-set multiplot layout 2,2
+set multiplot layout 3,2
 set logscale x
 set grid
 set key bottom right font ",10"
@@ -35,6 +35,18 @@ plot f using (strcol(1) eq "chi_beta_pred" ? $3 : 1/0):($4/$8):(err(0)) with yer
        title "local {/Symbol c}, {/Symbol b} = theory", \
      1 with lines lc rgb "black" dt 2 notitle, -1./12 with lines lc rgb "#27ae60" dt 2 title "{/Symbol c} = -1/12", \
      -5./12 with lines lc rgb "#8e44ad" dt 2 title "{/Symbol c} = -5/12"
+
+set title "WN hard spheres, d = 3, {/Symbol a} = 0: local {/Symbol b} / theory, and local {/Symbol c}"
+set xrange [1:5]
+set yrange [-0.8:1.2]
+plot f using (strcol(1) eq "chi3d_beta_pred" ? $3 : 1/0):($4/$8):(err(0)) with yerrorlines pt 7 ps 0.6 \
+       title "{/Symbol b} with {/Symbol c} = +1/12 (prediction)", \
+     f using (strcol(1) eq "chi3d_beta_seed" ? $3 : 1/0):($4/$8):(err(0)) with yerrorlines pt 6 ps 0.6 \
+       title "{/Symbol b} with {/Symbol c} = -7/12 (seed)", \
+     f using (strcol(1) eq "chi3d_local" ? $3 : 1/0):4:(column(7) > 1 ? $5 : $6) with yerrorlines pt 5 ps 0.6 \
+       title "local {/Symbol c}, {/Symbol b} = theory", \
+     1 with lines lc rgb "black" dt 2 notitle, 1./12 with lines lc rgb "#27ae60" dt 2 title "{/Symbol c} = +1/12", \
+     -7./12 with lines lc rgb "#8e44ad" dt 2 title "{/Symbol c} = -7/12"
 
 set title "Fig. 2 (WN, d = 2, {/Symbol n} = -2, gcut = 0.05): local slope / TE root"
 set ylabel "local a(c) / a_{TE}"

@@ -148,19 +148,22 @@ for th in (0.0, 0.5, 1.0):
     r1, f1 = study("fig1r_beta", th, runs, tr, [(1.7, BIG), (3, BIG), (5, BIG)], beta)
     rows += r1; frows += f1
 
-# chi_WN run (hard disks, d = 2, alpha = 0, WN): local beta with the
-# predicted chi = -1/12, and with the seed's -5/12 for comparison.
-runs = replicas("chi-hard-2d-r*")
-if runs:
+# chi_WN runs (hard disks d = 2 and hard spheres d = 3, alpha = 0, WN):
+# local beta with the predicted chi = -1/4 + (d-1)/6 and with the seed's
+# -1/4 - (d-1)/6; local chi with beta at its theory value
+# (beta b)_WN = sqrt(d(d+1)/(pq <<g^3>>)), pq = 1/4.
+for d, pattern, prefix in ((2, "chi-hard-2d-r*", "chi"), (3, "chi-hard-3d-r*", "chi3d")):
+    runs = replicas(pattern)
+    if not runs: continue
     gm = np.mean([time_mean(r, "g^3", 60) for r in runs])
-    beta = math.sqrt(2 * 3 / (0.25 * gm)) / 1.5
-    for chi, label in ((-1 / 12, "chi_beta_pred"), (-5 / 12, "chi_beta_seed")):
+    beta = math.sqrt(d * (d + 1) / (0.25 * gm)) / 1.5
+    pred, seed = -0.25 + (d - 1) / 6, -0.25 - (d - 1) / 6
+    for chi, label in ((pred, "_beta_pred"), (seed, "_beta_seed")):
         tr = lambda c, f, chi=chi: (c ** 1.5, np.log(f) - chi * np.log(c))
-        r1, f1 = study(label, chi, runs, tr, [(2, BIG), (2.5, BIG), (3, BIG)], beta)
+        r1, f1 = study(prefix + label, chi, runs, tr, [(2, BIG), (2.5, BIG), (3, BIG)], beta)
         rows += r1; frows += f1
-    # local chi with beta at its theory value: d [ln f + beta c^b] / d ln c
-    tr = lambda c, f: (np.log(c), -(np.log(f) + beta * c ** 1.5))
-    r1, f1 = study("chi_local", beta, runs, tr, [(2, BIG), (2.5, BIG), (3, BIG), (2, 4)], -1 / 12)
+    tr = lambda c, f, beta=beta: (np.log(c), -(np.log(f) + beta * c ** 1.5))
+    r1, f1 = study(prefix + "_local", beta, runs, tr, [(2, BIG), (2.5, BIG), (3, BIG), (2, 4)], pred)
     rows += r1; frows += f1
 
 # Energy source, d = 1: h ~ c^-2 between bulk and source.
