@@ -62,8 +62,14 @@ plugins_source_la_LIBADD = $(PLUGIN_LIBS)
 
 # ---- the driver (built-in plugins preloaded) ----
 bin_PROGRAMS = examples/dsmc
-examples_dsmc_SOURCES = examples/dsmc.c examples/dsmc-theory.c examples/dsmc-theory-cmd.h
-examples_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) -lm
+examples_dsmc_SOURCES = examples/dsmc.c examples/dsmc-theory.c examples/dsmc-theory-cmd.h \
+	$(ENSEMBLE_SOURCES)
+# dsmc ensemble (on MPI when configure found it)
+ENSEMBLE_SOURCES = examples/dsmc-ensemble.c examples/dsmc-ensemble-cmd.h examples/ensemble.h \
+	examples/ensemble-files.c examples/ensemble-merge.c examples/ensemble-schedule.c \
+	examples/ensemble-sweep.c examples/ensemble-tsv.c
+examples_dsmc_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
+examples_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) $(MPI_LIBS) -lm
 examples_dsmc_LDFLAGS = $(AM_LDFLAGS) -dlpreopen plugins/hard.la -dlpreopen plugins/maxwell.la \
 	-dlpreopen plugins/soft.la -dlpreopen plugins/custom.la \
 	-dlpreopen plugins/wn.la -dlpreopen plugins/nf.la -dlpreopen plugins/gaussian.la \

@@ -22,6 +22,38 @@ PKG_CHECK_MODULES([INIH], [inih])
 
 AC_CHECK_LIB([m], [pow])
 
+dnl MPI for `dsmc ensemble`: on when found (pkg-config ompi-c, or mpicc's own
+dnl flags), off with --without-mpi; without it the ensemble runs as one process.
+AC_ARG_WITH([mpi],
+  [AS_HELP_STRING([--without-mpi], [build `dsmc ensemble` without MPI (one process)])],
+  [], [with_mpi=check])
+have_mpi=no
+AS_IF([test "x$with_mpi" != xno],
+  [PKG_CHECK_MODULES([MPI], [ompi-c], [have_mpi=yes],
+    [AC_PATH_PROG([MPICC], [mpicc])
+     AS_IF([test -n "$MPICC"],
+       [MPI_CFLAGS=`$MPICC --showme:compile 2>/dev/null`
+        MPI_LIBS=`$MPICC --showme:link 2>/dev/null`
+        AS_IF([test -n "$MPI_LIBS"], [have_mpi=yes])])])
+   AS_IF([test "x$have_mpi" = xyes],
+     [save_CFLAGS=$CFLAGS; save_LIBS=$LIBS
+      CFLAGS="$CFLAGS $MPI_CFLAGS"; LIBS="$LIBS $MPI_LIBS"
+      AC_LINK_IFELSE([AC_LANG_PROGRAM([[#include <mpi.h>]], [[MPI_Init(0, 0); MPI_Finalize();]])],
+        [], [have_mpi=no])
+      CFLAGS=$save_CFLAGS; LIBS=$save_LIBS])
+   AS_IF([test "x$have_mpi" = xno && test "x$with_mpi" = xyes],
+     [AC_MSG_ERROR([--with-mpi given but no working MPI found: install libopenmpi-dev])])])
+AC_MSG_CHECKING([whether dsmc ensemble uses MPI])
+AC_MSG_RESULT([$have_mpi])
+AS_IF([test "x$have_mpi" = xyes],
+  [AC_DEFINE([HAVE_MPI], [1], [Define to 1 to build dsmc ensemble on MPI.])
+   AC_PATH_PROG([MPIRUN], [mpirun])],
+  [MPI_CFLAGS=; MPI_LIBS=])
+AC_SUBST([MPI_CFLAGS])
+AC_SUBST([MPI_LIBS])
+AC_SUBST([MPIRUN])
+AM_CONDITIONAL([HAVE_MPI], [test "x$have_mpi" = xyes])
+
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers], [build with ASan and UBSan])],
   [SANITIZE_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"],

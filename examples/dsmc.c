@@ -2,6 +2,7 @@
  *   dsmc run SCENE [-o OUTDIR] [SECTION.KEY=VALUE ...]
  *   dsmc check SCENE [SECTION.KEY=VALUE ...]   parse and validate only
  *   dsmc theory SCENE [SECTION.KEY=VALUE ...]  the seed's predictions for it
+ *   dsmc ensemble SCENE -o DIR [...]           replicas and sweeps (dsmc-ensemble.c)
  *   dsmc plugins                               list plugins and parameters
  *   dsmc help PLUGIN                           one plugin's parameters
  * The built-in plugins are preloaded, so the driver works uninstalled. */
@@ -13,6 +14,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "dsmc-ensemble-cmd.h"
 #include "dsmc-theory-cmd.h"
 
 static void usage(FILE *out) {
@@ -20,6 +22,7 @@ static void usage(FILE *out) {
           "usage: dsmc run SCENE [-o OUTDIR] [SECTION.KEY=VALUE ...]\n"
           "       dsmc check SCENE [SECTION.KEY=VALUE ...]\n"
           "       dsmc theory SCENE [SECTION.KEY=VALUE ...]\n"
+          "       dsmc ensemble SCENE -o DIR [--replicas R] [--sweep KEY=LIST ...]\n"
           "       dsmc plugins\n"
           "       dsmc help PLUGIN\n"
           "Scene keys are documented in doc/scene.md; overrides use SECTION.KEY=VALUE,\n"
@@ -121,6 +124,7 @@ int main(int argc, char **argv) {
     return argc < 2 ? 2 : 0;
   }
   const char *cmd = argv[1];
+  if (!strcmp(cmd, "ensemble")) return dsmc_ensemble_command(argc - 2, argv + 2);
   if (!strcmp(cmd, "plugins")) return dsmc_plugins_list(stdout) ? 1 : 0;
   if (!strcmp(cmd, "help")) {
     char err[512];

@@ -145,6 +145,11 @@ typedef struct dsmc_xoshiro_state { uint64_t s[4]; } dsmc_xoshiro_state;
  * building blocks themselves): the generator type, and stream k of a seed. */
 const gsl_rng_type *dsmc_rng_type(void);
 gsl_rng *dsmc_rng_stream(uint64_t seed, unsigned stream);
+/* Stream k of replica block `replica` (system.stream): block b starts b long
+ * jumps (2^192 steps each) after the seed's state, stream k a further k jumps
+ * (2^128 each), so no two (replica, stream) sequences overlap.  Replica 0 is
+ * dsmc_rng_stream(); the cost grows by about a microsecond per block. */
+gsl_rng *dsmc_rng_replica_stream(uint64_t seed, uint64_t replica, unsigned stream);
 
 static inline uint64_t dsmc_rotl64_(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 

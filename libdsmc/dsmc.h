@@ -48,7 +48,7 @@ const char *dsmc_strerror(int status);
 
 /* ---- scenes --------------------------------------------------------------
  * A scene is INI text (see doc/scene.md):
- *   [system]            dim, particles, seed, init
+ *   [system]            dim, particles, seed, stream, init
  *   [kernel NAME]       alpha and the kernel plugin's parameters
  *   [forcing NAME]      the forcing plugin's parameters (any number of them)
  *   [run]               collisions (per particle) or duration, dt

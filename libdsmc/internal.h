@@ -57,6 +57,7 @@ struct dsmc_scene {
   int dim;
   size_t particles;
   uint64_t seed;
+  uint64_t stream; /* replica block of the random streams (system.stream) */
   int init_kind; /* 0 maxwell, 1 uniform shell, 2 uniform cube */
   double alpha;
 };

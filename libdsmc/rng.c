@@ -1,7 +1,9 @@
 /* dsmc's random number generator: xoshiro256++ (Blackman & Vigna) exposed
  * as a gsl_rng_type, so gsl_ran_* works on it, while dsmc-plugin.h reads the
  * same state inline on the hot path.  Streams are made independent by the
- * generator's jump function (2^128 steps apart). */
+ * generator's jump function (2^128 steps apart); replicas of a whole sim are
+ * made independent by the long-jump function (2^192 steps apart), so the
+ * 2^64 replica blocks each hold 2^64 streams and no two sequences overlap. */
 #include "internal.h"
 
 #include <string.h>
@@ -35,9 +37,8 @@ static const gsl_rng_type xoshiro_type = {
 
 const gsl_rng_type *dsmc_rng_type(void) { return &xoshiro_type; }
 
-static void xoshiro_jump(dsmc_xoshiro_state *st) {
-  static const uint64_t JUMP[] = {0x180ec6d33cfd0aba, 0xd5a61266f0c9392c, 0xa9582618e03fc9aa,
-                                  0x39abdc4529b1661c};
+/* Advances the state by the jump polynomial: 2^128 (jump) or 2^192 (long jump) steps. */
+static void xoshiro_apply(dsmc_xoshiro_state *st, const uint64_t JUMP[4]) {
   uint64_t s[4] = {0, 0, 0, 0};
   gsl_rng r = {.type = NULL, .state = st};
   for (int i = 0; i < 4; i++)
@@ -49,10 +50,20 @@ static void xoshiro_jump(dsmc_xoshiro_state *st) {
   memcpy(st->s, s, sizeof s);
 }
 
-gsl_rng *dsmc_rng_stream(uint64_t seed, unsigned stream) {
+static const uint64_t JUMP[] = {0x180ec6d33cfd0aba, 0xd5a61266f0c9392c, 0xa9582618e03fc9aa,
+                                0x39abdc4529b1661c};
+static const uint64_t LONG_JUMP[] = {0x76e15d3efefdcbbf, 0xc5004e441c522fb3, 0x77710069854ee241,
+                                     0x39109bb02acbe635};
+
+gsl_rng *dsmc_rng_replica_stream(uint64_t seed, uint64_t replica, unsigned stream) {
   gsl_rng *r = gsl_rng_alloc(&xoshiro_type);
   if (!r) return NULL;
   gsl_rng_set(r, (unsigned long)seed);
-  for (unsigned k = 0; k < stream; k++) xoshiro_jump(r->state);
+  for (uint64_t k = 0; k < replica; k++) xoshiro_apply(r->state, LONG_JUMP);
+  for (unsigned k = 0; k < stream; k++) xoshiro_apply(r->state, JUMP);
   return r;
+}
+
+gsl_rng *dsmc_rng_stream(uint64_t seed, unsigned stream) {
+  return dsmc_rng_replica_stream(seed, 0, stream);
 }

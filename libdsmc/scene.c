@@ -25,6 +25,7 @@ static const key_spec ENGINE_KEYS[] = {
     {"system", "dim", "space dimension d, 1..16"},
     {"system", "particles", "number of particles N >= 2"},
     {"system", "seed", "random seed (non-negative integer), default 1"},
+    {"system", "stream", "independent replica stream of the seed (integer 0..1e7), default 0"},
     {"system", "init", "initial velocities: maxwell (default), shell, cube"},
     {"run", "collisions", "run length in collisions per particle"},
     {"run", "duration", "run length in physical time"},
@@ -628,6 +629,12 @@ int dsmc_scene_validate(dsmc_scene *sc) {
     return dsmc__fail(err, DSMC_ERANGE, "%s: system.seed = %g must be an integer",
                       dsmc__scene_find(sc, "system", "seed")->where, x);
   sc->seed = (uint64_t)x;
+  /* the cost of reaching a stream is linear in it (one long jump each) */
+  if ((st = dsmc__scene_double(sc, "system", "stream", 0, 0, 1e7, &x, err))) return st;
+  if (x != floor(x))
+    return dsmc__fail(err, DSMC_ERANGE, "%s: system.stream = %g must be an integer",
+                      dsmc__scene_find(sc, "system", "stream")->where, x);
+  sc->stream = (uint64_t)x;
   const char *init = dsmc_scene_get(sc, "system", "init");
   if (!init || !strcmp(init, "maxwell")) sc->init_kind = 0;
   else if (!strcmp(init, "shell")) sc->init_kind = 1;

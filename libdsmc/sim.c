@@ -336,9 +336,9 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
     return dsmc__fail(sim->err, DSMC_ENOMEM, "cannot allocate %zu particles in d = %d", sim->n,
                       sim->d);
   /* independent streams: 0 initial state, 1 kernel, 2 observation, 3+ forcings */
-  gsl_rng *init_rng = dsmc_rng_stream(sc->seed, 0);
-  sim->kernel_rng = dsmc_rng_stream(sc->seed, 1);
-  sim->obs_rng = dsmc_rng_stream(sc->seed, 2);
+  gsl_rng *init_rng = dsmc_rng_replica_stream(sc->seed, sc->stream, 0);
+  sim->kernel_rng = dsmc_rng_replica_stream(sc->seed, sc->stream, 1);
+  sim->obs_rng = dsmc_rng_replica_stream(sc->seed, sc->stream, 2);
   if (!init_rng || !sim->kernel_rng || !sim->obs_rng) {
     gsl_rng_free(init_rng);
     return DSMC_ENOMEM;
@@ -368,7 +368,7 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
       sim->nforcings++;
       f->desc = sim->forcing_lp[i].desc;
       f->name = f->desc->name;
-      f->rng = dsmc_rng_stream(sc->seed, 3 + (unsigned)i);
+      f->rng = dsmc_rng_replica_stream(sc->seed, sc->stream, 3 + (unsigned)i);
       if (!f->rng) return DSMC_ENOMEM;
     }
   }
