@@ -98,7 +98,8 @@ LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver
 AM_TESTS_ENVIRONMENT = \
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins:$(abs_top_builddir)/tests/plugins'; \
 	export DSMC_PLUGIN_PATH; \
-	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES;
+	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES; \
+	MPIRUN='$(MPIRUN)'; export MPIRUN;
 # every test and benchmark program links the library
 LDADD = libdsmc/libdsmc.la $(GSL_LIBS) -lm
 DSMC_TESTS = \
@@ -114,9 +115,10 @@ FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
-check_PROGRAMS = $(DSMC_TESTS)
-TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh
-dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh
+# tests/test-ensemble.sh runs the campaign checker tests/ensemble-coverage
+check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
+TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-ensemble.sh
+dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-ensemble.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.

@@ -48,7 +48,7 @@ AC_MSG_RESULT([$have_mpi])
 AS_IF([test "x$have_mpi" = xyes],
   [AC_DEFINE([HAVE_MPI], [1], [Define to 1 to build dsmc ensemble on MPI.])
    AC_PATH_PROG([MPIRUN], [mpirun])],
-  [MPI_CFLAGS=; MPI_LIBS=])
+  [MPI_CFLAGS=; MPI_LIBS=; MPIRUN=])
 AC_SUBST([MPI_CFLAGS])
 AC_SUBST([MPI_LIBS])
 AC_SUBST([MPIRUN])
