@@ -320,9 +320,9 @@ static int plan_campaign(ensemble *e, size_t **jobs, size_t *njobs, char *err) {
     }
   }
   dsmc_scene_free(sc);
-  if (c->stream_base + sweep_points(&c->sw) * c->replicas > 10000000) {
+  if (c->stream_base + sweep_points(&c->sw) * c->replicas > 1000000) {
     snprintf(err, ERRLEN,
-             "%zu points x %zu replicas from stream %" PRIu64 " exceed the 1e7 replica streams",
+             "%zu points x %zu replicas from stream %" PRIu64 " exceed the 1e6 replica streams",
              sweep_points(&c->sw), c->replicas, c->stream_base);
     return -1;
   }

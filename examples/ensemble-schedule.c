@@ -27,7 +27,10 @@ static struct {
   void *ctx;
 } queue;
 
-static int rank, size = 1, initialised_here;
+static int rank, size = 1;
+#ifdef HAVE_MPI
+static int initialised_here;
+#endif
 
 int schedule_init(int *argc, char ***argv) {
 #ifdef HAVE_MPI

@@ -148,7 +148,7 @@ gsl_rng *dsmc_rng_stream(uint64_t seed, unsigned stream);
 /* Stream k of replica block `replica` (system.stream): block b starts b long
  * jumps (2^192 steps each) after the seed's state, stream k a further k jumps
  * (2^128 each), so no two (replica, stream) sequences overlap.  Replica 0 is
- * dsmc_rng_stream(); the cost grows by about a microsecond per block. */
+ * dsmc_rng_stream(); reaching block b costs b long jumps (about 1 us each). */
 gsl_rng *dsmc_rng_replica_stream(uint64_t seed, uint64_t replica, unsigned stream);
 
 static inline uint64_t dsmc_rotl64_(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }

@@ -25,7 +25,7 @@ static const key_spec ENGINE_KEYS[] = {
     {"system", "dim", "space dimension d, 1..16"},
     {"system", "particles", "number of particles N >= 2"},
     {"system", "seed", "random seed (non-negative integer), default 1"},
-    {"system", "stream", "independent replica stream of the seed (integer 0..1e7), default 0"},
+    {"system", "stream", "independent replica stream of the seed (integer 0..1e6), default 0"},
     {"system", "init", "initial velocities: maxwell (default), shell, cube"},
     {"run", "collisions", "run length in collisions per particle"},
     {"run", "duration", "run length in physical time"},
@@ -630,7 +630,7 @@ int dsmc_scene_validate(dsmc_scene *sc) {
                       dsmc__scene_find(sc, "system", "seed")->where, x);
   sc->seed = (uint64_t)x;
   /* the cost of reaching a stream is linear in it (one long jump each) */
-  if ((st = dsmc__scene_double(sc, "system", "stream", 0, 0, 1e7, &x, err))) return st;
+  if ((st = dsmc__scene_double(sc, "system", "stream", 0, 0, 1e6, &x, err))) return st;
   if (x != floor(x))
     return dsmc__fail(err, DSMC_ERANGE, "%s: system.stream = %g must be an integer",
                       dsmc__scene_find(sc, "system", "stream")->where, x);

@@ -86,6 +86,9 @@ check "and the other points complete with every replica" "[ \$(awk -F'\t' 'NR > 
 check "no NaN or Inf in any merged file" "! grep -rqiE 'nan|inf' '$tmp/k1' --include=*.tsv"
 check "no temporary or .part folder is left" "[ -z \"\$(ls -A '$tmp/k1' | grep -v -e '^point-000[0-5]$' -e '^summary.tsv$' -e '^campaign.ini$')\" ]"
 check "merged histogram counts are the sums of the replicas' counts" "[ \"\$(awk -F'\t' 'FNR > 1 { s += \$6 } END { print s }' '$tmp'/k1/point-0000/r0?/histogram.tsv)\" = \"\$(awk -F'\t' 'NR > 1 { s += \$6 } END { print s }' '$tmp/k1/point-0000/histogram.tsv')\" ]"
+$dsmc run "$tmp/wn.ini" -o "$tmp/plain" kernel.alpha=0.3 system.particles=200 >/dev/null 2>&1
+check "replica 0 of point 0 is the plain dsmc run (stream 0)" "cmp -s '$tmp/plain/timeseries.tsv' '$tmp/k1/point-0000/r00/timeseries.tsv'"
+check "and replica 1 differs from it" "! cmp -s '$tmp/k1/point-0000/r01/timeseries.tsv' '$tmp/k1/point-0000/r00/timeseries.tsv'"
 check "replica r of point k ran with system.stream = 3 k + r" "[ \"\$(cut -f2 '$tmp/k1/point-0003/replicas.tsv' | tr '\n' ' ')\" = 'stream 9 10 11 ' ]"
 if [ -n "$mpirun" ]; then
   fingerprint "$tmp/k1" >"$tmp/k1.fp"
