@@ -20,6 +20,7 @@
 enum { TAG_REQUEST = 1, TAG_ASSIGN = 2 };
 
 static struct {
+  int active; /* rank 0 is inside schedule_run */
   const size_t *jobs;
   size_t njobs, next;
   int workers_left; /* ranks other than 0 not yet told to stop */
@@ -83,7 +84,7 @@ static void serve_one(int source) {
 
 void schedule_poll(void) {
 #ifdef HAVE_MPI
-  if (rank != 0 || !queue.jobs) return;
+  if (rank != 0 || !queue.active) return;
   for (;;) {
     int flag = 0;
     MPI_Status status;
@@ -117,7 +118,8 @@ void schedule_run(const size_t *jobs, size_t njobs, schedule_fn run, schedule_fn
     return;
   }
 #endif
-  queue.jobs = jobs ? jobs : (const size_t *)"";
+  queue.active = 1;
+  queue.jobs = jobs;
   queue.njobs = njobs;
   queue.next = 0;
   queue.workers_left = size - 1;
@@ -133,5 +135,5 @@ void schedule_run(const size_t *jobs, size_t njobs, schedule_fn run, schedule_fn
     schedule_poll();
     if (queue.workers_left > 0) nap();
   }
-  queue.jobs = NULL;
+  queue.active = 0;
 }

@@ -22,7 +22,7 @@ cp "$W/summary.tsv" "$TOP/doc/results/campaign-a2-maxwell-3d.tsv"
 EX=$TOP/doc/results/campaign-a2-maxwell-3d-exact.tsv
 printf 'alpha\ta2_exact\n' > "$EX"
 for i in $(seq 0 50); do
-  a=$(echo "scale=4; $i / 50" | bc)
+  a=$(printf "%.2f" "$(echo "$i / 50" | bc -l)")
   a2=$("$DSMC" theory "$SC" kernel.alpha="$a" | sed -n 's/.*exact <c^4>\/<c^2>^2 = [0-9.]*, a2 = \([-0-9.e]*\).*/\1/p')
   [ -n "$a2" ] && printf '%s\t%s\n' "$a" "$a2" >> "$EX"
 done
