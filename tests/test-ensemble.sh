@@ -161,8 +161,8 @@ check "a range with step 0 is refused" "[ $rc -eq 2 ] && grep -q 'STEP must be >
 # ---- honest errors: coverage of the exact a2 over 20 independent points ----
 # alpha = 0.5 with D = lambda_2/4 starts at the steady temperature, so only
 # the shape relaxes (a few collisions): the average from 15 collisions on
-# carries no transient.  N = 3000 keeps the O(1/N) bias of a2 (about
-# -0.002/N x 1000) well under its standard error (about 0.003).
+# carries no transient.  N = 3000 keeps the O(1/N) bias of a2 (measured
+# -0.0019 +- 0.0017 at N = 1000) under its standard error (about 0.003).
 if [ -n "$mpirun" ]; then k=2; else k=1; fi
 ensemble $k "$tmp/wn.ini" -o "$tmp/cov" --replicas 6 --sweep system.seed=1:20:1 \
   system.particles=3000 run.collisions=50 --average-from 15 >"$tmp/cov.log" 2>&1
