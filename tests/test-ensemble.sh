@@ -126,13 +126,13 @@ check "nf theta = 3 (runaway): both replicas fail with 'heating without bound'" 
 check "nf theta = 2 (marginal) completes beside it" "grep -q '^0	2	2	0	' '$tmp/nf/summary.tsv'"
 
 # ---- resume after a kill; a different campaign is refused ----
-rargs="--replicas 2 --sweep system.particles=200,3000,3000,3000 run.collisions=30"
+rargs="--replicas 2 --sweep system.particles=200,20000,20000,20000 run.collisions=30"
 ensemble 1 "$tmp/wn.ini" -o "$tmp/ref" $rargs >/dev/null 2>&1
 $dsmc ensemble "$tmp/wn.ini" -o "$tmp/res" $rargs >"$tmp/res1.log" 2>&1 &
 pid=$!
 i=0
-while [ $i -lt 600 ] && ! grep -q 'point 1 of 4 done' "$tmp/res1.log" 2>/dev/null; do
-  sleep 0.1
+while [ $i -lt 1200 ] && ! grep -q 'point 1 of 4 done' "$tmp/res1.log" 2>/dev/null; do
+  sleep 0.05
   i=$((i + 1))
 done
 kill -9 $pid 2>/dev/null
@@ -148,6 +148,12 @@ fingerprint "$tmp/res" >"$tmp/res.fp"
 check "and the resumed campaign equals an uninterrupted one" "cmp -s '$tmp/ref.fp' '$tmp/res.fp'"
 ensemble 1 "$tmp/wn.ini" -o "$tmp/res" $rargs >"$tmp/res3.log" 2>&1
 check "a third run has nothing left to do" "grep -q '0 jobs to run' '$tmp/res3.log'"
+# a point caught with one replica unfinished: only that replica runs again
+mv "$tmp/res/point-0001" "$tmp/res/.point-0001.part"
+rm "$tmp/res/.point-0001.part/r01/replica.tsv" "$tmp/res/.point-0001.part/point.tsv" "$tmp/res/summary.tsv"
+ensemble 1 "$tmp/wn.ini" -o "$tmp/res" $rargs >"$tmp/res4.log" 2>&1
+fingerprint "$tmp/res" >"$tmp/res4.fp"
+check "a finished replica of an unfinished point is reused (1 job), same files" "grep -q ', 1 jobs to run' '$tmp/res4.log' && cmp -s '$tmp/ref.fp' '$tmp/res4.fp'"
 ensemble 1 "$tmp/wn.ini" -o "$tmp/res" --replicas 3 >"$tmp/other.log" 2>&1
 rc=$?
 check "another campaign in the same folder is refused (exit 2, says why)" "[ $rc -eq 2 ] && grep -q 'holds another campaign' '$tmp/other.log'"
