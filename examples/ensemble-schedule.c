@@ -1,7 +1,10 @@
 /* Spreading jobs over MPI ranks with dynamic balance.  Rank 0 keeps the
- * queue and also computes: between observations of its own job it answers
- * the other ranks (schedule_poll), which ask for one job at a time and
- * report it done with the next request.  Results travel through files in
+ * queue; the other ranks ask for one job at a time and report it done with
+ * the next request.  On few ranks rank 0 also computes, answering between
+ * two observations of its own job (schedule_poll); from
+ * SCHEDULE_COORDINATOR_RANKS ranks on it only coordinates, since one core
+ * in 16 is cheap and its answers then come within a millisecond whatever
+ * the scene's observation interval.  Results travel through files in
  * the campaign folder (a cluster's shared file system), so the messages
  * carry only job numbers.  A rank waiting for work polls with short sleeps
  * instead of spinning in a blocking receive, so idle ranks leave the
@@ -18,6 +21,7 @@
 #include "ensemble.h"
 
 enum { TAG_REQUEST = 1, TAG_ASSIGN = 2 };
+#define SCHEDULE_COORDINATOR_RANKS 16
 
 static struct {
   int active; /* rank 0 is inside schedule_run */
@@ -125,7 +129,7 @@ void schedule_run(const size_t *jobs, size_t njobs, schedule_fn run, schedule_fn
   queue.workers_left = size - 1;
   queue.done = done;
   queue.ctx = ctx;
-  while (queue.next < queue.njobs) {
+  while (size < SCHEDULE_COORDINATOR_RANKS && queue.next < queue.njobs) {
     size_t job = queue.jobs[queue.next++];
     run(job, ctx);
     done(job, ctx);

@@ -1,8 +1,9 @@
 #!/bin/sh
 # dsmc ensemble: a campaign of replicas over a sweep, on 1, 2 and 3 MPI ranks.
-#  - K = 1, 2, 3 ranks give byte-identical merged files (every file but the
-#    measured cpu_s column), because replica r of point k always draws from
-#    stream block k R + r whatever rank runs it;
+#  - K = 1, 2, 3 and 16 ranks (from 16 on, rank 0 only coordinates) give
+#    byte-identical merged files (every file but the measured cpu_s column),
+#    because replica r of point k always draws from stream block k R + r
+#    whatever rank runs it;
 #  - a replica that fails (a sweep value out of range, a runaway forcing) is
 #    reported in summary.tsv with its message and the other points complete;
 #  - a campaign killed mid-way keeps its finished points, and rerunning the
@@ -73,7 +74,7 @@ EOF
 # ---- K = 1, 2, 3: identical merged files; a failing point reported ----
 sweep="--sweep kernel.alpha=0.3,0.7,1.5 --sweep system.particles=200,400"
 ranks="1"
-[ -n "$mpirun" ] && ranks="1 2 3"
+[ -n "$mpirun" ] && ranks="1 2 3 16"
 for k in $ranks; do
   ensemble "$k" "$tmp/wn.ini" -o "$tmp/k$k" --replicas 3 $sweep >"$tmp/k$k.log" 2>&1
   eval "rc$k=$?"
@@ -92,7 +93,7 @@ check "and replica 1 differs from it" "! cmp -s '$tmp/k1/point-0000/r01/timeseri
 check "replica r of point k ran with system.stream = 3 k + r" "[ \"\$(cut -f2 '$tmp/k1/point-0003/replicas.tsv' | tr '\n' ' ')\" = 'stream 9 10 11 ' ]"
 if [ -n "$mpirun" ]; then
   fingerprint "$tmp/k1" >"$tmp/k1.fp"
-  for k in 2 3; do
+  for k in 2 3 16; do
     fingerprint "$tmp/k$k" >"$tmp/k$k.fp"
     check "K = $k ranks: merged files byte-identical to K = 1 (cpu_s aside)" "cmp -s '$tmp/k1.fp' '$tmp/k$k.fp' && [ \$(wc -l <'$tmp/k1.fp') -gt 300 ]"
   done
@@ -100,6 +101,7 @@ if [ -n "$mpirun" ]; then
 else
   skip "K = 2 ranks: built without MPI"
   skip "K = 3 ranks: built without MPI"
+  skip "K = 16 ranks: built without MPI"
   skip "K = 3 reports 3 ranks: built without MPI"
 fi
 
