@@ -53,8 +53,8 @@ static const char *init_name(int kind) {
 }
 
 static void put_scene(FILE *fp, const dsmc_scene *sc, const dsmc_plan *pl) {
-  fprintf(fp, "[system]\ndim = %d\nparticles = %zu\nseed = %" PRIu64 "\ninit = %s\n", sc->dim,
-          sc->particles, sc->seed, init_name(sc->init_kind));
+  fprintf(fp, "[system]\ndim = %d\nparticles = %zu\nseed = %" PRIu64 "\nstream = %" PRIu64
+          "\ninit = %s\n", sc->dim, sc->particles, sc->seed, sc->stream, init_name(sc->init_kind));
   for (size_t k = 0; k < sc->nplugins; k++)
     if (sc->plugins[k].kind == DSMC_PLUGIN_KERNEL) put_plugin(fp, &sc->plugins[k]);
   for (size_t k = 0; k < sc->nplugins; k++)
