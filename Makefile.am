@@ -92,7 +92,8 @@ LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver
 AM_TESTS_ENVIRONMENT = \
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins:$(abs_top_builddir)/tests/plugins'; \
 	export DSMC_PLUGIN_PATH; \
-	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES;
+	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES; \
+	PYTHON='$(PYTHON)'; export PYTHON;
 # every test and benchmark program links the library
 LDADD = libdsmc/libdsmc.la $(GSL_LIBS) -lm
 DSMC_TESTS = \
@@ -109,8 +110,8 @@ FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
-TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh
-dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh
+TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-python.sh
+dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-python.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.
@@ -137,5 +138,25 @@ EXTRA_PROGRAMS = tests/bench/bench-kernels
 tests_bench_bench_kernels_SOURCES = tests/bench/bench-kernels.c
 bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
-CLEANFILES = $(EXTRA_PROGRAMS)
+CLEANFILES = $(EXTRA_PROGRAMS) python/dsmc/_config.py
 .PHONY: bench
+
+# ---- Python bindings: the dsmc package (python/dsmc) over the public C API ----
+# _config.py records where libdsmc is installed, so the installed package
+# loads that library; the build tree's tests use $DSMC_LIBRARY instead.
+if HAVE_PYTHON
+dsmcpythondir = $(pythondir)/dsmc
+dsmcpython_PYTHON = python/dsmc/__init__.py python/dsmc/_capi.py python/dsmc/errors.py \
+	python/dsmc/plugins.py python/dsmc/scene.py python/dsmc/sim.py python/dsmc/theory.py
+nodist_dsmcpython_PYTHON = python/dsmc/_config.py
+noinst_DATA = python/dsmc/_config.py
+endif
+python/dsmc/_config.py: Makefile
+	$(AM_V_GEN)$(MKDIR_P) python/dsmc && \
+	{ echo '"""Written by make: where the installed libdsmc is."""'; \
+	  echo 'LIBDIR = "$(libdir)"'; echo 'PLUGINDIR = "$(pkglibdir)"'; \
+	  echo 'VERSION = "$(VERSION)"'; } >$@-t && mv $@-t $@
+# the C side of the Python tests: struct layouts and theory values
+check_PROGRAMS += tests/python/oracle
+tests_python_oracle_SOURCES = tests/python/oracle.c
+EXTRA_DIST += tests/python examples/python

@@ -22,6 +22,28 @@ PKG_CHECK_MODULES([INIH], [inih])
 
 AC_CHECK_LIB([m], [pow])
 
+dnl Python bindings (python/dsmc).  Debian's /usr/bin/python3 sees
+dnl python3-numpy; a python3 earlier on PATH (pyenv) may not, so unless
+dnl PYTHON is given, take the first of these that imports numpy.
+AS_IF([test -z "$PYTHON"],
+  [for dsmc_python in /usr/bin/python3 python3; do
+     AS_IF([$dsmc_python -c 'import numpy' >/dev/null 2>&1], [PYTHON=$dsmc_python; break])
+   done])
+AM_PATH_PYTHON([3.7], [], [:])
+AM_CONDITIONAL([HAVE_PYTHON], [test "$PYTHON" != :])
+dnl Debian's python (scheme posix_local) searches PREFIX/lib/pythonX.Y/dist-packages
+dnl for /usr/local and /usr/lib/python3/dist-packages, not the site-packages
+dnl automake picks; install where `import dsmc` will find the package.
+AS_IF([test "$PYTHON" != : && $PYTHON -c 'import sys, sysconfig
+sys.exit(sysconfig.get_default_scheme() != "posix_local")' >/dev/null 2>&1],
+  [AS_CASE([$prefix],
+    [/usr], [pythondir='${PYTHON_PREFIX}/lib/python3/dist-packages'],
+    [pythondir="\${PYTHON_PREFIX}/lib/python$PYTHON_VERSION/dist-packages"])])
+AC_MSG_CHECKING([whether $PYTHON imports numpy (needed by the Python package's tests)])
+AS_IF([test "$PYTHON" != : && $PYTHON -c 'import numpy' >/dev/null 2>&1],
+  [AC_MSG_RESULT([yes])],
+  [AC_MSG_RESULT([no: the Python tests will be skipped])])
+
 AC_ARG_ENABLE([sanitizers],
   [AS_HELP_STRING([--enable-sanitizers], [build with ASan and UBSan])],
   [SANITIZE_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"],

@@ -1,0 +1,43 @@
+"""dsmc: Python bindings of libdsmc, Direct Simulation Monte Carlo of
+dissipative granular gases, over the public C API (ctypes) with numpy.
+
+    import dsmc
+    with dsmc.Sim(dsmc.Scene.from_file("scene.ini")) as sim:
+        sim.step_collisions(10)
+        print(sim.state.temperature, sim.a2(), sim.moments([1, 3, 4]))
+        c = sim.velocities()            # (N, d) float64, scaled c = v / v0
+
+    dsmc.theory.lambda_s(2, 1, np.linspace(0, 1, 11), 4)   # broadcasts
+
+See doc/python.md for the reference."""
+from . import _capi, theory
+from .errors import (ABIError, DsmcError, FileError, InvalidArgument, NumericError,
+                     OutOfMemory, PluginError, RangeError, SceneError, SceneInvalidError,
+                     SceneRangeError, UnstableError, VersionError, strerror)
+from .plugins import Param, Plugin, plugin, plugins
+from .scene import Scene
+from .sim import Histogram, Sim, Stability, State, Work
+
+OK, EINVAL, ENOMEM, ESCENE, ERANGE, ENOPLUGIN, EABI, EIO, ENUMERIC, EVERSION, EUNSTABLE = (
+    _capi.OK, _capi.EINVAL, _capi.ENOMEM, _capi.ESCENE, _capi.ERANGE, _capi.ENOPLUGIN,
+    _capi.EABI, _capi.EIO, _capi.ENUMERIC, _capi.EVERSION, _capi.EUNSTABLE)
+
+#: Path of the libdsmc shared library in use.
+library_path = _capi.LIBRARY_PATH
+
+
+def version():
+    """The run-time libdsmc version as a string, e.g. '0.1.0'."""
+    return _capi.text(_capi.lib.dsmc_version_string())
+
+
+__version__ = version()
+if _capi.lib.dsmc_version() // 10000 != _capi.VERSION_MAJOR:
+    raise ImportError("dsmc: this package binds libdsmc %d.x, but %s is libdsmc %s"
+                      % (_capi.VERSION_MAJOR, library_path, __version__))
+
+__all__ = ["Scene", "Sim", "State", "Work", "Stability", "Histogram", "Plugin", "Param",
+           "plugins", "plugin", "theory", "version", "strerror", "DsmcError",
+           "InvalidArgument", "OutOfMemory", "SceneError", "SceneRangeError",
+           "SceneInvalidError", "RangeError", "PluginError", "ABIError", "FileError",
+           "NumericError", "VersionError", "UnstableError"]

@@ -1,0 +1,337 @@
+"""Simulations: step, observe (numpy arrays), run a whole scene."""
+import ctypes
+import dataclasses
+import numbers
+import os
+
+import numpy as np
+
+from . import _capi
+from .errors import Messages, error, strerror
+from .scene import as_scene
+
+lib = _capi.lib
+_PD = ctypes.POINTER(ctypes.c_double)
+
+
+def _ptr(a):
+    return a.ctypes.data_as(_PD)
+
+
+def _exponents(s, dim):
+    """Exponents as a contiguous float64 array; each must be > -d."""
+    arr = np.ascontiguousarray(s, dtype=np.float64)
+    if not np.all(arr > -dim):  # also catches NaN
+        bad = arr[~(arr > -dim)].ravel()[0]
+        raise _range("moment exponent s = %r must exceed -d = %d" % (float(bad), -dim))
+    return arr
+
+
+def _range(msg):
+    return error(_capi.ERANGE, msg)
+
+
+def _number(x, what):
+    if isinstance(x, (bool, np.bool_)) or not isinstance(x, numbers.Real):
+        raise TypeError("%s must be a real number, not %s" % (what, type(x).__name__))
+    return float(x)
+
+
+@dataclasses.dataclass(frozen=True)
+class State:
+    """dsmc_state: physical time and temperature (also as logarithms),
+    collisions per particle, counters and energy budget per particle."""
+    dim: int
+    particles: int
+    time: float
+    log_time: float
+    collisions: float
+    temperature: float
+    log_v0: float
+    candidates: float
+    accepted: float
+    energy_lost: float
+    energy_injected: float
+
+    @classmethod
+    def _from_c(cls, st):
+        return cls(**{f.name: getattr(st, f.name) for f in dataclasses.fields(cls)})
+
+
+@dataclasses.dataclass(frozen=True)
+class Work:
+    """dsmc_work: how much each part of the pipeline has done."""
+    batches: int
+    forcing_calls: int
+    moment_evals: int
+    pair_evals: int
+    hist_evals: int
+
+
+@dataclasses.dataclass(frozen=True)
+class Stability:
+    """dsmc_stability: the stability monitor's verdict ('steady', 'cooling',
+    'heating', 'undetermined') and its fit; `summary` is the library's line."""
+    verdict: str
+    runaway: bool
+    samples: int
+    window: float
+    change: float
+    change_err: float
+    rate: float
+    rate_early: float
+    rate_late: float
+    summary: str
+
+
+class Histogram:
+    """A speed histogram f(c) on logarithmic bins (dsmc_hist), accumulated
+    over snapshots of one or more sims; the arrays are numpy copies."""
+
+    def __init__(self, dim, cmin=1e-3, cmax=100.0, bins_per_decade=20):
+        self._ptr = None
+        if isinstance(dim, bool) or not isinstance(dim, numbers.Integral):
+            raise TypeError("dim must be an integer")
+        if isinstance(bins_per_decade, bool) or not isinstance(bins_per_decade, numbers.Integral):
+            raise TypeError("bins_per_decade must be an integer")
+        if not (-2**31 <= dim < 2**31 and -2**31 <= bins_per_decade < 2**31):
+            raise error(_capi.EINVAL, "histogram: dim or bins_per_decade out of range")
+        p = ctypes.c_void_p()
+        st = lib.dsmc_hist_new(int(dim), _number(cmin, "cmin"), _number(cmax, "cmax"),
+                               int(bins_per_decade), ctypes.byref(p))
+        if st:
+            raise error(st, "histogram(dim=%d, cmin=%g, cmax=%g, bins_per_decade=%d): %s"
+                        % (dim, cmin, cmax, bins_per_decade, strerror(st)))
+        self._ptr = p
+        self.dim = int(dim)
+
+    def _handle(self):
+        if not self._ptr:
+            raise ValueError("the histogram is closed")
+        return self._ptr
+
+    def accumulate(self, sim):
+        """Adds one snapshot of sim's scaled speeds."""
+        h = self._handle()
+        st = lib.dsmc_hist_accumulate(h, sim._handle())
+        if st:
+            raise error(st, "histogram: accumulate: %s (the sim's dim is %d, the histogram's %d)"
+                        % (strerror(st), sim.dim, self.dim))
+        return self
+
+    @property
+    def snapshots(self):
+        return lib.dsmc_hist_snapshots(self._handle())
+
+    def __len__(self):
+        return lib.dsmc_hist_bins(self._handle())
+
+    def arrays(self):
+        """dict of numpy float64 arrays, one entry per bin: c_lo, c_hi, c (the
+        geometric bin centre), f (density, integral over d^d c is 1), f_err
+        (Poisson standard error), count."""
+        h = self._handle()
+        n = lib.dsmc_hist_bins(h)
+        cols = {k: np.empty(n) for k in ("c_lo", "c_hi", "f", "f_err", "count")}
+        vals = [ctypes.c_double() for _ in range(5)]
+        for k in range(n):
+            st = lib.dsmc_hist_bin(h, k, *[ctypes.byref(v) for v in vals])
+            if st:
+                raise error(st, "histogram bin %d: %s" % (k, strerror(st)))
+            for name, v in zip(("c_lo", "c_hi", "f", "f_err", "count"), vals):
+                cols[name][k] = v.value
+        cols["c"] = np.sqrt(cols["c_lo"] * cols["c_hi"])
+        return cols
+
+    def close(self):
+        if getattr(self, "_ptr", None):
+            lib.dsmc_hist_free(self._ptr)
+            self._ptr = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        self.close()
+
+
+class Sim:
+    """A simulation created from a scene (a dsmc.Scene, a dict of sections
+    or a scene file path).  The scene may be closed afterwards.  Use as a
+    context manager, or call close(), to free the C sim at a known point."""
+
+    def __init__(self, scene):
+        self._ptr = None
+        sc, owned = as_scene(scene)
+        try:
+            p = ctypes.c_void_p()
+            h = sc._handle()
+            sc._msg.call("create", lambda: lib.dsmc_sim_create(h, ctypes.byref(p)), scene=True)
+            self._ptr = p
+            self._pairs = int(float(sc.get("observe", "pairs", "100000")))
+        finally:
+            if owned:
+                sc.close()
+        self._msg = Messages(lambda: _capi.text(lib.dsmc_sim_errmsg(self._ptr)))
+        st = self._state()
+        self.dim, self.particles = st.dim, st.particles
+
+    def _handle(self):
+        if not self._ptr:
+            raise ValueError("the sim is closed")
+        return self._ptr
+
+    def _call(self, what, fn, *args):
+        h = self._handle()
+        return self._msg.call(what, lambda: fn(h, *args))
+
+    # ---- stepping ----
+    def step(self, duration):
+        """Advances by a physical duration; returns the new state."""
+        self._call("step", lib.dsmc_sim_step, _number(duration, "duration"))
+        return self.state
+
+    def step_collisions(self, per_particle):
+        """Advances by this many collisions per particle; returns the new state."""
+        self._call("step_collisions", lib.dsmc_sim_step_collisions,
+                   _number(per_particle, "per_particle"))
+        return self.state
+
+    def run(self, outdir, progress=None):
+        """Runs the scene's [run] and [observe] sections, writing the TSV files
+        into outdir.  progress(fraction, state) is called after each
+        observation; an exception it raises is re-raised when the run ends
+        (the C run cannot be interrupted from the callback)."""
+        raised = []
+
+        def trampoline(fraction, st, user_data):
+            if raised:
+                return
+            try:
+                progress(fraction, State._from_c(st.contents))
+            except BaseException as e:  # never let an exception cross into C
+                raised.append(e)
+
+        if progress is not None and not callable(progress):
+            raise TypeError("progress must be callable")
+        cb = _capi.PROGRESS_FN(trampoline) if progress else _capi.PROGRESS_FN()
+        path = _capi.cstr(os.fspath(outdir) if isinstance(outdir, os.PathLike) else outdir,
+                          "outdir")
+        self._call("run", lib.dsmc_sim_run, path, cb, None)
+        if raised:
+            raise raised[0]
+        return self.state
+
+    # ---- observing ----
+    def _state(self):
+        st = _capi.dsmc_state()
+        self._call("state", lib.dsmc_sim_state, ctypes.byref(st))
+        return st
+
+    @property
+    def state(self):
+        return State._from_c(self._state())
+
+    @property
+    def work(self):
+        w = _capi.dsmc_work()
+        self._call("work", lib.dsmc_sim_work, ctypes.byref(w))
+        return Work(**{f.name: getattr(w, f.name) for f in dataclasses.fields(Work)})
+
+    def moments(self, s):
+        """Scaled moments <c^s>, c = v/v0, for each exponent in s (any shape;
+        a scalar gives a float).  Each s must exceed -d."""
+        arr = _exponents(s, self.dim)
+        out = np.empty_like(arr)
+        self._call("moments", lib.dsmc_sim_moments, _ptr(arr), arr.size, _ptr(out))
+        return float(out) if out.ndim == 0 else out
+
+    def a2(self):
+        """Sonine coefficient a2 = d/(d+2) <c^4>/<c^2>^2 - 1."""
+        out = ctypes.c_double()
+        self._call("a2", lib.dsmc_sim_a2, ctypes.byref(out))
+        return out.value
+
+    def pair_moments(self, s, pairs=None):
+        """Pair moments <<g^s>> of scaled relative speeds from `pairs` random
+        pairs (default: the scene's observe.pairs): returns (values, errors),
+        the standard errors in the second array, both shaped like s."""
+        arr = _exponents(s, self.dim)
+        if pairs is None:
+            pairs = self._pairs
+        if isinstance(pairs, bool) or not isinstance(pairs, numbers.Integral):
+            raise TypeError("pairs must be an integer")
+        if not 2 <= pairs < 2**63:
+            raise error(_capi.EINVAL, "pair_moments: pairs = %d must be >= 2" % pairs)
+        out, err = np.empty_like(arr), np.empty_like(arr)
+        self._call("pair_moments", lib.dsmc_sim_pair_moments, _ptr(arr), arr.size, int(pairs),
+                   _ptr(out), _ptr(err))
+        if out.ndim == 0:
+            return float(out), float(err)
+        return out, err
+
+    def velocities(self, out=None):
+        """The scaled velocities c_i = v_i / v0 as an (N, d) float64 array: a
+        new copy, or written into `out` (C-contiguous float64, shape (N, d))."""
+        shape = (self.particles, self.dim)
+        if out is None:
+            out = np.empty(shape)
+        elif not (isinstance(out, np.ndarray) and out.dtype == np.float64
+                  and out.shape == shape and out.flags.c_contiguous and out.flags.writeable):
+            raise ValueError("out must be a writeable C-contiguous float64 array of shape %s"
+                             % (shape,))
+        self._call("velocities", lib.dsmc_sim_velocities, _ptr(out), out.size)
+        return out
+
+    def set_velocities(self, v):
+        """Replaces the velocities by v, shape (N, d), in physical units; the
+        library removes the total momentum."""
+        arr = np.ascontiguousarray(v, dtype=np.float64)
+        shape = (self.particles, self.dim)
+        if arr.shape != shape and not (self.dim == 1 and arr.shape == shape[:1]):
+            raise ValueError("velocities must have shape %s, not %s" % (shape, arr.shape))
+        self._call("set_velocities", lib.dsmc_sim_set_velocities, _ptr(arr), arr.size)
+
+    def histogram(self, cmin=1e-3, cmax=100.0, bins_per_decade=20):
+        """A Histogram holding one snapshot of this sim's scaled speeds."""
+        return Histogram(self.dim, cmin, cmax, bins_per_decade).accumulate(self)
+
+    def stability(self):
+        """The stability monitor's verdict on the run so far."""
+        s = _capi.dsmc_stability()
+        self._call("stability", lib.dsmc_sim_stability, ctypes.byref(s))
+        buf = ctypes.create_string_buffer(256)
+        summary = _capi.text(lib.dsmc_stability_format(ctypes.byref(s), buf, len(buf)))
+        return Stability(verdict=_capi.STABILITY_VERDICTS.get(s.verdict, str(s.verdict)),
+                         runaway=bool(s.runaway), samples=s.samples, window=s.window,
+                         change=s.change, change_err=s.change_err, rate=s.rate,
+                         rate_early=s.rate_early, rate_late=s.rate_late, summary=summary)
+
+    @property
+    def errmsg(self):
+        return _capi.text(lib.dsmc_sim_errmsg(self._handle()))
+
+    # ---- lifetime ----
+    def close(self):
+        if getattr(self, "_ptr", None):
+            lib.dsmc_sim_free(self._ptr)
+            self._ptr = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def __del__(self):
+        self.close()
+
+    def __repr__(self):
+        if not self._ptr:
+            return "<dsmc.Sim (closed)>"
+        st = self.state
+        return "<dsmc.Sim d=%d N=%d collisions=%.6g t=%.6g>" % (
+            st.dim, st.particles, st.collisions, st.time)
