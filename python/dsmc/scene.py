@@ -48,11 +48,16 @@ def _flatten(sections):
             raise TypeError("scene section [%s] must be a mapping of keys to values" % section)
         if section in PLUGIN_KINDS and keys and all(hasattr(v, "items") for v in keys.values()):
             for plugin, params in keys.items():
-                for key, value in params.items():
-                    yield "%s %s" % (section, plugin), key, value
+                yield from _keys("%s %s" % (section, plugin), params)
         else:
-            for key, value in keys.items():
-                yield _section_name(section), key, value
+            yield from _keys(_section_name(section), keys)
+
+
+def _keys(section, keys):
+    if not keys:  # a section with no keys, e.g. [kernel hard] with defaults
+        yield section, None, None
+    for key, value in keys.items():
+        yield section, key, value
 
 
 class Scene:
@@ -78,7 +83,10 @@ class Scene:
         try:
             for part in (sections or {}), more:
                 for section, key, value in _flatten(part):
-                    self.set(section, key, value)
+                    if key is None:
+                        self.load_string("[%s]\n" % section, "<dict>")
+                    else:
+                        self.set(section, key, value)
         except BaseException:
             self.close()
             raise

@@ -20,7 +20,7 @@ def _ptr(a):
 
 def _exponents(s, dim):
     """Exponents as a contiguous float64 array; each must be > -d."""
-    arr = np.ascontiguousarray(s, dtype=np.float64)
+    arr = np.array(s, dtype=np.float64, order="C")  # a copy; keeps a scalar 0-d
     if not np.all(arr > -dim):  # also catches NaN
         bad = arr[~(arr > -dim)].ravel()[0]
         raise _range("moment exponent s = %r must exceed -d = %d" % (float(bad), -dim))

@@ -2,7 +2,6 @@
 test method), so that automake's TAP driver counts every Python test."""
 import os
 import sys
-import time
 import unittest
 
 
@@ -15,27 +14,32 @@ class TapResult(unittest.TextTestResult):
         self.n += 1
         print("%s %d - %s%s" % ("ok" if ok else "not ok", self.n, test.id(), note), flush=True)
 
-    def _details(self, err):
-        for line in self._exc_info_to_string(err, None).splitlines():
+    def _details(self, err, test):
+        for line in self._exc_info_to_string(err, test).splitlines():
             print("# " + line)
 
+    @staticmethod
+    def _cpu():
+        t = os.times()  # this process and the examples it ran
+        return t.user + t.system + t.children_user + t.children_system
+
     def startTest(self, test):
-        self._t0 = time.process_time()
+        self._t0 = self._cpu()
         super().startTest(test)
 
     def addSuccess(self, test):
         super().addSuccess(test)
-        self._line(True, test, " (%.2f s CPU)" % (time.process_time() - self._t0))
+        self._line(True, test, " (%.2f s CPU)" % (self._cpu() - self._t0))
 
     def addFailure(self, test, err):
         super().addFailure(test, err)
         self._line(False, test)
-        self._details(err)
+        self._details(err, test)
 
     def addError(self, test, err):
         super().addError(test, err)
         self._line(False, test)
-        self._details(err)
+        self._details(err, test)
 
     def addSkip(self, test, reason):
         super().addSkip(test, reason)
