@@ -131,12 +131,15 @@ _PROTOTYPES = {
     "dsmc_sim_step": (i, [P, d]),
     "dsmc_sim_step_collisions": (i, [P, d]),
     "dsmc_sim_state": (i, [P, POINTER(dsmc_state)]),
+    "dsmc_sim_state_sized": (i, [P, POINTER(dsmc_state), z]),
     "dsmc_sim_work": (i, [P, POINTER(dsmc_work)]),
+    "dsmc_sim_work_sized": (i, [P, POINTER(dsmc_work), z]),
     "dsmc_sim_moments": (i, [P, pd, z, pd]),
     "dsmc_sim_a2": (i, [P, pd]),
     "dsmc_sim_pair_moments": (i, [P, pd, z, z, pd, pd]),
     "dsmc_sim_velocities": (i, [P, pd, z]),
     "dsmc_sim_set_velocities": (i, [P, pd, z]),
+    "dsmc_sim_scaled_velocities": (i, [P, pd, z]),
     "dsmc_hist_new": (i, [i, d, d, i, POINTER(P)]),
     "dsmc_hist_free": (None, [P]),
     "dsmc_hist_accumulate": (i, [P, P]),
@@ -147,6 +150,7 @@ _PROTOTYPES = {
     "dsmc_plugins_list": (i, [c_void_p]),
     "dsmc_plugin_help": (i, [s, c_void_p, ctypes.c_char_p, z]),
     "dsmc_sim_stability": (i, [P, POINTER(dsmc_stability)]),
+    "dsmc_sim_stability_sized": (i, [P, POINTER(dsmc_stability), z]),
     "dsmc_stability_format": (s, [POINTER(dsmc_stability), ctypes.c_char_p, z]),
     # theory
     "dsmc_theory_check_model": (i, [i, d, d]),
@@ -169,9 +173,11 @@ _PROTOTYPES = {
     "dsmc_theory_root_reason": (s, [i]),
     "dsmc_theory_maxwell_moments": (i, [i, d, d, POINTER(dsmc_theory_maxwell)]),
 }
-# Functions that a newer libdsmc may have and an older one lacks: bound if
-# present, and the Python method that needs one says so when it is absent.
-_OPTIONAL = set()
+# Functions that a newer libdsmc has and an older one lacks (or the other
+# way round, when a function became a macro over a *_sized one): bound if
+# present.  The helpers below pick whichever form the loaded library has.
+_OPTIONAL = {"dsmc_sim_state", "dsmc_sim_state_sized", "dsmc_sim_work", "dsmc_sim_work_sized",
+             "dsmc_sim_stability", "dsmc_sim_stability_sized", "dsmc_sim_scaled_velocities"}
 
 for _name, (_res, _args) in _PROTOTYPES.items():
     try:
@@ -188,7 +194,27 @@ del _name, _res, _args, _f
 
 def has(name):
     """True if the loaded libdsmc exports the C function `name`."""
-    return hasattr(lib, name) and name in _PROTOTYPES
+    return name in _PROTOTYPES and hasattr(lib, name)
+
+
+def _out_struct_getter(name):
+    """f(handle, struct_ref) for an out-struct getter: NAME_sized(handle, ref,
+    sizeof) when the library takes the caller's size (it then writes at most
+    that many bytes), else the older NAME(handle, ref)."""
+    if has(name + "_sized"):
+        sized = getattr(lib, name + "_sized")
+        return lambda h, ref: sized(h, ref, ctypes.sizeof(ref._obj))
+    if has(name):
+        return getattr(lib, name)
+    raise ImportError("dsmc: %s has neither %s nor %s_sized" % (LIBRARY_PATH, name, name))
+
+
+sim_state = _out_struct_getter("dsmc_sim_state")
+sim_work = _out_struct_getter("dsmc_sim_work")
+sim_stability = _out_struct_getter("dsmc_sim_stability")
+# In older libdsmc, dsmc_sim_velocities gave scaled c = v / v0; since
+# dsmc_sim_scaled_velocities exists it gives physical v, like the setter.
+VELOCITIES_ARE_PHYSICAL = has("dsmc_sim_scaled_velocities")
 
 
 def text(b):

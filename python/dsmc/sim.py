@@ -228,7 +228,7 @@ class Sim:
     # ---- observing ----
     def _state(self):
         st = _capi.dsmc_state()
-        self._call("state", lib.dsmc_sim_state, ctypes.byref(st))
+        self._call("state", _capi.sim_state, ctypes.byref(st))
         return st
 
     @property
@@ -238,7 +238,7 @@ class Sim:
     @property
     def work(self):
         w = _capi.dsmc_work()
-        self._call("work", lib.dsmc_sim_work, ctypes.byref(w))
+        self._call("work", _capi.sim_work, ctypes.byref(w))
         return Work(**{f.name: getattr(w, f.name) for f in dataclasses.fields(Work)})
 
     def moments(self, s):
@@ -273,17 +273,34 @@ class Sim:
             return float(out), float(err)
         return out, err
 
-    def velocities(self, out=None):
-        """The scaled velocities c_i = v_i / v0 as an (N, d) float64 array: a
-        new copy, or written into `out` (C-contiguous float64, shape (N, d))."""
+    def _out_array(self, out):
         shape = (self.particles, self.dim)
         if out is None:
-            out = np.empty(shape)
-        elif not (isinstance(out, np.ndarray) and out.dtype == np.float64
-                  and out.shape == shape and out.flags.c_contiguous and out.flags.writeable):
+            return np.empty(shape)
+        if not (isinstance(out, np.ndarray) and out.dtype == np.float64
+                and out.shape == shape and out.flags.c_contiguous and out.flags.writeable):
             raise ValueError("out must be a writeable C-contiguous float64 array of shape %s"
                              % (shape,))
+        return out
+
+    def velocities(self, out=None):
+        """The physical velocities v_i (the unit of set_velocities and of the
+        initial thermal speed) as an (N, d) float64 array: a new copy, or
+        written into `out` (C-contiguous float64, shape (N, d))."""
+        out = self._out_array(out)
         self._call("velocities", lib.dsmc_sim_velocities, _ptr(out), out.size)
+        if not _capi.VELOCITIES_ARE_PHYSICAL:  # an older libdsmc gives c = v / v0
+            out *= np.exp(self._state().log_v0)
+        return out
+
+    def scaled_velocities(self, out=None):
+        """The scaled velocities c_i = v_i / v0, <c^2> = d/2 (the variable of
+        f(c) and of the moments), as an (N, d) float64 array or into `out`."""
+        out = self._out_array(out)
+        if _capi.VELOCITIES_ARE_PHYSICAL:
+            self._call("scaled_velocities", lib.dsmc_sim_scaled_velocities, _ptr(out), out.size)
+        else:
+            self._call("velocities", lib.dsmc_sim_velocities, _ptr(out), out.size)
         return out
 
     def set_velocities(self, v):
@@ -302,7 +319,7 @@ class Sim:
     def stability(self):
         """The stability monitor's verdict on the run so far."""
         s = _capi.dsmc_stability()
-        self._call("stability", lib.dsmc_sim_stability, ctypes.byref(s))
+        self._call("stability", _capi.sim_stability, ctypes.byref(s))
         buf = ctypes.create_string_buffer(256)
         summary = _capi.text(lib.dsmc_stability_format(ctypes.byref(s), buf, len(buf)))
         return Stability(verdict=_capi.STABILITY_VERDICTS.get(s.verdict, str(s.verdict)),

@@ -21,7 +21,7 @@ class Velocities(unittest.TestCase):
         for dim in (1, 2, 3):
             with dsmc.Sim(scene(dim)) as sim:
                 sim.step_collisions(1)
-                c = sim.velocities()
+                c = sim.scaled_velocities()
                 self.assertEqual(c.shape, (N, dim))
                 self.assertEqual(c.dtype, np.float64)
                 self.assertTrue(c.flags.c_contiguous and c.flags.owndata)
@@ -32,13 +32,31 @@ class Velocities(unittest.TestCase):
 
     def test_copy_by_default_and_out(self):
         with dsmc.Sim(scene(2)) as sim:
-            c = sim.velocities()
-            c[:] = 0  # a copy: the sim is untouched
-            again = sim.velocities()
-            self.assertGreater(np.abs(again).sum(), 0)
-            buf = np.empty((N, 2))
-            self.assertIs(sim.velocities(out=buf), buf)
-            np.testing.assert_array_equal(buf, again)
+            for get in (sim.velocities, sim.scaled_velocities):
+                c = get()
+                c[:] = 0  # a copy: the sim is untouched
+                again = get()
+                self.assertGreater(np.abs(again).sum(), 0)
+                buf = np.empty((N, 2))
+                self.assertIs(get(out=buf), buf)
+                np.testing.assert_array_equal(buf, again)
+
+    def test_physical_and_scaled_units(self):
+        with dsmc.Sim(scene(3)) as sim:
+            sim.step_collisions(2)  # cooled: v0 < 1
+            st = sim.state
+            v, c = sim.velocities(), sim.scaled_velocities()
+            v0 = math.exp(st.log_v0)
+            self.assertLess(v0, 0.9)
+            np.testing.assert_allclose(v, c * v0, rtol=1e-13, atol=1e-15)
+            # physical T = <v^2>/d
+            self.assertAlmostEqual((v ** 2).sum(axis=1).mean() / 3, st.temperature,
+                                   delta=1e-12 * st.temperature)
+            # get then set (the same unit) changes nothing but rounding
+            sim.set_velocities(v)
+            self.assertAlmostEqual(sim.state.temperature, st.temperature,
+                                   delta=1e-12 * st.temperature)
+            np.testing.assert_allclose(sim.velocities(), v, rtol=1e-12, atol=1e-14)
 
     def test_set_velocities_in_physical_units(self):
         rng = np.random.default_rng(7)
@@ -52,7 +70,8 @@ class Velocities(unittest.TestCase):
                                    delta=1e-12 * st.temperature)
             v0 = math.sqrt(2 * st.temperature)
             self.assertAlmostEqual(st.log_v0, math.log(v0), delta=1e-12)
-            np.testing.assert_allclose(sim.velocities(), v / v0, rtol=1e-12, atol=1e-13)
+            np.testing.assert_allclose(sim.scaled_velocities(), v / v0, rtol=1e-12, atol=1e-13)
+            np.testing.assert_allclose(sim.velocities(), v, rtol=1e-12, atol=1e-12)
             # a 1D sim also takes a flat (N,) array
         with dsmc.Sim(scene(1)) as sim1:
             sim1.set_velocities(rng.normal(size=N))
@@ -63,7 +82,7 @@ class Velocities(unittest.TestCase):
             v = np.arange(2 * N, dtype=np.int32).reshape(N, 2) % 7
             sim.set_velocities(v)  # converted to float64
             w = v - v.mean(axis=0)
-            np.testing.assert_allclose(sim.velocities() * math.sqrt(2 * sim.state.temperature),
+            np.testing.assert_allclose(sim.velocities(),
                                        w, rtol=1e-12, atol=1e-12)
             sim.set_velocities(w.tolist())
 
@@ -72,7 +91,7 @@ class Moments(unittest.TestCase):
     def test_moments_match_numpy_and_keep_the_shape(self):
         with dsmc.Sim(scene(2)) as sim:
             sim.step_collisions(2)
-            c = np.sqrt((sim.velocities() ** 2).sum(axis=1))
+            c = np.sqrt((sim.scaled_velocities() ** 2).sum(axis=1))
             s = np.array([[0.5, 1.0], [3.0, 4.0], [-1.5, 6.0]])
             m = sim.moments(s)
             self.assertEqual(m.shape, s.shape)
@@ -163,7 +182,7 @@ class Histograms(unittest.TestCase):
             self.assertAlmostEqual(a["c_lo"][0], 0.01, delta=1e-15)
             self.assertAlmostEqual(a["c_hi"][-1], 10.0, delta=1e-12)
             # every particle counted once (all speeds in [0.01, 10] here)
-            c = np.sqrt((sim.velocities() ** 2).sum(axis=1))
+            c = np.sqrt((sim.scaled_velocities() ** 2).sum(axis=1))
             inside = ((c >= 0.01) & (c < 10)).sum()
             self.assertEqual(a["count"].sum(), inside)
             # f is a d-dimensional density: count / (N * shell volume), shell

@@ -127,7 +127,7 @@ class HostAgreement(unittest.TestCase):
                 if k:
                     sim.step_collisions(1.0)
                 st = sim.state
-                c = sim.velocities()
+                c = sim.scaled_velocities()
                 speed = np.sqrt((c ** 2).sum(axis=1))
                 self.assertEqual(float(row[0]), round(st.collisions, 4))
                 self.assertAlmostEqual(float(row[3]), sim.a2(), places=5)
