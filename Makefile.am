@@ -146,7 +146,8 @@ CLEANFILES = $(EXTRA_PROGRAMS) python/dsmc/_config.py
 # loads that library; the build tree's tests use $DSMC_LIBRARY instead.
 if HAVE_PYTHON
 dsmcpythondir = $(pythondir)/dsmc
-dsmcpython_PYTHON = python/dsmc/__init__.py python/dsmc/_capi.py python/dsmc/errors.py \
+dsmcpython_PYTHON = python/dsmc/__init__.py python/dsmc/_capi.py python/dsmc/_handle.py \
+	python/dsmc/errors.py \
 	python/dsmc/plugins.py python/dsmc/scene.py python/dsmc/sim.py python/dsmc/theory.py
 nodist_dsmcpython_PYTHON = python/dsmc/_config.py
 noinst_DATA = python/dsmc/_config.py

@@ -7,6 +7,7 @@ import os
 import numpy as np
 
 from . import _capi
+from ._handle import Handle
 from .errors import Messages
 
 lib = _capi.lib
@@ -60,7 +61,7 @@ def _keys(section, keys):
         yield section, key, value
 
 
-class Scene:
+class Scene(Handle):
     """A libdsmc scene.
 
     Scene(sections=None, **sections): from a nested dict and/or keyword
@@ -71,8 +72,10 @@ class Scene:
     Every error raises a dsmc.DsmcError (SceneError for a malformed scene)
     with the library's message."""
 
+    _kind = "scene"
+    _free = staticmethod(lib.dsmc_scene_free)
+
     def __init__(self, sections=None, **more):
-        self._ptr = None
         p = ctypes.c_void_p()
         st = lib.dsmc_scene_new(ctypes.byref(p))
         if st or not p:
@@ -115,11 +118,6 @@ class Scene:
             sc.close()
             raise
         return sc
-
-    def _handle(self):
-        if not self._ptr:
-            raise ValueError("the scene is closed")
-        return self._ptr
 
     def _call(self, what, fn, *args):
         h = self._handle()
@@ -207,22 +205,6 @@ class Scene:
     @property
     def errmsg(self):
         return _capi.text(lib.dsmc_scene_errmsg(self._handle()))
-
-    # ---- lifetime ----
-    def close(self):
-        """Frees the C scene now (also done by the context manager and GC)."""
-        if getattr(self, "_ptr", None):
-            lib.dsmc_scene_free(self._ptr)
-            self._ptr = None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    def __del__(self):
-        self.close()
 
     def __repr__(self):
         if not self._ptr:

@@ -7,6 +7,7 @@ import os
 import numpy as np
 
 from . import _capi
+from ._handle import Handle
 from .errors import Messages, error, strerror
 from .scene import as_scene
 
@@ -84,12 +85,14 @@ class Stability:
     summary: str
 
 
-class Histogram:
+class Histogram(Handle):
     """A speed histogram f(c) on logarithmic bins (dsmc_hist), accumulated
     over snapshots of one or more sims; the arrays are numpy copies."""
 
+    _kind = "histogram"
+    _free = staticmethod(lib.dsmc_hist_free)
+
     def __init__(self, dim, cmin=1e-3, cmax=100.0, bins_per_decade=20):
-        self._ptr = None
         if isinstance(dim, bool) or not isinstance(dim, numbers.Integral):
             raise TypeError("dim must be an integer")
         if isinstance(bins_per_decade, bool) or not isinstance(bins_per_decade, numbers.Integral):
@@ -104,11 +107,6 @@ class Histogram:
                         % (dim, cmin, cmax, bins_per_decade, strerror(st)))
         self._ptr = p
         self.dim = int(dim)
-
-    def _handle(self):
-        if not self._ptr:
-            raise ValueError("the histogram is closed")
-        return self._ptr
 
     def accumulate(self, sim):
         """Adds one snapshot of sim's scaled speeds."""
@@ -143,28 +141,16 @@ class Histogram:
         cols["c"] = np.sqrt(cols["c_lo"] * cols["c_hi"])
         return cols
 
-    def close(self):
-        if getattr(self, "_ptr", None):
-            lib.dsmc_hist_free(self._ptr)
-            self._ptr = None
 
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    def __del__(self):
-        self.close()
-
-
-class Sim:
+class Sim(Handle):
     """A simulation created from a scene (a dsmc.Scene, a dict of sections
     or a scene file path).  The scene may be closed afterwards.  Use as a
     context manager, or call close(), to free the C sim at a known point."""
 
+    _kind = "sim"
+    _free = staticmethod(lib.dsmc_sim_free)
+
     def __init__(self, scene):
-        self._ptr = None
         sc, owned = as_scene(scene)
         try:
             p = ctypes.c_void_p()
@@ -178,11 +164,6 @@ class Sim:
         self._msg = Messages(lambda: _capi.text(lib.dsmc_sim_errmsg(self._ptr)))
         st = self._state()
         self.dim, self.particles = st.dim, st.particles
-
-    def _handle(self):
-        if not self._ptr:
-            raise ValueError("the sim is closed")
-        return self._ptr
 
     def _call(self, what, fn, *args):
         h = self._handle()
@@ -330,21 +311,6 @@ class Sim:
     @property
     def errmsg(self):
         return _capi.text(lib.dsmc_sim_errmsg(self._handle()))
-
-    # ---- lifetime ----
-    def close(self):
-        if getattr(self, "_ptr", None):
-            lib.dsmc_sim_free(self._ptr)
-            self._ptr = None
-
-    def __enter__(self):
-        return self
-
-    def __exit__(self, *exc):
-        self.close()
-
-    def __del__(self):
-        self.close()
 
     def __repr__(self):
         if not self._ptr:

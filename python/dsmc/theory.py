@@ -50,7 +50,14 @@ def _as_real(x, name):
     return a.astype(np.float64)
 
 
-def _inputs(names, values):
+def _inputs(fname, names, values, errors="raise"):
+    """The arguments broadcast to one shape and flattened: (flat arrays,
+    shape, whether every argument was a scalar)."""
+    if errors not in ("raise", "nan"):
+        raise ValueError("errors is 'raise' or 'nan', not %r" % (errors,))
+    if len(values) != len(names):
+        raise TypeError("%s takes %d arguments (%s), %d given"
+                        % (fname, len(names), ", ".join(names), len(values)))
     arrs = [_as_dim(v) if n == "d" else _as_real(v, n) for n, v in zip(names, values)]
     shape = np.broadcast_shapes(*(a.shape for a in arrs))
     flat = [np.broadcast_to(a, shape).ravel() for a in arrs]
@@ -67,21 +74,12 @@ def _describe(fname, names, args, k, shape):
     return "%s(%s)%s" % (fname, ", ".join("%s=%r" % p for p in zip(names, args)), where)
 
 
-def _check_errors(errors):
-    if errors not in ("raise", "nan"):
-        raise ValueError("errors is 'raise' or 'nan', not %r" % (errors,))
-
-
 def _scalar_fn(cname, names, outs, ok=(0,), hint=""):
     """Wraps int f(args..., T *out1, ...) returning arrays of out types."""
     cfunc = getattr(lib, cname)
 
     def fn(*values, errors="raise"):
-        _check_errors(errors)
-        if len(values) != len(names):
-            raise TypeError("%s takes %d arguments (%s), %d given"
-                            % (fn.__name__, len(names), ", ".join(names), len(values)))
-        flat, shape, scalar = _inputs(names, values)
+        flat, shape, scalar = _inputs(fn.__name__, names, values, errors)
         n = flat[0].size if flat else 1
         res = [np.empty(n, dtype=np.float64 if t is ctypes.c_double else np.int64)
                for t in outs]
@@ -116,11 +114,7 @@ def _struct_fn(cname, names, ctype, result_cls, ok, hint=""):
     fields = [f for f, _ in ctype._fields_]
 
     def fn(*values, errors="raise"):
-        _check_errors(errors)
-        if len(values) != len(names):
-            raise TypeError("%s takes %d arguments (%s), %d given"
-                            % (fn.__name__, len(names), ", ".join(names), len(values)))
-        flat, shape, scalar = _inputs(names, values)
+        flat, shape, scalar = _inputs(fn.__name__, names, values, errors)
         n = flat[0].size
         types = dict(ctype._fields_)
         res = {f: np.empty(n, dtype=np.float64 if types[f] is ctypes.c_double else np.int64)
@@ -192,7 +186,7 @@ classify.__doc__ = "UNSTABLE (-1, b < 0), MARGINAL (0, |b| < MARGINAL_TOL) or ST
 
 def check_model(d, sigma, alpha):
     """True where (d, sigma, alpha) is a valid model (elementwise)."""
-    flat, shape, scalar = _inputs(("d", "sigma", "alpha"), (d, sigma, alpha))
+    flat, shape, scalar = _inputs("check_model", ("d", "sigma", "alpha"), (d, sigma, alpha))
     out = np.array([lib.dsmc_theory_check_model(*_call_args(("d", "sigma", "alpha"), flat, k))
                     == 0 for k in range(flat[0].size)], dtype=bool).reshape(shape)
     return bool(out) if scalar else out
