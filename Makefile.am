@@ -147,8 +147,8 @@ CLEANFILES = $(EXTRA_PROGRAMS) python/dsmc/_config.py
 if HAVE_PYTHON
 dsmcpythondir = $(pythondir)/dsmc
 dsmcpython_PYTHON = python/dsmc/__init__.py python/dsmc/_capi.py python/dsmc/_handle.py \
-	python/dsmc/errors.py \
-	python/dsmc/plugins.py python/dsmc/scene.py python/dsmc/sim.py python/dsmc/theory.py
+	python/dsmc/errors.py python/dsmc/plugins.py python/dsmc/scene.py python/dsmc/sim.py \
+	python/dsmc/theory.py
 nodist_dsmcpython_PYTHON = python/dsmc/_config.py
 noinst_DATA = python/dsmc/_config.py
 endif
