@@ -16,7 +16,7 @@ from .errors import (ABIError, DsmcError, FileError, InvalidArgument, NumericErr
                      SceneRangeError, UnstableError, VersionError, strerror)
 from .plugins import Param, Plugin, plugin, plugins
 from .scene import Scene
-from .sim import Histogram, Sim, Stability, State, Work
+from .sim import Histogram, Model, Sim, Stability, State, Work
 
 OK, EINVAL, ENOMEM, ESCENE, ERANGE, ENOPLUGIN, EABI, EIO, ENUMERIC, EVERSION, EUNSTABLE = (
     _capi.OK, _capi.EINVAL, _capi.ENOMEM, _capi.ESCENE, _capi.ERANGE, _capi.ENOPLUGIN,
@@ -36,7 +36,7 @@ if _capi.lib.dsmc_version() // 10000 != _capi.VERSION_MAJOR:
     raise ImportError("dsmc: this package binds libdsmc %d.x, but %s is libdsmc %s"
                       % (_capi.VERSION_MAJOR, library_path, __version__))
 
-__all__ = ["Scene", "Sim", "State", "Work", "Stability", "Histogram", "Plugin", "Param",
+__all__ = ["Scene", "Sim", "State", "Work", "Model", "Stability", "Histogram", "Plugin", "Param",
            "plugins", "plugin", "theory", "version", "strerror", "DsmcError",
            "InvalidArgument", "OutOfMemory", "SceneError", "SceneRangeError",
            "SceneInvalidError", "RangeError", "PluginError", "ABIError", "FileError",

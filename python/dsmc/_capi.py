@@ -88,6 +88,12 @@ class dsmc_theory_maxwell(Structure):
                 ("R_hcs", c_double), ("a2_hcs", c_double)]
 
 
+class dsmc_model(Structure):
+    _fields_ = [("dim", c_int), ("particles", c_size_t), ("kernel", c_char_p),
+                ("alpha", c_double), ("nu", c_double), ("sigma", c_double),
+                ("gcut", c_double), ("forcings", c_size_t)]
+
+
 # ---- status codes and enums ------------------------------------------------
 OK, EINVAL, ENOMEM, ESCENE, ERANGE, ENOPLUGIN, EABI, EIO, ENUMERIC, EVERSION, \
     EUNSTABLE = 0, -1, -2, -3, -4, -5, -6, -7, -8, -9, -10
@@ -121,6 +127,9 @@ _PROTOTYPES = {
     "dsmc_scene_validate": (i, [P]),
     "dsmc_scene_errmsg": (s, [P]),
     "dsmc_scene_free": (None, [P]),
+    "dsmc_scene_format": (i, [P, POINTER(c_void_p)]),
+    "dsmc_scene_kernel_info_sized": (i, [P, POINTER(dsmc_model), z]),
+    "dsmc_sim_kernel_info_sized": (i, [P, POINTER(dsmc_model), z]),
     "dsmc_scene_get": (s, [P, s, s]),
     "dsmc_scene_plugin_count": (z, [P, s]),
     "dsmc_scene_plugin_name": (s, [P, s, z]),
@@ -177,7 +186,8 @@ _PROTOTYPES = {
 # way round, when a function became a macro over a *_sized one): bound if
 # present.  The helpers below pick whichever form the loaded library has.
 _OPTIONAL = {"dsmc_sim_state", "dsmc_sim_state_sized", "dsmc_sim_work", "dsmc_sim_work_sized",
-             "dsmc_sim_stability", "dsmc_sim_stability_sized", "dsmc_sim_scaled_velocities"}
+             "dsmc_sim_stability", "dsmc_sim_stability_sized", "dsmc_sim_scaled_velocities",
+             "dsmc_scene_format", "dsmc_scene_kernel_info_sized", "dsmc_sim_kernel_info_sized"}
 
 for _name, (_res, _args) in _PROTOTYPES.items():
     try:
@@ -217,6 +227,14 @@ sim_stability = _out_struct_getter("dsmc_sim_stability")
 VELOCITIES_ARE_PHYSICAL = has("dsmc_sim_scaled_velocities")
 
 
+def need(name):
+    """The C function `name`, or NotImplementedError naming it when the
+    loaded libdsmc predates it."""
+    if not has(name):
+        raise NotImplementedError("%s has no %s (a newer libdsmc has it)" % (LIBRARY_PATH, name))
+    return getattr(lib, name)
+
+
 def text(b):
     """C string (bytes or None) -> str or None."""
     return None if b is None else b.decode("utf-8", "replace")
@@ -245,6 +263,14 @@ libc.fclose.restype = c_int
 libc.fclose.argtypes = [c_void_p]
 libc.free.restype = None
 libc.free.argtypes = [c_void_p]
+
+
+def take_string(ptr):
+    """A char * the caller must free(): its text, then freed."""
+    try:
+        return ctypes.string_at(ptr).decode("utf-8", "replace")
+    finally:
+        libc.free(ptr)
 
 
 def capture(write):

@@ -196,6 +196,24 @@ class Scene(Handle):
                    int(index), _capi.cstr(key, "key"), ctypes.byref(out))
         return out.value
 
+    def format(self):
+        """The effective scene as INI text, every key with its value or its
+        default (dsmc_scene_format; the scene must be valid: validate() first)."""
+        fn = _capi.need("dsmc_scene_format")
+        h = self._handle()
+        out = ctypes.c_void_p()
+        self._msg.call("format", lambda: fn(h, ctypes.byref(out)), scene=True)
+        return _capi.take_string(out)
+
+    @property
+    def model(self):
+        """The Model of a validated scene, without creating a sim (needs a
+        libdsmc with dsmc_scene_kernel_info)."""
+        from .sim import model_from
+        fn = _capi.need("dsmc_scene_kernel_info_sized")
+        h = self._handle()
+        return model_from(fn, h, lambda f: self._msg.call("kernel_info", f, scene=True))
+
     @staticmethod
     def _kind(kind):
         if kind not in PLUGIN_KINDS:

@@ -70,6 +70,28 @@ class Work:
 
 
 @dataclasses.dataclass(frozen=True)
+class Model:
+    """dsmc_model: what a sim (or a validated scene) simulates, with the
+    kernel's law g^nu |g_hat.n|^sigma as the kernel plugin states it."""
+    dim: int
+    particles: int
+    kernel: str
+    alpha: float
+    nu: float
+    sigma: float
+    gcut: float
+    forcings: int
+
+
+def model_from(fn, handle, call):
+    """Reads a dsmc_model through fn(handle, ref, size) with call() reporting errors."""
+    m = _capi.dsmc_model()
+    call(lambda: fn(handle, ctypes.byref(m), ctypes.sizeof(m)))
+    return Model(**{f.name: (_capi.text(m.kernel) if f.name == "kernel" else getattr(m, f.name))
+                    for f in dataclasses.fields(Model)})
+
+
+@dataclasses.dataclass(frozen=True)
 class Stability:
     """dsmc_stability: the stability monitor's verdict ('steady', 'cooling',
     'heating', 'undetermined') and its fit; `summary` is the library's line."""
@@ -215,6 +237,13 @@ class Sim(Handle):
     @property
     def state(self):
         return State._from_c(self._state())
+
+    @property
+    def model(self):
+        """The Model this sim simulates (needs a libdsmc with dsmc_sim_kernel_info)."""
+        fn = _capi.need("dsmc_sim_kernel_info_sized")
+        h = self._handle()
+        return model_from(fn, h, lambda f: self._msg.call("kernel_info", f))
 
     @property
     def work(self):

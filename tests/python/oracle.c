@@ -40,6 +40,12 @@ static void layout(void) {
   FIELD(dsmc_theory_maxwell, B); FIELD(dsmc_theory_maxwell, R_wn);
   FIELD(dsmc_theory_maxwell, a2_wn); FIELD(dsmc_theory_maxwell, hcs_finite);
   FIELD(dsmc_theory_maxwell, R_hcs); FIELD(dsmc_theory_maxwell, a2_hcs);
+#ifdef dsmc_sim_kernel_info /* a macro over dsmc_sim_kernel_info_sized, where it exists */
+  printf("\ndsmc_model %zu", sizeof(dsmc_model));
+  FIELD(dsmc_model, dim); FIELD(dsmc_model, particles); FIELD(dsmc_model, kernel);
+  FIELD(dsmc_model, alpha); FIELD(dsmc_model, nu); FIELD(dsmc_model, sigma);
+  FIELD(dsmc_model, gcut); FIELD(dsmc_model, forcings);
+#endif
   printf("\n");
 }
 

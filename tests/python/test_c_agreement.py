@@ -17,7 +17,7 @@ from dsmc import _capi
 class StructLayout(unittest.TestCase):
     def test_every_mirrored_struct_matches_the_header(self):
         out = common.run([common.ORACLE, "layout"], check=True).stdout
-        seen = 0
+        seen = set()
         for line in out.splitlines():
             name, size, *fields = line.split()
             cls = getattr(_capi, name)
@@ -27,8 +27,11 @@ class StructLayout(unittest.TestCase):
             self.assertEqual(set(c_fields), set(py_fields), name + " field names")
             for f, off in c_fields.items():
                 self.assertEqual(py_fields[f], int(off), "%s.%s offset" % (name, f))
-            seen += 1
-        self.assertEqual(seen, 6)
+            seen.add(name)
+        # dsmc_model only in headers that have the kernel info
+        self.assertLessEqual({"dsmc_state", "dsmc_work", "dsmc_stability", "dsmc_theory_tail",
+                              "dsmc_theory_root", "dsmc_theory_maxwell"}, seen)
+        self.assertEqual("dsmc_model" in seen, _capi.has("dsmc_sim_kernel_info_sized"))
 
 
 class DriverAgreement(unittest.TestCase):
