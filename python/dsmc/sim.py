@@ -132,6 +132,8 @@ class Histogram(Handle):
 
     def accumulate(self, sim):
         """Adds one snapshot of sim's scaled speeds."""
+        if not isinstance(sim, Sim):
+            raise TypeError("accumulate takes a dsmc.Sim, not %s" % type(sim).__name__)
         h = self._handle()
         st = lib.dsmc_hist_accumulate(h, sim._handle())
         if st:

@@ -1,6 +1,6 @@
 /* The C side of the Python tests (tests/python): prints what the Python
  * package must agree with, straight from the public headers.
- *   oracle layout   size and field offsets of every struct Python mirrors
+ *   oracle layout   size, field offsets and field sizes of every struct Python mirrors
  *   oracle theory   theory functions on a fixed grid, %a (exact doubles)
  * The layout check is what keeps python/dsmc/_capi.py honest when a struct
  * in dsmc.h or dsmc-theory.h changes. */
@@ -9,7 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#define FIELD(T, f) printf(" %s=%zu", #f, offsetof(T, f))
+#define FIELD(T, f) printf(" %s=%zu:%zu", #f, offsetof(T, f), sizeof(((T *)0)->f))
 
 static void layout(void) {
   printf("dsmc_state %zu", sizeof(dsmc_state));

@@ -23,10 +23,12 @@ class StructLayout(unittest.TestCase):
             cls = getattr(_capi, name)
             self.assertEqual(ctypes.sizeof(cls), int(size), name + " size")
             c_fields = dict(f.split("=") for f in fields)
-            py_fields = {f[0]: getattr(cls, f[0]).offset for f in cls._fields_}
+            py_fields = {f[0]: getattr(cls, f[0]) for f in cls._fields_}
             self.assertEqual(set(c_fields), set(py_fields), name + " field names")
-            for f, off in c_fields.items():
-                self.assertEqual(py_fields[f], int(off), "%s.%s offset" % (name, f))
+            for f, where in c_fields.items():
+                off, size = map(int, where.split(":"))
+                self.assertEqual(py_fields[f].offset, off, "%s.%s offset" % (name, f))
+                self.assertEqual(py_fields[f].size, size, "%s.%s size" % (name, f))
             seen.add(name)
         # dsmc_model only in headers that have the kernel info
         self.assertLessEqual({"dsmc_state", "dsmc_work", "dsmc_stability", "dsmc_theory_tail",

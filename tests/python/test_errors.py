@@ -189,6 +189,8 @@ class SimErrors(unittest.TestCase):
         with self.assertRaises(dsmc.InvalidArgument) as cm:
             h.accumulate(self.sim)  # a 2D sim into a 3D histogram
         self.assertIn("dim is 2", str(cm.exception))
+        with self.assertRaises(TypeError):
+            h.accumulate("not a sim")
 
 
 class TheoryErrors(unittest.TestCase):
