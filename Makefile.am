@@ -160,4 +160,8 @@ python/dsmc/_config.py: Makefile
 # the C side of the Python tests: struct layouts and theory values
 check_PROGRAMS += tests/python/oracle
 tests_python_oracle_SOURCES = tests/python/oracle.c
-EXTRA_DIST += tests/python examples/python
+EXTRA_DIST += examples/python/alpha_sweep.py examples/python/demo_fc.py \
+	tests/python/common.py tests/python/tap.py tests/python/test_arrays.py \
+	tests/python/test_c_agreement.py tests/python/test_errors.py \
+	tests/python/test_examples.py tests/python/test_leak.py tests/python/test_newer_api.py \
+	tests/python/test_plugins.py tests/python/test_theory.py
