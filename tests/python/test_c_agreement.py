@@ -92,7 +92,12 @@ class DriverAgreement(unittest.TestCase):
         self.assertEqual([f for f, _ in fractions], [0.25, 0.5, 0.75, 1.0])
         self.assertEqual([round(c, 9) for _, c in fractions], [1.0, 2.0, 3.0, 4.0])
         self.assertGreaterEqual(final.collisions, 4)
+        quiet = os.path.join(self.tmp.name, "py-quiet")  # no callback: a NULL pointer to C
+        with dsmc.Sim(dsmc.Scene.from_file(self.scene)) as sim:
+            sim.run(quiet)
         for name in ("timeseries.tsv", "histogram.tsv"):
+            self.assertEqual(common.read_tsv(os.path.join(out, name)),
+                             common.read_tsv(os.path.join(quiet, name)))
             ch, crows = common.read_tsv(os.path.join(self.c_out, name))
             ph, prows = common.read_tsv(os.path.join(out, name))
             for col in ph:  # the driver may add columns of its own
