@@ -139,9 +139,7 @@ _PROTOTYPES = {
     "dsmc_sim_errmsg": (s, [P]),
     "dsmc_sim_step": (i, [P, d]),
     "dsmc_sim_step_collisions": (i, [P, d]),
-    "dsmc_sim_state": (i, [P, POINTER(dsmc_state)]),
     "dsmc_sim_state_sized": (i, [P, POINTER(dsmc_state), z]),
-    "dsmc_sim_work": (i, [P, POINTER(dsmc_work)]),
     "dsmc_sim_work_sized": (i, [P, POINTER(dsmc_work), z]),
     "dsmc_sim_moments": (i, [P, pd, z, pd]),
     "dsmc_sim_a2": (i, [P, pd]),
@@ -158,7 +156,6 @@ _PROTOTYPES = {
     "dsmc_sim_run": (i, [P, s, PROGRESS_FN, c_void_p]),
     "dsmc_plugins_list": (i, [c_void_p]),
     "dsmc_plugin_help": (i, [s, c_void_p, ctypes.c_char_p, z]),
-    "dsmc_sim_stability": (i, [P, POINTER(dsmc_stability)]),
     "dsmc_sim_stability_sized": (i, [P, POINTER(dsmc_stability), z]),
     "dsmc_stability_format": (s, [POINTER(dsmc_stability), ctypes.c_char_p, z]),
     # theory
@@ -182,12 +179,10 @@ _PROTOTYPES = {
     "dsmc_theory_root_reason": (s, [i]),
     "dsmc_theory_maxwell_moments": (i, [i, d, d, POINTER(dsmc_theory_maxwell)]),
 }
-# Functions that a newer libdsmc has and an older one lacks (or the other
-# way round, when a function became a macro over a *_sized one): bound if
-# present.  The helpers below pick whichever form the loaded library has.
-_OPTIONAL = {"dsmc_sim_state", "dsmc_sim_state_sized", "dsmc_sim_work", "dsmc_sim_work_sized",
-             "dsmc_sim_stability", "dsmc_sim_stability_sized", "dsmc_sim_scaled_velocities",
-             "dsmc_scene_format", "dsmc_scene_kernel_info_sized", "dsmc_sim_kernel_info_sized"}
+# Functions that a newer libdsmc has and an older one of the same major
+# version lacks: bound if present (see has() and need()).
+_OPTIONAL = {"dsmc_sim_scaled_velocities", "dsmc_scene_format", "dsmc_scene_kernel_info_sized",
+             "dsmc_sim_kernel_info_sized"}
 
 for _name, (_res, _args) in _PROTOTYPES.items():
     try:
@@ -207,21 +202,18 @@ def has(name):
     return name in _PROTOTYPES and hasattr(lib, name)
 
 
-def _out_struct_getter(name):
-    """f(handle, struct_ref) for an out-struct getter: NAME_sized(handle, ref,
-    sizeof) when the library takes the caller's size (it then writes at most
-    that many bytes), else the older NAME(handle, ref)."""
-    if has(name + "_sized"):
-        sized = getattr(lib, name + "_sized")
-        return lambda h, ref: sized(h, ref, ctypes.sizeof(ref._obj))
-    if has(name):
-        return getattr(lib, name)
-    raise ImportError("dsmc: %s has neither %s nor %s_sized" % (LIBRARY_PATH, name, name))
+def _sized(name):
+    """f(handle, struct_ref) over NAME_sized(handle, ref, sizeof mirror): the
+    library writes at most the mirror's size, so a library whose struct has
+    grown fields at the end never writes past it (dsmc.h's macros do the
+    same for C callers)."""
+    fn = getattr(lib, name + "_sized")
+    return lambda h, ref: fn(h, ref, ctypes.sizeof(ref._obj))
 
 
-sim_state = _out_struct_getter("dsmc_sim_state")
-sim_work = _out_struct_getter("dsmc_sim_work")
-sim_stability = _out_struct_getter("dsmc_sim_stability")
+sim_state = _sized("dsmc_sim_state")
+sim_work = _sized("dsmc_sim_work")
+sim_stability = _sized("dsmc_sim_stability")
 # In older libdsmc, dsmc_sim_velocities gave scaled c = v / v0; since
 # dsmc_sim_scaled_velocities exists it gives physical v, like the setter.
 VELOCITIES_ARE_PHYSICAL = has("dsmc_sim_scaled_velocities")

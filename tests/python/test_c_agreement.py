@@ -36,6 +36,26 @@ class StructLayout(unittest.TestCase):
         self.assertEqual("dsmc_model" in seen, _capi.has("dsmc_sim_kernel_info_sized"))
 
 
+class SizedOutStructs(unittest.TestCase):
+    def test_library_writes_no_more_than_the_callers_size(self):
+        # what lets the mirrors lag behind a library whose structs have grown
+        with dsmc.Sim({"system": {"dim": 3, "particles": 50}, "kernel hard": {},
+                       "run": {"collisions": 1}}) as sim:
+            for name, cls in (("dsmc_sim_state_sized", _capi.dsmc_state),
+                              ("dsmc_sim_work_sized", _capi.dsmc_work),
+                              ("dsmc_sim_stability_sized", _capi.dsmc_stability)):
+                size = ctypes.sizeof(cls)
+                buf = (ctypes.c_ubyte * (size + 64))(*([0xAB] * (size + 64)))
+                part = 8
+                st = getattr(_capi.lib, name)(sim._handle(), ctypes.cast(buf, ctypes.POINTER(cls)),
+                                              part)
+                self.assertEqual(st, 0, name)
+                self.assertEqual(bytes(buf[part:]), b"\xab" * (size + 64 - part), name)
+            state = _capi.dsmc_state()
+            _capi.sim_state(sim._handle(), ctypes.byref(state))
+            self.assertEqual((state.dim, state.particles), (3, 50))
+
+
 class DriverAgreement(unittest.TestCase):
     """Python stepping the sim itself, observable by observable, reproduces
     the C driver's timeseries.tsv to its 9 printed digits; Sim.run() writes
