@@ -147,6 +147,8 @@ _PROTOTYPES = {
     "dsmc_sim_velocities": (i, [P, pd, z]),
     "dsmc_sim_set_velocities": (i, [P, pd, z]),
     "dsmc_sim_scaled_velocities": (i, [P, pd, z]),
+    "dsmc_sim_snapshot": (i, [P, s]),
+    "dsmc_sim_restore": (i, [s, POINTER(P), ctypes.c_char_p, z]),
     "dsmc_hist_new": (i, [i, d, d, i, POINTER(P)]),
     "dsmc_hist_free": (None, [P]),
     "dsmc_hist_accumulate": (i, [P, P]),
@@ -182,7 +184,7 @@ _PROTOTYPES = {
 # Functions that a newer libdsmc has and an older one of the same major
 # version lacks: bound if present (see has() and need()).
 _OPTIONAL = {"dsmc_sim_scaled_velocities", "dsmc_scene_format", "dsmc_scene_kernel_info_sized",
-             "dsmc_sim_kernel_info_sized"}
+             "dsmc_sim_kernel_info_sized", "dsmc_sim_snapshot", "dsmc_sim_restore"}
 
 for _name, (_res, _args) in _PROTOTYPES.items():
     try:

@@ -180,14 +180,39 @@ class Sim(Handle):
             p = ctypes.c_void_p()
             h = sc._handle()
             sc._msg.call("create", lambda: lib.dsmc_sim_create(h, ctypes.byref(p)), scene=True)
-            self._ptr = p
-            self._pairs = int(float(sc.get("observe", "pairs", "100000")))
+            self._adopt(p, int(float(sc.get("observe", "pairs", "100000"))))
         finally:
             if owned:
                 sc.close()
+
+    def _adopt(self, ptr, pairs):
+        self._ptr = ptr
+        self._pairs = pairs
         self._msg = Messages(lambda: _capi.text(lib.dsmc_sim_errmsg(self._ptr)))
         st = self._state()
         self.dim, self.particles = st.dim, st.particles
+
+    # ---- snapshots ----
+    def snapshot(self, path):
+        """Writes the whole state of the sim to a file (dsmc_sim_snapshot):
+        Sim.restore(path) continues it exactly as this sim would continue."""
+        fn = _capi.need("dsmc_sim_snapshot")
+        self._call("snapshot", fn, _capi.cstr(os.fspath(path), "path"))
+
+    @classmethod
+    def restore(cls, path, pairs=100000):
+        """A sim rebuilt from a snapshot file (dsmc_sim_restore); pairs is the
+        default of pair_moments() (the file does not keep [observe])."""
+        fn = _capi.need("dsmc_sim_restore")
+        err = ctypes.create_string_buffer(1024)
+        p = ctypes.c_void_p()
+        st = fn(_capi.cstr(os.fspath(path), "path"), ctypes.byref(p), err, len(err))
+        if st or not p:
+            raise error(st or _capi.ENOMEM, _capi.text(err.value)
+                        or "restore %s: %s" % (os.fspath(path), strerror(st)))
+        sim = cls.__new__(cls)
+        sim._adopt(p, pairs)
+        return sim
 
     def _call(self, what, fn, *args):
         h = self._handle()

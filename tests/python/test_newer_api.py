@@ -1,7 +1,11 @@
 """Parts of the C API that newer libdsmc versions add (the kernel info,
-the effective scene as text): tested where the loaded library has them,
+the effective scene as text, snapshots): tested where the loaded library has them,
 skipped where it predates them, and refused with NotImplementedError."""
+import os
+import tempfile
 import unittest
+
+import numpy as np
 
 import dsmc
 from dsmc import _capi
@@ -50,6 +54,51 @@ class SceneFormat(unittest.TestCase):
     def test_format_refused_by_an_older_library(self):
         with self.assertRaises(NotImplementedError):
             dsmc.Scene(SCENE).format()
+
+
+class Snapshots(unittest.TestCase):
+    @unittest.skipUnless(_capi.has("dsmc_sim_snapshot"), "libdsmc has no snapshots")
+    def test_split_run_continues_bit_for_bit(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = os.path.join(tmp, "snap.bin")
+            with dsmc.Sim(SCENE) as sim:
+                sim.step(0.4)
+                sim.snapshot(path)
+                sim.step(0.4)
+                expect = sim.state, sim.velocities(), sim.pair_moments([1.0, 3.0], pairs=1000)
+            with dsmc.Sim.restore(path) as again:
+                self.assertEqual((again.dim, again.particles), (3, 500))
+                again.step(0.4)
+                self.assertEqual(again.state, expect[0])
+                np.testing.assert_array_equal(again.velocities(), expect[1])
+                g, e = again.pair_moments([1.0, 3.0], pairs=1000)
+                np.testing.assert_array_equal(g, expect[2][0])
+                np.testing.assert_array_equal(e, expect[2][1])
+
+    @unittest.skipUnless(_capi.has("dsmc_sim_restore"), "libdsmc has no snapshots")
+    def test_bad_files_raise_with_the_library_message(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            missing = os.path.join(tmp, "missing.bin")
+            with self.assertRaises(dsmc.DsmcError) as cm:
+                dsmc.Sim.restore(missing)
+            self.assertIn("missing.bin", str(cm.exception))
+            junk = os.path.join(tmp, "junk.bin")
+            with open(junk, "wb") as f:
+                f.write(b"not a snapshot" * 10)
+            with self.assertRaises(dsmc.DsmcError) as cm:
+                dsmc.Sim.restore(junk)
+            self.assertIn("junk.bin", str(cm.exception))
+            with dsmc.Sim(SCENE) as sim:
+                with self.assertRaises(dsmc.FileError):
+                    sim.snapshot(os.path.join(tmp, "no", "such", "dir", "s.bin"))
+
+    @unittest.skipIf(_capi.has("dsmc_sim_snapshot"), "libdsmc has snapshots")
+    def test_snapshot_refused_by_an_older_library(self):
+        with dsmc.Sim(SCENE) as sim:
+            with self.assertRaises(NotImplementedError):
+                sim.snapshot("x")
+        with self.assertRaises(NotImplementedError):
+            dsmc.Sim.restore("x")
 
 
 if __name__ == "__main__":
