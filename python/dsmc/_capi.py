@@ -73,7 +73,7 @@ class dsmc_stability(Structure):
 class dsmc_theory_tail(Structure):
     _fields_ = [("b", c_double), ("stability", c_int), ("regime", c_int),
                 ("beta_b", c_double), ("beta", c_double), ("b_prime", c_double),
-                ("beta_prime_zero", c_int), ("chi", c_double)]
+                ("beta_prime_zero", c_int), ("chi", c_double), ("chi_seed", c_double)]
 
 
 class dsmc_theory_root(Structure):
@@ -172,7 +172,12 @@ _PROTOTYPES = {
     "dsmc_theory_classify": (i, [d, POINTER(c_int)]),
     "dsmc_theory_tail_wn": (i, [i, d, d, d, d, POINTER(dsmc_theory_tail)]),
     "dsmc_theory_tail_nf": (i, [i, d, d, d, d, d, d, POINTER(dsmc_theory_tail)]),
+    "dsmc_theory_chi_wn": (i, [i, d, d, pd]),
+    "dsmc_theory_chi_wn_seed": (i, [i, d, d, pd]),
     "dsmc_theory_chi_wn_alt": (i, [i, d, d, pd]),
+    "dsmc_theory_k_sigma": (i, [i, d, d, d, pd]),
+    "dsmc_theory_sonine_a2_cooling": (i, [i, d, pd]),
+    "dsmc_theory_sonine_a2_wn": (i, [i, d, pd]),
     "dsmc_theory_te_wn": (i, [i, d, d, d, pd]),
     "dsmc_theory_te_nf": (i, [i, d, d, d, d, pd]),
     "dsmc_theory_root_wn": (i, [i, d, d, POINTER(dsmc_theory_root)]),

@@ -206,6 +206,7 @@ class Tail:
     b_prime: object
     beta_prime_zero: object
     chi: object
+    chi_seed: object
     status: object
 
 
@@ -220,9 +221,26 @@ tail_nf = _struct_fn("dsmc_theory_tail_nf",
 tail_nf.__name__ = "tail_nf"
 tail_nf.__doc__ = "Stretched-exponential tail under negative friction: a Tail of arrays."
 
+chi_wn = _scalar_fn("dsmc_theory_chi_wn", ("d", "alpha", "nu"), [ctypes.c_double])
+chi_wn.__name__ = "chi_wn"
+chi_wn.__doc__ = "chi_WN = -nu/4 + (d-1) q^2 / (2 (1-q^2)) for WN at sigma = 1 (doc/theory.md)."
+chi_wn_seed = _scalar_fn("dsmc_theory_chi_wn_seed", ("d", "alpha", "nu"), [ctypes.c_double])
+chi_wn_seed.__name__ = "chi_wn_seed"
+chi_wn_seed.__doc__ = "The seed's printed WN chi: -nu/4 - (d-1) q^2 / (2 (1-q^2))."
 chi_wn_alt = _scalar_fn("dsmc_theory_chi_wn_alt", ("d", "alpha", "nu"), [ctypes.c_double])
 chi_wn_alt.__name__ = "chi_wn_alt"
-chi_wn_alt.__doc__ = "The alternative chi for WN at sigma = 1 (not the seed's result)."
+chi_wn_alt.__doc__ = "Former name of chi_wn."
+k_sigma = _scalar_fn("dsmc_theory_k_sigma", ("d", "sigma", "alpha", "beta_b"),
+                     [ctypes.c_double], hint=_MODEL_HINT[:-1] + ", beta_b > 0)")
+k_sigma.__name__ = "k_sigma"
+k_sigma.__doc__ = "K_sigma, the grazing-collision gain of the tail's sub-leading term."
+sonine_a2_cooling = _scalar_fn("dsmc_theory_sonine_a2_cooling", ("d", "alpha"),
+                               [ctypes.c_double])
+sonine_a2_cooling.__name__ = "sonine_a2_cooling"
+sonine_a2_cooling.__doc__ = "Hard spheres, first Sonine approximation: a2 of the cooling state."
+sonine_a2_wn = _scalar_fn("dsmc_theory_sonine_a2_wn", ("d", "alpha"), [ctypes.c_double])
+sonine_a2_wn.__name__ = "sonine_a2_wn"
+sonine_a2_wn.__doc__ = "Hard spheres, first Sonine approximation: a2 under white noise."
 
 # ---- power laws at marginal stability ----
 te_wn = _scalar_fn("dsmc_theory_te_wn", ("d", "sigma", "alpha", "s"), [ctypes.c_double],
@@ -304,6 +322,7 @@ maxwell_moments.__doc__ = ("Exact stationary fourth moment of Maxwell kernels (n
                            "a MaxwellMoments of arrays.")
 
 __all__ = ["beta_s", "lambda2", "lambda_s", "lambda_ex", "lambda_quad", "b_wn", "b_nf",
-           "classify", "check_model", "tail_wn", "tail_nf", "chi_wn_alt", "te_wn", "te_nf",
+           "classify", "check_model", "tail_wn", "tail_nf", "chi_wn", "chi_wn_seed",
+           "chi_wn_alt", "k_sigma", "sonine_a2_cooling", "sonine_a2_wn", "te_wn", "te_nf",
            "root_wn", "root_nf", "root_source", "root_reason", "maxwell_moments", "Tail", "Root",
            "MaxwellMoments"]

@@ -31,6 +31,7 @@ static void layout(void) {
   FIELD(dsmc_theory_tail, regime); FIELD(dsmc_theory_tail, beta_b);
   FIELD(dsmc_theory_tail, beta); FIELD(dsmc_theory_tail, b_prime);
   FIELD(dsmc_theory_tail, beta_prime_zero); FIELD(dsmc_theory_tail, chi);
+  FIELD(dsmc_theory_tail, chi_seed);
   printf("\ndsmc_theory_root %zu", sizeof(dsmc_theory_root));
   FIELD(dsmc_theory_root, s); FIELD(dsmc_theory_root, a); FIELD(dsmc_theory_root, residual);
   FIELD(dsmc_theory_root, lo); FIELD(dsmc_theory_root, hi);
@@ -85,14 +86,28 @@ static void theory(void) {
         dsmc_theory_tail t;
         memset(&t, 0, sizeof t);
         st = dsmc_theory_tail_wn(d, sg, al, 1.0, 2.5, &t);
-        printf("tail_wn %d %d %a %a %a %d %d %a %a\n", st, d, sg, al, t.b, (int)t.stability,
-               (int)t.regime, t.beta, t.chi);
+        printf("tail_wn %d %d %a %a %a %d %d %a %a %a\n", st, d, sg, al, t.b, (int)t.stability,
+               (int)t.regime, t.beta, t.chi, t.chi_seed);
       }
   for (size_t a = 0; a < 3; a++)
     for (size_t k = 0; k < 5; k++) {
       double x;
       int st = dsmc_theory_beta(dims[a], ss[k], &x);
       printf("beta_s %d %d %a %a\n", st, dims[a], ss[k], x);
+    }
+  for (size_t a = 0; a < 3; a++)
+    for (size_t c = 0; c < 4; c++) {
+      double x;
+      int st = dsmc_theory_sonine_a2_cooling(dims[a], alphas[c], &x);
+      printf("sonine_a2_cooling %d %d %a %a\n", st, dims[a], alphas[c], x);
+      st = dsmc_theory_sonine_a2_wn(dims[a], alphas[c], &x);
+      printf("sonine_a2_wn %d %d %a %a\n", st, dims[a], alphas[c], x);
+      st = dsmc_theory_chi_wn(dims[a], alphas[c], 1.0, &x);
+      printf("chi_wn %d %d %a %a\n", st, dims[a], alphas[c], x);
+      st = dsmc_theory_chi_wn_seed(dims[a], alphas[c], 1.0, &x);
+      printf("chi_wn_seed %d %d %a %a\n", st, dims[a], alphas[c], x);
+      st = dsmc_theory_k_sigma(dims[a], 0.5, alphas[c], 1.5, &x);
+      printf("k_sigma %d %d %a %a\n", st, dims[a], alphas[c], x);
     }
 }
 

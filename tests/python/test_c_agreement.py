@@ -206,6 +206,21 @@ class TheoryAgreement(unittest.TestCase):
             self.assertTrue((status == 0).all(), name)
             self.assertSame(outs[0], fn(*ins), name)
 
+    def test_two_argument_functions(self):
+        # grid over (d, alpha); nu = 1, sigma = 0.5 and beta_b = 1.5 as in the oracle.  Where C
+        # fails (d = 1 at alpha = 1, for instance) Python must fail too (NaN with errors="nan").
+        th = dsmc.theory
+        for name, fn in (("sonine_a2_cooling", th.sonine_a2_cooling),
+                         ("sonine_a2_wn", th.sonine_a2_wn),
+                         ("chi_wn", lambda d, a, **kw: th.chi_wn(d, a, 1.0, **kw)),
+                         ("chi_wn_seed", lambda d, a, **kw: th.chi_wn_seed(d, a, 1.0, **kw)),
+                         ("k_sigma", lambda d, a, **kw: th.k_sigma(d, 0.5, a, 1.5, **kw))):
+            status, ins, outs = self.grid(name, 2)
+            ok = status == 0
+            got = np.asarray(fn(*ins, errors="nan"))
+            self.assertSame(outs[0][ok], got[ok], name)
+            self.assertTrue(np.isnan(got[~ok]).all(), name + " failures")
+
     def test_roots(self):
         for name, fn, extra in (("root_wn", dsmc.theory.root_wn, ()),
                                 ("root_source", dsmc.theory.root_source, (0.5,))):
@@ -231,7 +246,7 @@ class TheoryAgreement(unittest.TestCase):
         status, ins, outs = self.grid("tail_wn", 3)
         t = dsmc.theory.tail_wn(*ins, 1.0, 2.5)
         self.assertTrue((t.status == status).all(), "tail_wn status")
-        for k, f in enumerate(("b", "stability", "regime", "beta", "chi")):
+        for k, f in enumerate(("b", "stability", "regime", "beta", "chi", "chi_seed")):
             good = status == 0
             self.assertSame(outs[k][good], np.asarray(getattr(t, f), dtype=float)[good], f)
         self.assertSame(outs[0], t.b, "b")  # set even when the state has no such tail

@@ -128,6 +128,40 @@ class Identities(unittest.TestCase):
         self.assertEqual(el.reason(), theory.root_reason(theory.ROOT_ELASTIC))
         self.assertIn("elastic", el.reason())
 
+    def test_sonine_a2_closed_forms(self):
+        # van Noije and Ernst's first Sonine approximation for hard spheres
+        d = np.array([2, 3])[:, None]
+        a = np.linspace(0.0, 0.95, 7)[None, :]
+        num = 16 * (1 - a) * (1 - 2 * a ** 2)
+        np.testing.assert_allclose(
+            theory.sonine_a2_cooling(d, a),
+            num / (9 + 24 * d - a * (41 - 8 * d) + 30 * (1 - a) * a ** 2), rtol=1e-13, atol=1e-16)
+        np.testing.assert_allclose(
+            theory.sonine_a2_wn(d, a),
+            num / (73 + 56 * d - 3 * a * (35 + 8 * d) + 30 * (1 - a) * a ** 2), rtol=1e-13,
+            atol=1e-16)
+        self.assertAlmostEqual(theory.sonine_a2_cooling(3, 2 ** -0.5), 0.0, delta=1e-15)
+        self.assertEqual(theory.sonine_a2_wn(3, 1.0), 0.0)
+
+    def test_chi_wn_and_the_seed_differ_by_the_sign_of_the_q_term(self):
+        a = np.array([0.2, 0.5, 0.8])
+        q = (1 - a) / 2
+        term = (3 - 1) * q ** 2 / (2 * (1 - q ** 2))
+        np.testing.assert_allclose(theory.chi_wn(3, a, 1.0), -0.25 + term, rtol=1e-13)
+        np.testing.assert_allclose(theory.chi_wn_seed(3, a, 1.0), -0.25 - term, rtol=1e-13)
+        np.testing.assert_array_equal(theory.chi_wn_alt(3, a, 1.0), theory.chi_wn(3, a, 1.0))
+        t = theory.tail_wn(3, 1.0, a, 1.0, 2.0)
+        np.testing.assert_allclose(t.chi, theory.chi_wn(3, a, 1.0), rtol=1e-13)
+        np.testing.assert_allclose(t.chi_seed, theory.chi_wn_seed(3, a, 1.0), rtol=1e-13)
+
+    def test_k_sigma_at_sigma_1(self):
+        # K_1 = (d-1) / ((1-q^2) beta b); K = 0 in d = 1
+        a, bb = 0.6, 2.5
+        q = (1 - a) / 2
+        self.assertAlmostEqual(theory.k_sigma(3, 1.0, a, bb), 2 / ((1 - q ** 2) * bb),
+                               delta=1e-12)
+        self.assertEqual(theory.k_sigma(1, 1.0, a, bb), 0.0)
+
     def test_maxwell_moments_identities(self):
         alpha = np.linspace(0.1, 0.95, 5)
         m = theory.maxwell_moments(3, 0.0, alpha)
