@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """The demo scene from Python: the scaled speed distribution f(c) of freely
 cooling inelastic hard disks against the Maxwellian, with the first Sonine
-correction f_M(c) [1 + a2 S2(c^2)] for the measured a2 beside it.
+correction f_M(c) [1 + a2 S2(c^2)] for the measured a2 and for the a2 of
+the first Sonine approximation (dsmc.theory.sonine_a2_cooling) beside it.
 
     demo_fc.py [-o OUTDIR] [--scene FILE] [SECTION.KEY=VALUE ...]
 
@@ -46,8 +47,10 @@ def main(argv=None):
         if scene.get("run", "collisions") is None:
             sys.exit("demo_fc: the scene's [run] must give collisions (per particle)")
         keys["length"] = float(scene.get("run", "collisions"))
+        kernel, alpha = scene.kernel, scene.param("kernel", "alpha")
         with dsmc.Sim(scene) as sim:
             d = sim.dim
+            a2_theory = dsmc.theory.sonine_a2_cooling(d, alpha, errors="nan")
             hist = dsmc.Histogram(d, keys["cmin"], keys["cmax"], keys["bins"])
             a2 = []
             steps = int(math.ceil(keys["length"] / keys["every"] - 1e-9))
@@ -81,6 +84,9 @@ def main(argv=None):
     top.plot(c, f_m, color="#2c3e50", label=r"Maxwellian $\pi^{-d/2} e^{-c^2}$")
     top.plot(c, f_m * (1 + a2_mean * s2), "--", color="#27ae60",
              label=r"Sonine $f_M [1 + a_2 S_2(c^2)]$, measured $a_2$ = %.4f" % a2_mean)
+    if kernel == "hard":  # the first Sonine approximation's own a2, for hard spheres
+        top.plot(c, f_m * (1 + a2_theory * s2), ":", color="#8e44ad",
+                 label=r"the same with the theory's $a_2$ = %.4f" % a2_theory)
     top.set_yscale("log")
     top.set_ylim(1e-9, 2)
     top.set_ylabel("f(c)  (d-dimensional density)")
@@ -92,6 +98,8 @@ def main(argv=None):
     bottom.errorbar(h["c"][ok], h["f"][ok] / cm[ok] - 1, yerr=h["f_err"][ok] / cm[ok],
                     fmt="o", ms=4, color="#c0392b")
     bottom.plot(c, a2_mean * s2, "--", color="#27ae60")
+    if kernel == "hard":
+        bottom.plot(c, a2_theory * s2, ":", color="#8e44ad")
     bottom.axhline(0, color="#2c3e50")
     bottom.set_ylim(-0.5, 0.5)
     bottom.set_xlim(0, 5)
@@ -100,7 +108,8 @@ def main(argv=None):
     fig.tight_layout()
     png = os.path.join(args.out, "demo-fc.png")
     fig.savefig(png, dpi=100)
-    print("demo_fc: a2 = %.5f over %d snapshots; %s, %s" % (a2_mean, len(a2), tsv, png))
+    print("demo_fc: a2 = %.5f over %d snapshots (first Sonine approximation %.5f); %s, %s"
+          % (a2_mean, len(a2), a2_theory, tsv, png))
     return 0
 
 
