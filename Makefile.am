@@ -65,8 +65,14 @@ plugins_source_la_LIBADD = $(PLUGIN_LIBS)
 
 # ---- the driver (built-in plugins preloaded) ----
 bin_PROGRAMS = examples/dsmc
-examples_dsmc_SOURCES = examples/dsmc.c examples/dsmc-theory.c examples/dsmc-theory-cmd.h
-examples_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) -lm
+examples_dsmc_SOURCES = examples/dsmc.c examples/dsmc-theory.c examples/dsmc-theory-cmd.h \
+	$(ENSEMBLE_SOURCES)
+# dsmc ensemble (on MPI when configure found it)
+ENSEMBLE_SOURCES = examples/dsmc-ensemble.c examples/dsmc-ensemble-cmd.h examples/ensemble.h \
+	examples/ensemble-files.c examples/ensemble-merge.c examples/ensemble-schedule.c \
+	examples/ensemble-sweep.c examples/ensemble-tsv.c
+examples_dsmc_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
+examples_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) $(MPI_LIBS) -lm
 examples_dsmc_LDFLAGS = $(AM_LDFLAGS) -dlpreopen plugins/hard.la -dlpreopen plugins/maxwell.la \
 	-dlpreopen plugins/soft.la -dlpreopen plugins/custom.la \
 	-dlpreopen plugins/wn.la -dlpreopen plugins/nf.la -dlpreopen plugins/gaussian.la \
@@ -87,7 +93,7 @@ scenes_DATA = examples/scenes/demo-hcs-disks.ini examples/scenes/gaussian-maxwel
 	examples/scenes/wn-hard-2d.ini examples/scenes/wn-maxwell-3d.ini
 
 EXTRA_DIST = quickstart README.md doc examples/scenes examples/plot-demo.gp examples/figures \
-	examples/accuracy-cost \
+	examples/accuracy-cost examples/campaigns \
 	examples/plugin-template
 
 # ---- tests (TAP) ----
@@ -97,6 +103,7 @@ AM_TESTS_ENVIRONMENT = \
 	export DSMC_PLUGIN_PATH; \
 	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES; \
 	CC='$(CC)'; CXX='$(CXX)'; GSL_CFLAGS='$(GSL_CFLAGS)'; export CC CXX GSL_CFLAGS; \
+	MPIRUN='$(MPIRUN)'; export MPIRUN; \
 	PYTHON='$(PYTHON)'; export PYTHON;
 # every test and benchmark program links the library
 LDADD = libdsmc/libdsmc.la $(GSL_LIBS) -lm
@@ -113,11 +120,12 @@ FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
-check_PROGRAMS = $(DSMC_TESTS)
+# tests/test-ensemble.sh runs the campaign checker tests/ensemble-coverage
+check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
-	tests/test-python.sh
+	tests/test-ensemble.sh tests/test-python.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
-	tests/test-python.sh
+	tests/test-ensemble.sh tests/test-python.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.
