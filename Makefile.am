@@ -13,6 +13,7 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/rng.c \
 	libdsmc/loader.c \
 	libdsmc/scene.c \
+	libdsmc/scene-format.c \
 	libdsmc/sim.c \
 	libdsmc/observe.c \
 	libdsmc/hist.c \
@@ -102,7 +103,7 @@ DSMC_TESTS = \
 	$(THEORY_TESTS)
 THEORY_TESTS = tests/test-theory
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
-	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-determinism \
+	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-scene-format tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \

@@ -71,6 +71,15 @@ int dsmc_scene_validate(dsmc_scene *sc);
 const char *dsmc_scene_errmsg(const dsmc_scene *sc);
 void dsmc_scene_free(dsmc_scene *sc);
 
+/* The effective scene as INI text into *text (caller frees with free()):
+ * every key with its value or its default, in a fixed order ([system],
+ * [kernel NAME], the [forcing NAME] sections in scene order, [run],
+ * [observe]), numbers in the fewest digits that read back exactly.  A sim
+ * created from the text is identical to one created from sc, and formatting
+ * the text's scene again gives the same text.  The scene must be valid:
+ * DSMC_EINVAL if dsmc_scene_validate() has not succeeded since the last set. */
+int dsmc_scene_format(const dsmc_scene *sc, char **text);
+
 /* Read back a key's value as text (NULL if unset): the scene is also how a
  * host or the theory module learns d, alpha, the kernel, the forcings. */
 const char *dsmc_scene_get(const dsmc_scene *sc, const char *section, const char *key);

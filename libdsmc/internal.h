@@ -92,6 +92,7 @@ typedef struct dsmc_plan {
   double hist_from, hist_min, hist_max;
   int hist_bins;
   double dt, dt_collisions; /* splitting step: physical, or in mean free times */
+  int force;                /* run.force: run even over the cost limits */
 } dsmc_plan;
 /* Reads and checks [run] and [observe]; the defaults live only here. */
 int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err);

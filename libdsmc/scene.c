@@ -31,6 +31,7 @@ static const key_spec ENGINE_KEYS[] = {
     {"run", "dt", "splitting time step (physical) when forcings are present"},
     {"run", "dt_collisions",
      "splitting time step in mean free times (adapts as v0 changes); instead of dt"},
+    {"run", "force", "yes/no: run even when the cost estimate is over the limits, default no"},
     {"observe", "every", "observation interval, in the run's unit (default: run length / 100)"},
     {"observe", "moments", "list of s for <c^s> (scaled moments)"},
     {"observe", "pair_moments", "list of s for <<g^s>> (scaled pair moments)"},
@@ -579,6 +580,7 @@ int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
   if (!st) st = dsmc__scene_double(sc, "observe", "every", pl->length / 100, 1e-300, 1e300, &pl->every, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "pairs", 1e5, 2, 1e12, &x, err);
   if (!st) pl->pairs = (size_t)x; /* x is unset once st != 0 */
+  if (!st) st = scene_yesno(sc, "run", "force", &pl->force, err);
   if (!st) st = scene_yesno(sc, "observe", "a2", &pl->a2, err);
   if (!st) st = scene_yesno(sc, "observe", "histogram", &pl->histogram, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &pl->hist_from, err);
