@@ -18,6 +18,7 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/observe.c \
 	libdsmc/hist.c \
 	libdsmc/run.c \
+	libdsmc/run-cost.c \
 	libdsmc/monitor.c \
 	$(THEORY_SOURCES)
 THEORY_SOURCES = libdsmc/theory.c libdsmc/theory-lambda.c libdsmc/theory-roots.c \
@@ -103,15 +104,15 @@ DSMC_TESTS = \
 	$(THEORY_TESTS)
 THEORY_TESTS = tests/test-theory
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
-	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-scene-format tests/test-determinism \
+	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-scene-format tests/test-step-collisions tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
-TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh
-dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh
+TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-run.sh
+dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-run.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.

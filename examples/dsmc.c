@@ -1,12 +1,18 @@
 /* dsmc: the command-line driver.
- *   dsmc run SCENE [-o OUTDIR] [SECTION.KEY=VALUE ...]
+ *   dsmc run SCENE [-o OUTDIR] [--force] [SECTION.KEY=VALUE ...]
  *   dsmc check SCENE [SECTION.KEY=VALUE ...]   parse and validate only
  *   dsmc theory SCENE [SECTION.KEY=VALUE ...]  the seed's predictions for it
  *   dsmc plugins                               list plugins and parameters
  *   dsmc help PLUGIN                           one plugin's parameters
- * The built-in plugins are preloaded, so the driver works uninstalled. */
+ *   dsmc --help | --version
+ * Errors are one line on stderr, "dsmc: ...", with the reason; rc 2 for a
+ * bad command line or scene, 1 for a failed run, 128 + signal when SIGINT or
+ * SIGTERM stopped a run (its complete rows are kept).  The built-in plugins
+ * are preloaded, so the driver works uninstalled. */
 #include <dsmc.h>
 #include <ltdl.h>
+#include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -17,34 +23,102 @@
 
 static void usage(FILE *out) {
   fprintf(out,
-          "usage: dsmc run SCENE [-o OUTDIR] [SECTION.KEY=VALUE ...]\n"
+          "Usage: dsmc run SCENE [-o OUTDIR] [--force] [SECTION.KEY=VALUE ...]\n"
           "       dsmc check SCENE [SECTION.KEY=VALUE ...]\n"
           "       dsmc theory SCENE [SECTION.KEY=VALUE ...]\n"
           "       dsmc plugins\n"
           "       dsmc help PLUGIN\n"
-          "Scene keys are documented in doc/scene.md; overrides use SECTION.KEY=VALUE,\n"
-          "e.g. system.particles=1000 kernel.alpha=0.5 wn.D=2.\n");
+          "       dsmc --help | --version\n"
+          "\n"
+          "  run      simulate the scene; write timeseries.tsv, histogram.tsv, scene.ini\n"
+          "           and run.tsv into OUTDIR (default dsmc-out)\n"
+          "  check    parse and validate the scene, print its cost estimate\n"
+          "  theory   the predictions for the scene's kernel and forcings\n"
+          "  plugins  list the plugins found and their parameters\n"
+          "  help     one plugin's parameters\n"
+          "\n"
+          "  -o, --output=OUTDIR  output folder (created if missing)\n"
+          "  --force              run even if the cost estimate is over the limits\n"
+          "                       (same as run.force = yes in the scene)\n"
+          "\n"
+          "Overrides set scene keys after the file is read, e.g. system.particles=1000\n"
+          "kernel.alpha=0.5 wn.D=2.  Scene keys, output columns and exit status: man dsmc\n"
+          "(in a source tree: man doc/dsmc.1, doc/scene.md).\n");
 }
 
+/* The one-line error for a bad command line, rc 2. */
+static int usage_error(const char *fmt, const char *arg) {
+  fprintf(stderr, "dsmc: ");
+  fprintf(stderr, fmt, arg);
+  fprintf(stderr, "; try 'dsmc --help'\n");
+  return 2;
+}
+
+/* ---- progress ---- */
 typedef struct progress_ctx {
   int tty;
-  time_t start;
+  double start, last_print; /* monotonic seconds */
+  double last_time, last_fraction, last_accepted;
+  double rate, speed;       /* smoothed: fraction per second, collisions per second */
 } progress_ctx;
 
-/* Percent, rate and time left on a terminal; nothing otherwise. */
+static double monotonic(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+/* Percent, rate and time left on a terminal, at most twice a second.  The
+ * rates are exponential averages over at least 0.5 s windows, so they
+ * neither start at zero nor jump with each observation; none is shown
+ * before the first window closes. */
 static void progress(double fraction, const dsmc_state *st, void *user_data) {
   progress_ctx *p = user_data;
   if (!p->tty) return;
-  double el = difftime(time(NULL), p->start);
-  double left = fraction > 0 ? el * (1 - fraction) / fraction : 0;
-  fprintf(stderr, "\r%5.1f%%  %.3g collisions/s  %.0f s left   ", 100 * fraction,
-          el > 0 ? st->accepted / el : 0.0, left);
+  double now = monotonic(), span = now - p->last_time;
+  if (span >= 0.5) {
+    double r = (fraction - p->last_fraction) / span, s = (st->accepted - p->last_accepted) / span;
+    double w = p->rate > 0 ? 0.3 : 1; /* first window: take it as it is */
+    p->rate = w * r + (1 - w) * p->rate;
+    p->speed = w * s + (1 - w) * p->speed;
+    p->last_time = now;
+    p->last_fraction = fraction;
+    p->last_accepted = st->accepted;
+  }
+  if (fraction < 1 && now - p->last_print < 0.5) return;
+  p->last_print = now;
+  if (p->rate > 0 && fraction < 1)
+    fprintf(stderr, "\r%5.1f%%  %.3g collisions/s  about %.0f s left   ", 100 * fraction,
+            p->speed, ceil((1 - fraction) / p->rate));
+  else fprintf(stderr, "\r%5.1f%%                                      ", 100 * fraction);
   if (fraction >= 1) fputc('\n', stderr);
   fflush(stderr);
 }
 
-/* Loads SCENE and applies the overrides; prints the error and returns NULL on failure. */
-static dsmc_scene *load_scene(const char *path, int argc, char **argv, const char **outdir) {
+/* ---- signals: the first SIGINT/SIGTERM ends the run cleanly ---- */
+static volatile sig_atomic_t stop_signal = 0;
+
+static void on_signal(int sig) { stop_signal = sig; }
+
+static void catch_signals(void) {
+  struct sigaction sa;
+  memset(&sa, 0, sizeof sa);
+  sa.sa_handler = on_signal;
+  sa.sa_flags = SA_RESETHAND; /* a second signal kills at once */
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, NULL);
+  sigaction(SIGTERM, &sa, NULL);
+}
+
+/* ---- arguments ---- */
+typedef struct run_args {
+  const char *outdir;
+  int force;
+} run_args;
+
+/* Loads SCENE and applies the overrides and options (run_args may be NULL:
+ * no options allowed); prints the error and returns NULL on failure. */
+static dsmc_scene *load_scene(const char *path, int argc, char **argv, run_args *ra) {
   dsmc_scene *sc;
   if (dsmc_scene_new(&sc)) {
     fprintf(stderr, "dsmc: out of memory\n");
@@ -52,28 +126,56 @@ static dsmc_scene *load_scene(const char *path, int argc, char **argv, const cha
   }
   int st = dsmc_scene_load_file(sc, path);
   for (int k = 0; !st && k < argc; k++) {
-    if (!strcmp(argv[k], "-o") && outdir) {
+    const char *a = argv[k];
+    if (ra && (!strcmp(a, "-o") || !strcmp(a, "--output"))) {
       if (k + 1 >= argc) {
-        fprintf(stderr, "dsmc: -o needs a folder\n");
-        dsmc_scene_free(sc);
-        return NULL;
+        usage_error("%s needs a folder", a);
+        goto fail;
       }
-      *outdir = argv[++k];
-    } else
-      st = dsmc_scene_set_override(sc, argv[k]);
+      ra->outdir = argv[++k];
+    } else if (ra && !strncmp(a, "--output=", 9)) ra->outdir = a + 9;
+    else if (ra && !strcmp(a, "--force")) ra->force = 1;
+    else if (a[0] == '-') {
+      usage_error("unknown option '%s'", a);
+      goto fail;
+    } else st = dsmc_scene_set_override(sc, a);
   }
   if (!st) st = dsmc_scene_validate(sc);
   if (st) {
     fprintf(stderr, "dsmc: %s\n", dsmc_scene_errmsg(sc));
-    dsmc_scene_free(sc);
-    return NULL;
+    goto fail;
   }
   return sc;
+fail:
+  dsmc_scene_free(sc);
+  return NULL;
 }
 
-static int cmd_run(const char *path, int argc, char **argv) {
-  const char *outdir = "dsmc-out";
-  dsmc_scene *sc = load_scene(path, argc, argv, &outdir);
+/* argv joined with spaces, arguments quoted where a shell would need it. */
+static char *command_line(int argc, char **argv) {
+  size_t len = 1;
+  for (int k = 0; k < argc; k++) len += 4 * strlen(argv[k]) + 3;
+  char *s = malloc(len), *w = s;
+  if (!s) return NULL;
+  for (int k = 0; k < argc; k++) {
+    const char *a = argv[k];
+    int plain = *a && strspn(a, "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                                "_-+=./:,@%^") == strlen(a);
+    if (k) *w++ = ' ';
+    if (plain) w += sprintf(w, "%s", a);
+    else {
+      *w++ = '\'';
+      for (; *a; a++) w += *a == '\'' ? sprintf(w, "'\\''") : sprintf(w, "%c", *a);
+      *w++ = '\'';
+    }
+  }
+  *w = 0;
+  return s;
+}
+
+static int cmd_run(const char *path, int argc, char **argv, int full_argc, char **full_argv) {
+  run_args ra = {.outdir = "dsmc-out"};
+  dsmc_scene *sc = load_scene(path, argc, argv, &ra);
   if (!sc) return 2;
   dsmc_sim *sim;
   int st = dsmc_sim_create(sc, &sim);
@@ -85,26 +187,60 @@ static int cmd_run(const char *path, int argc, char **argv) {
   char predicted[256];
   if (dsmc_theory_stability_line(sc, predicted, sizeof predicted)) predicted[0] = 0;
   dsmc_scene_free(sc);
-  progress_ctx pc = {.tty = isatty(2), .start = time(NULL)};
-  st = dsmc_sim_run(sim, outdir, progress, &pc);
-  if (st) {
-    if (pc.tty) fputc('\n', stderr);
-    fprintf(stderr, "dsmc: %s: %s\n", path, dsmc_sim_errmsg(sim));
-  } else {
-    dsmc_state s;
-    dsmc_sim_state(sim, &s);
-    printf("%s: %.6g collisions per particle, t = %.6g, T = %.6g, %.3g accepted of %.3g "
+  double t0 = monotonic();
+  progress_ctx pc = {.tty = isatty(2), .start = t0, .last_time = t0, .last_print = t0};
+  char *cmd = command_line(full_argc, full_argv);
+  catch_signals();
+  dsmc_run_options opt = {.struct_size = sizeof opt,
+                          .progress = progress,
+                          .user_data = &pc,
+                          .stop = &stop_signal,
+                          .force = ra.force,
+                          .command = cmd};
+  st = dsmc_sim_run_with(sim, ra.outdir, &opt);
+  free(cmd);
+  dsmc_state s;
+  dsmc_sim_state(sim, &s);
+  char tb[48], Tb[48];
+  dsmc_log_format(s.log_time, tb, sizeof tb);
+  dsmc_log_format(2 * s.log_v0 - M_LN2, Tb, sizeof Tb);
+  if (pc.tty && st && s.accepted > 0) fputc('\n', stderr);
+  if (st == DSMC_EINTERRUPTED)
+    fprintf(stderr, "dsmc: %s: %s; output in %s/\n", path, dsmc_sim_errmsg(sim), ra.outdir);
+  else if (st) fprintf(stderr, "dsmc: %s: %s\n", path, dsmc_sim_errmsg(sim));
+  else
+    printf("%s: %.6g collisions per particle, t = %s, T = %s, %.3g accepted of %.3g "
            "candidates; output in %s/\n",
-           path, s.collisions, s.time, s.temperature, s.accepted, s.candidates, outdir);
-  }
-  /* the monitor keeps its history after a failed step: report it either way */
+           path, s.collisions, tb, Tb, s.accepted, s.candidates, ra.outdir);
+  /* the monitor keeps its history after a failed step: report it whenever
+   * the run got going */
   dsmc_stability sb;
   char sbuf[256];
   FILE *report = st ? stderr : stdout;
-  if (!dsmc_sim_stability(sim, &sb))
+  if (s.candidates > 0 && !dsmc_sim_stability(sim, &sb))
     fprintf(report, "stability: %s\n", dsmc_stability_format(&sb, sbuf, sizeof sbuf));
-  if (predicted[0]) fprintf(report, "predicted: %s\n", predicted);
+  if (s.candidates > 0 && predicted[0]) fprintf(report, "predicted: %s\n", predicted);
   dsmc_sim_free(sim);
+  if (st == DSMC_EINTERRUPTED) return 128 + (int)stop_signal;
+  return st ? 1 : 0;
+}
+
+static int cmd_check(const char *path, int argc, char **argv, int theory) {
+  dsmc_scene *sc = load_scene(path, argc, argv, NULL);
+  if (!sc) return 2;
+  int st = 0;
+  if (theory) st = dsmc_theory_command(sc, stdout);
+  else {
+    printf("%s: scene is valid\n", path);
+    dsmc_sim *sim;
+    dsmc_run_cost c;
+    if (!dsmc_sim_create(sc, &sim) && !dsmc_sim_run_cost(sim, &c)) {
+      char b[512];
+      printf("estimated cost: %s\n", dsmc_run_cost_format(&c, b, sizeof b));
+      dsmc_sim_free(sim);
+    }
+  }
+  dsmc_scene_free(sc);
   return st ? 1 : 0;
 }
 
@@ -116,39 +252,34 @@ int main(int argc, char **argv) {
             dsmc_version_string());
     return 2;
   }
-  if (argc < 2 || !strcmp(argv[1], "-h") || !strcmp(argv[1], "--help")) {
-    usage(argc < 2 ? stderr : stdout);
-    return argc < 2 ? 2 : 0;
-  }
+  if (argc < 2) return usage_error("no command given%s", "");
   const char *cmd = argv[1];
+  if (!strcmp(cmd, "-h") || !strcmp(cmd, "--help")) {
+    usage(stdout);
+    return 0;
+  }
+  if (!strcmp(cmd, "--version")) {
+    printf("dsmc (libdsmc) %s\n", dsmc_version_string());
+    return 0;
+  }
+  for (int k = 2; k < argc; k++)
+    if (!strcmp(argv[k], "--help")) {
+      usage(stdout);
+      return 0;
+    }
   if (!strcmp(cmd, "plugins")) return dsmc_plugins_list(stdout) ? 1 : 0;
   if (!strcmp(cmd, "help")) {
     char err[512];
-    if (argc < 3) {
-      usage(stderr);
-      return 2;
-    }
+    if (argc < 3) return usage_error("help: which plugin? (dsmc plugins lists them)%s", "");
     if (dsmc_plugin_help(argv[2], stdout, err, sizeof err)) {
       fprintf(stderr, "dsmc: %s\n", err);
       return 1;
     }
     return 0;
   }
-  if (argc < 3) {
-    usage(stderr);
-    return 2;
-  }
-  if (!strcmp(cmd, "run")) return cmd_run(argv[2], argc - 3, argv + 3);
-  if (!strcmp(cmd, "check") || !strcmp(cmd, "theory")) {
-    dsmc_scene *sc = load_scene(argv[2], argc - 3, argv + 3, NULL);
-    if (!sc) return 2;
-    int st = 0;
-    if (!strcmp(cmd, "theory")) st = dsmc_theory_command(sc, stdout);
-    else printf("%s: scene is valid\n", argv[2]);
-    dsmc_scene_free(sc);
-    return st ? 1 : 0;
-  }
-  fprintf(stderr, "dsmc: unknown command '%s'\n", cmd);
-  usage(stderr);
-  return 2;
+  int known = !strcmp(cmd, "run") || !strcmp(cmd, "check") || !strcmp(cmd, "theory");
+  if (!known) return usage_error("unknown command '%s'", cmd);
+  if (argc < 3 || argv[2][0] == '-') return usage_error("%s: no scene file given", cmd);
+  if (!strcmp(cmd, "run")) return cmd_run(argv[2], argc - 3, argv + 3, argc, argv);
+  return cmd_check(argv[2], argc - 3, argv + 3, !strcmp(cmd, "theory"));
 }

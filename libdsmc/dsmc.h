@@ -9,6 +9,7 @@
 #ifndef DSMC_H
 #define DSMC_H
 
+#include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
 #include <stdio.h>
@@ -42,7 +43,8 @@ enum {
   DSMC_EIO = -7,       /* file could not be read or written */
   DSMC_ENUMERIC = -8,  /* numerical failure (non-finite value, no root) */
   DSMC_EVERSION = -9,  /* header / library version mismatch */
-  DSMC_EUNSTABLE = -10 /* the dynamics has no steady state (b < 0) */
+  DSMC_EUNSTABLE = -10, /* the dynamics has no steady state (b < 0) */
+  DSMC_EINTERRUPTED = -11 /* stopped by the host (dsmc_run_options.stop) */
 };
 const char *dsmc_strerror(int status);
 
@@ -100,8 +102,14 @@ int dsmc_sim_create(dsmc_scene *sc, dsmc_sim **out);
 void dsmc_sim_free(dsmc_sim *sim);
 const char *dsmc_sim_errmsg(const dsmc_sim *sim);
 
-/* Advance by a physical duration, or until the collisions per particle
- * (2 x accepted collisions / N, counted from the start) reach a target. */
+/* Advance by a physical duration, or by a number of collisions per particle
+ * (2 x accepted collisions / N; an increment, not a target), which is met
+ * to the nearest collision also with forcings: the last splitting step's
+ * collision phase stops at the count and its forcings run for the time that
+ * took (one Lie step C(tau) F(tau)), so forcing time equals collision time;
+ * a full step stops there too, and then (only if the count is reached in
+ * its first half, a many-sigma fluctuation of a few collisions) the
+ * forcings have run ahead of the collisions by less than half a step. */
 int dsmc_sim_step(dsmc_sim *sim, double duration);
 int dsmc_sim_step_collisions(dsmc_sim *sim, double per_particle);
 
@@ -161,13 +169,60 @@ int dsmc_hist_bin(const dsmc_hist *h, size_t k, double *lo, double *hi, double *
 double dsmc_hist_snapshots(const dsmc_hist *h);
 
 /* ---- running a whole scene -------------------------------------------------
- * Runs the scene's [run] and [observe] sections and writes TSV files into
- * outdir (created if missing): timeseries.tsv, histogram.tsv.  Each file is
- * written to a temporary name and renamed, so no half-written file is left.
- * progress (may be NULL) is called after each observation with the fraction
- * done. */
+ * Runs the scene's [run] and [observe] sections and writes into outdir
+ * (created if missing): timeseries.tsv, histogram.tsv (if asked for),
+ * scene.ini (the effective scene, dsmc_scene_format: running it again gives
+ * the same TSV files byte for byte) and run.tsv (the run record: status,
+ * library and plugins, command, host, start and end time, CPU seconds).
+ * Each file goes to its own mkstemp temporary in outdir; only when all are
+ * complete are they renamed over the previous run's (run.tsv last), and
+ * previous files this run does not write are removed: the folder holds one
+ * run's files, never a mix.  A failed run leaves the previous files as they
+ * were and no temporary.
+ * Before it starts, the run's cost is estimated (dsmc_sim_run_cost); over
+ * DSMC_RUN_MAX_CPU_SECONDS or DSMC_RUN_MAX_BYTES it is refused with
+ * DSMC_ERANGE and the estimate in the message, unless run.force = yes or
+ * options.force. */
 typedef void (*dsmc_progress_fn)(double fraction, const dsmc_state *st, void *user_data);
+typedef struct dsmc_run_options {
+  size_t struct_size;         /* sizeof(dsmc_run_options) */
+  dsmc_progress_fn progress;  /* called after each observation (may be NULL) */
+  void *user_data;
+  /* may be NULL; when it becomes non-zero (a signal handler may set it) the
+   * run stops at the next collision batch (free cooling) or splitting step,
+   * writes the rows complete so far with status "interrupted" in run.tsv
+   * and returns DSMC_EINTERRUPTED */
+  const volatile sig_atomic_t *stop;
+  int force;                  /* run even over the cost limits */
+  const char *command;        /* recorded in run.tsv (may be NULL) */
+} dsmc_run_options;
+int dsmc_sim_run_with(dsmc_sim *sim, const char *outdir, const dsmc_run_options *options);
+/* The same with only a progress callback. */
 int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, void *user_data);
+
+/* The estimate, from the sim as created: free cooling by duration follows
+ * the Maxwellian cooling law, forced runs the initial collision rate; the
+ * candidates come from the kernel's majorant over the Maxwellian <<g^nu>>.
+ * An order of magnitude, not a promise (a forcing plugin's own cost per
+ * sub-step is not known to it). */
+typedef struct dsmc_run_cost {
+  double collisions;       /* accepted collisions */
+  double candidates;       /* candidate pairs tried */
+  double forcing_substeps; /* forcing calls */
+  double rows;             /* time-series rows */
+  double bytes;            /* output size */
+  double cpu_seconds;      /* CPU time, from the above */
+} dsmc_run_cost;
+#define DSMC_RUN_MAX_CPU_SECONDS (3 * 3600.0)
+#define DSMC_RUN_MAX_BYTES 2e9
+#define DSMC_RUN_MAX_ROWS 9007199254740992.0 /* 2^53: refused even with force */
+int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *cost);
+/* "3.1 CPU hours (2e+09 collisions, ...), 101 rows, 1.2e+04 bytes" */
+const char *dsmc_run_cost_format(const dsmc_run_cost *cost, char *buf, size_t len);
+
+/* exp(log_x) as text with 9 significant digits, for any finite log_x
+ * ("1.23456789e+61234" beyond a long double's range; "0" for -Inf). */
+const char *dsmc_log_format(double log_x, char *buf, size_t len);
 
 /* ---- plugins --------------------------------------------------------------- */
 /* A statically linked host (or one built with libtool -dlpreopen) registers

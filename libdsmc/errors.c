@@ -26,6 +26,7 @@ const char *dsmc_strerror(int status) {
   case DSMC_ENUMERIC: return "numerical failure";
   case DSMC_EVERSION: return "header and library versions differ";
   case DSMC_EUNSTABLE: return "no steady state (unstable dynamics)";
+  case DSMC_EINTERRUPTED: return "interrupted";
   default: return "unknown status";
   }
 }

@@ -5,6 +5,7 @@
 #include "dsmc-plugin.h"
 #include "dsmc.h"
 
+#include <signal.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -141,6 +142,8 @@ struct dsmc_sim {
   dsmc_work work;
   dsmc_plan plan;
   dsmc_monitor mon;   /* stability monitor history */
+  const volatile sig_atomic_t *stop; /* host's stop flag, during dsmc_sim_run */
+  char *scene_text;   /* the effective scene (dsmc_scene_format), for provenance */
   char err[DSMC_ERRLEN];
 };
 
@@ -148,6 +151,8 @@ struct dsmc_sim {
  * the scale into log_scale; returns max |v| after rescaling. */
 double dsmc__sim_normalise(dsmc_sim *sim);
 double dsmc__log_add(double a, double b);
+/* Collisions per particle per unit time at ln v0 (Maxwellian estimate). */
+double dsmc__collision_rate(const dsmc_sim *sim, double log_v0);
 /* The thermal speed of the internal velocities as they are now (one pass). */
 double dsmc__internal_v0(const dsmc_sim *sim);
 

@@ -1,15 +1,26 @@
-/* Running a whole scene: the observation schedule of [run]/[observe] and
- * the TSV files.  Only the observables the scene asks for are computed.
- * Files are written under a temporary name and renamed at the end, so a run
- * that fails leaves no half-written file. */
+/* Running a whole scene: the observation schedule of [run]/[observe], the
+ * cost check before it starts, and the output folder.
+ *
+ * The folder holds one run's files or the previous run's, never a mix:
+ * every file is written to its own mkstemp temporary in the folder (O_EXCL,
+ * an unpredictable name), and only when all are complete are they renamed
+ * over the old ones, run.tsv last; files of the previous run that this run
+ * does not write (histogram.tsv) are then removed.  A failed run removes
+ * its temporaries and leaves the previous files as they were; a stopped one
+ * (the host's stop flag: SIGINT/SIGTERM in the driver) keeps the rows
+ * complete so far and says so in run.tsv. */
 #include "internal.h"
 
 #include <errno.h>
+#include <fcntl.h>
+#include <ltdl.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
+/* ---- temporary files in the output folder ---- */
 typedef struct out_file {
   char path[4096], tmp[4096];
   FILE *fp;
@@ -17,35 +28,54 @@ typedef struct out_file {
 
 static int out_open(out_file *o, const char *dir, const char *name, char *err) {
   snprintf(o->path, sizeof o->path, "%s/%s", dir, name);
-  snprintf(o->tmp, sizeof o->tmp, "%s/.%s.tmp%ld", dir, name, (long)getpid());
-  o->fp = fopen(o->tmp, "w");
-  if (!o->fp) return dsmc__fail(err, DSMC_EIO, "%s: cannot write: %s", o->tmp, strerror(errno));
+  snprintf(o->tmp, sizeof o->tmp, "%s/.%s.XXXXXX", dir, name);
+  int fd = mkstemp(o->tmp); /* O_CREAT | O_EXCL: a planted symlink is not followed */
+  if (fd < 0) {
+    int e = errno;
+    o->tmp[0] = 0;
+    return dsmc__fail(err, DSMC_EIO, "%s: cannot create a temporary file: %s", dir, strerror(e));
+  }
+  fchmod(fd, 0644); /* mkstemp makes 0600; results are for reading */
+  o->fp = fdopen(fd, "w");
+  if (!o->fp) {
+    close(fd);
+    unlink(o->tmp);
+    o->tmp[0] = 0;
+    return dsmc__fail(err, DSMC_ENOMEM, "%s: out of memory", o->path);
+  }
+  return 0;
+}
+
+/* Flushes and closes; the temporary stays until out_commit or out_discard. */
+static int out_close(out_file *o, char *err) {
+  int e = 0;
+  if (fflush(o->fp) != 0 || ferror(o->fp)) e = errno ? errno : EIO;
+  if (fclose(o->fp) != 0 && !e) e = errno;
+  o->fp = NULL;
+  if (e) return dsmc__fail(err, DSMC_EIO, "%s: write failed: %s", o->path, strerror(e));
   return 0;
 }
 
 static int out_commit(out_file *o, char *err) {
-  int bad = ferror(o->fp);
-  if (fclose(o->fp) != 0) bad = 1;
-  o->fp = NULL;
-  if (bad || rename(o->tmp, o->path) != 0) {
-    unlink(o->tmp);
-    return dsmc__fail(err, DSMC_EIO, "%s: write failed", o->path);
-  }
+  if (rename(o->tmp, o->path) != 0)
+    return dsmc__fail(err, DSMC_EIO, "%s: cannot rename the finished file: %s", o->path,
+                      strerror(errno));
+  o->tmp[0] = 0;
   return 0;
 }
 
-static void out_abandon(out_file *o) {
-  if (o->fp) {
-    fclose(o->fp);
-    o->fp = NULL;
-    unlink(o->tmp);
-  }
+static void out_discard(out_file *o) {
+  if (o->fp) fclose(o->fp);
+  o->fp = NULL;
+  if (o->tmp[0]) unlink(o->tmp);
+  o->tmp[0] = 0;
 }
 
 /* mkdir -p */
 static int make_dir(const char *dir, char *err) {
   char path[4096];
-  snprintf(path, sizeof path, "%s", dir);
+  if (snprintf(path, sizeof path, "%s", dir) >= (int)sizeof path)
+    return dsmc__fail(err, DSMC_EIO, "output folder name too long (%zu characters)", strlen(dir));
   for (char *s = path + 1; *s; s++)
     if (*s == '/') {
       *s = 0;
@@ -59,11 +89,38 @@ static int make_dir(const char *dir, char *err) {
   return dsmc__fail(err, DSMC_EIO, "%s: cannot create output folder: %s", dir, strerror(errno));
 }
 
-/* Long double keeps physical t and T printable far beyond a double's range. */
-static void print_log_value(FILE *fp, const char *sep, double log_x) {
-  fprintf(fp, "%s%.9Lg", sep, expl((long double)log_x));
+/* ---- numbers from logarithms ---- */
+const char *dsmc_log_format(double log_x, char *buf, size_t len) {
+  if (!buf || !len) return buf;
+  /* long double covers |ln x| < 11356: the same digits as before there */
+  if (!(fabs(log_x) < 11000) || log_x == -INFINITY) {
+    if (log_x == -INFINITY) snprintf(buf, len, "0");
+    else if (isnan(log_x)) snprintf(buf, len, "nan");
+    else if (log_x == INFINITY) snprintf(buf, len, "inf");
+    else {
+      /* x = m 10^e from log10 x; 9 digits need the exponent to ~1e-11 */
+      double l10 = log_x / M_LN10, e = floor(l10);
+      double m = pow(10, l10 - e);
+      char mant[32];
+      snprintf(mant, sizeof mant, "%.9g", m);
+      if (strtod(mant, NULL) >= 10) { /* 9.9999999996 printed as 10 */
+        e += 1;
+        snprintf(mant, sizeof mant, "%.9g", m / 10);
+      }
+      snprintf(buf, len, "%se%+.0f", mant, e);
+    }
+    return buf;
+  }
+  snprintf(buf, len, "%.9Lg", expl((long double)log_x));
+  return buf;
 }
 
+static void print_log_value(FILE *fp, const char *sep, double log_x) {
+  char b[48];
+  fprintf(fp, "%s%s", sep, dsmc_log_format(log_x, b, sizeof b));
+}
+
+/* ---- the time series and the histogram ---- */
 static void header(const dsmc_sim *sim, FILE *fp) {
   const dsmc_plan *pl = &sim->plan;
   fprintf(fp, "t\tcollisions\tT\tlog_v0\tenergy_lost\tenergy_injected");
@@ -101,22 +158,146 @@ static int observe_row(dsmc_sim *sim, FILE *fp, double *scratch) {
   return 0;
 }
 
-static int write_histogram(const dsmc_hist *h, FILE *fp) {
+static void write_histogram(const dsmc_hist *h, FILE *fp) {
   fprintf(fp, "c_lo\tc_hi\tc\tf\tf_err\tcount\n");
   for (size_t k = 0; k < dsmc_hist_bins(h); k++) {
     double lo, hi, f, err, n;
     dsmc_hist_bin(h, k, &lo, &hi, &f, &err, &n);
     fprintf(fp, "%.9g\t%.9g\t%.9g\t%.9g\t%.9g\t%.0f\n", lo, hi, sqrt(lo * hi), f, err, n);
   }
+}
+
+/* ---- the run record ---- */
+static double cpu_seconds(void) {
+  struct timespec ts;
+  if (clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts) != 0) return NAN;
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
+}
+
+static void utc_stamp(time_t t, char *buf, size_t len) {
+  struct tm tm;
+  if (!gmtime_r(&t, &tm) || !strftime(buf, len, "%Y-%m-%dT%H:%M:%SZ", &tm))
+    snprintf(buf, len, "unknown");
+}
+
+/* Tabs and newlines would break the two-column table. */
+static void put_field(FILE *fp, const char *key, const char *value) {
+  fprintf(fp, "%s\t", key);
+  for (const char *s = value ? value : ""; *s; s++) fputc(*s == '\t' || *s == '\n' ? ' ' : *s, fp);
+  fputc('\n', fp);
+}
+
+static void put_plugin(FILE *fp, const char *role, const dsmc_loaded_plugin *lp) {
+  const lt_dlinfo *info = lp->handle ? lt_dlgetinfo((lt_dlhandle)lp->handle) : NULL;
+  char line[4200];
+  snprintf(line, sizeof line, "%s (ABI %u, %s)", lp->desc->name, (unsigned)lp->desc->abi_version,
+           info && info->filename ? info->filename : "preloaded");
+  put_field(fp, role, line);
+}
+
+typedef struct run_record {
+  const char *command;
+  time_t start;
+  double cpu_start;
+  dsmc_run_cost cost;
+} run_record;
+
+static void write_record(const dsmc_sim *sim, const run_record *r, const char *status, FILE *fp) {
+  char b[256], host[256] = "unknown";
+  fprintf(fp, "key\tvalue\n");
+  put_field(fp, "status", status);
+  snprintf(b, sizeof b, "libdsmc %s", dsmc_version_string());
+  put_field(fp, "library", b);
+  put_plugin(fp, "kernel", &sim->kernel_lp);
+  for (size_t k = 0; k < sim->nforcings; k++) put_plugin(fp, "forcing", &sim->forcing_lp[k]);
+  put_field(fp, "command", r->command ? r->command : "(library call)");
+  if (gethostname(host, sizeof host) != 0) snprintf(host, sizeof host, "unknown");
+  host[sizeof host - 1] = 0;
+  put_field(fp, "host", host);
+  utc_stamp(r->start, b, sizeof b);
+  put_field(fp, "start", b);
+  utc_stamp(time(NULL), b, sizeof b);
+  put_field(fp, "end", b);
+  snprintf(b, sizeof b, "%.3f", cpu_seconds() - r->cpu_start);
+  put_field(fp, "cpu_seconds", b);
+  snprintf(b, sizeof b, "%.3g", r->cost.cpu_seconds);
+  put_field(fp, "estimated_cpu_seconds", b);
+  dsmc_state st;
+  dsmc_sim_state(sim, &st);
+  snprintf(b, sizeof b, "%.9g", st.collisions);
+  put_field(fp, "collisions", b);
+  put_field(fp, "scene", "scene.ini");
+}
+
+/* ---- the run ---- */
+static int check_cost(dsmc_sim *sim, int force, dsmc_run_cost *cost) {
+  int st = dsmc_sim_run_cost(sim, cost);
+  if (st) return st;
+  if (!(cost->rows <= DSMC_RUN_MAX_ROWS))
+    return dsmc__fail(sim->err, DSMC_ERANGE,
+                      "observe.every = %g over a run of %g gives %.3g observations, more than "
+                      "can be counted (%.3g); make observe.every larger",
+                      sim->plan.every, sim->plan.length, cost->rows, DSMC_RUN_MAX_ROWS);
+  if (force || sim->plan.force) return 0;
+  if (cost->cpu_seconds > DSMC_RUN_MAX_CPU_SECONDS || cost->bytes > DSMC_RUN_MAX_BYTES) {
+    char buf[DSMC_ERRLEN];
+    dsmc_run_cost_format(cost, buf, sizeof buf);
+    return dsmc__fail(sim->err, DSMC_ERANGE,
+                      "refusing a run over the limits (%.3g CPU hours, %.3g GB of output): "
+                      "estimated %s; set run.force = yes (dsmc run --force) to run it anyway",
+                      DSMC_RUN_MAX_CPU_SECONDS / 3600, DSMC_RUN_MAX_BYTES / 1e9, buf);
+  }
   return 0;
 }
 
-int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, void *user_data) {
-  if (!sim || !outdir) return DSMC_EINVAL;
+/* Steps to each observation; returns 0, DSMC_EINTERRUPTED (rows so far are
+ * complete) or an error. */
+static int observe_all(dsmc_sim *sim, FILE *ts, dsmc_hist *hist, double *scratch,
+                       const dsmc_run_options *opt) {
   const dsmc_plan *pl = &sim->plan;
-  int st = make_dir(outdir, sim->err);
+  int st = observe_row(sim, ts, scratch);
   if (st) return st;
-  out_file ts = {0}, hf = {0};
+  uint64_t nobs = (uint64_t)ceil(pl->length / pl->every - 1e-9);
+  if (nobs < 1) nobs = 1;
+  dsmc_state s0;
+  dsmc_sim_state(sim, &s0);
+  for (uint64_t k = 1; k <= nobs; k++) {
+    double target = k == nobs ? pl->length : (double)k * pl->every;
+    dsmc_state now;
+    dsmc_sim_state(sim, &now);
+    /* a step that reached past this observation (a forcing's step, at
+     * most one) leaves nothing to do: never a negative increment */
+    if (pl->by_collisions)
+      st = dsmc_sim_step_collisions(sim, fmax(0, s0.collisions + target - now.collisions));
+    else st = dsmc_sim_step(sim, fmax(0, target - (now.time - s0.time)));
+    if (st) return st;
+    if ((st = observe_row(sim, ts, scratch))) return st;
+    if (hist && target >= pl->hist_from) dsmc_hist_accumulate(hist, sim);
+    if (opt->progress) {
+      dsmc_sim_state(sim, &now);
+      opt->progress((double)k / (double)nobs, &now, opt->user_data);
+    }
+    if (opt->stop && *opt->stop && k < nobs)
+      return dsmc__fail(sim->err, DSMC_EINTERRUPTED,
+                        "interrupted after %.6g collisions per particle", now.collisions);
+  }
+  return 0;
+}
+
+int dsmc_sim_run_with(dsmc_sim *sim, const char *outdir, const dsmc_run_options *opt_in) {
+  if (!sim || !outdir) return DSMC_EINVAL;
+  dsmc_run_options opt = {0};
+  if (opt_in) memcpy(&opt, opt_in, opt_in->struct_size < sizeof opt ? opt_in->struct_size : sizeof opt);
+  const dsmc_plan *pl = &sim->plan;
+  run_record rec = {.command = opt.command, .start = time(NULL), .cpu_start = cpu_seconds()};
+  int st = check_cost(sim, opt.force, &rec.cost);
+  if (st) return st;
+  if ((st = make_dir(outdir, sim->err))) return st;
+  enum { TS, HIST, SCENE, RECORD, NFILES };
+  static const char *const names[NFILES] = {"timeseries.tsv", "histogram.tsv", "scene.ini",
+                                             "run.tsv"};
+  out_file of[NFILES];
+  memset(of, 0, sizeof of);
   dsmc_hist *hist = NULL;
   size_t nscratch = 2 * (pl->nmoments + pl->npair_moments) + 1;
   double *scratch = malloc(nscratch * sizeof *scratch);
@@ -126,36 +307,56 @@ int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, v
     dsmc__fail(sim->err, st, "histogram: bad range [%g, %g]", pl->hist_min, pl->hist_max);
     goto done;
   }
-  if ((st = out_open(&ts, outdir, "timeseries.tsv", sim->err))) goto done;
-  header(sim, ts.fp);
-  if ((st = observe_row(sim, ts.fp, scratch))) goto done;
-  long nobs = (long)ceil(pl->length / pl->every - 1e-9);
-  dsmc_state s0;
-  dsmc_sim_state(sim, &s0);
-  for (long k = 1; k <= nobs; k++) {
-    double target = k == nobs ? pl->length : k * pl->every;
-    dsmc_state now;
-    dsmc_sim_state(sim, &now);
-    if (pl->by_collisions) st = dsmc_sim_step_collisions(sim, s0.collisions + target - now.collisions);
-    else st = dsmc_sim_step(sim, target - (now.time - s0.time));
-    if (st) goto done;
-    if ((st = observe_row(sim, ts.fp, scratch))) goto done;
-    if (hist && target >= pl->hist_from) dsmc_hist_accumulate(hist, sim);
-    if (progress) {
-      dsmc_sim_state(sim, &now);
-      progress((double)k / nobs, &now, user_data);
-    }
+  if ((st = out_open(&of[TS], outdir, names[TS], sim->err))) goto done;
+  header(sim, of[TS].fp);
+  sim->stop = opt.stop;
+  int run_st = observe_all(sim, of[TS].fp, hist, scratch, &opt);
+  sim->stop = NULL;
+  char status[DSMC_ERRLEN + 32] = "complete";
+  if (run_st == DSMC_EINTERRUPTED) {
+    snprintf(status, sizeof status, "%s; the rows so far are complete", sim->err);
+  } else if (run_st) {
+    st = run_st;
+    goto done;
   }
-  if ((st = out_commit(&ts, sim->err))) goto done;
+  if ((st = out_close(&of[TS], sim->err))) goto done;
   if (hist) {
-    if ((st = out_open(&hf, outdir, "histogram.tsv", sim->err))) goto done;
-    write_histogram(hist, hf.fp);
-    st = out_commit(&hf, sim->err);
+    if ((st = out_open(&of[HIST], outdir, names[HIST], sim->err))) goto done;
+    write_histogram(hist, of[HIST].fp);
+    if ((st = out_close(&of[HIST], sim->err))) goto done;
+  }
+  if ((st = out_open(&of[SCENE], outdir, names[SCENE], sim->err))) goto done;
+  fprintf(of[SCENE].fp, "# the effective scene of this run (libdsmc %s)\n%s",
+          dsmc_version_string(), sim->scene_text ? sim->scene_text : "");
+  if ((st = out_close(&of[SCENE], sim->err))) goto done;
+  if ((st = out_open(&of[RECORD], outdir, names[RECORD], sim->err))) goto done;
+  write_record(sim, &rec, status, of[RECORD].fp);
+  if ((st = out_close(&of[RECORD], sim->err))) goto done;
+  /* all complete: rename them over the old ones (run.tsv last), then drop
+   * what the previous run wrote and this one does not */
+  for (int k = 0; k < NFILES && !st; k++)
+    if (of[k].tmp[0]) st = out_commit(&of[k], sim->err);
+  if (st) goto done;
+  for (int k = 0; k < NFILES; k++)
+    if (!of[k].path[0]) {
+      char stale[4200];
+      snprintf(stale, sizeof stale, "%s/%s", outdir, names[k]);
+      unlink(stale);
+    }
+  if (run_st == DSMC_EINTERRUPTED) {
+    st = run_st;
+    dsmc__fail(sim->err, st, "%s", status);
   }
 done:
-  out_abandon(&ts);
-  out_abandon(&hf);
+  sim->stop = NULL;
+  for (int k = 0; k < NFILES; k++) out_discard(&of[k]);
   dsmc_hist_free(hist);
   free(scratch);
   return st;
+}
+
+int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, void *user_data) {
+  dsmc_run_options opt = {
+      .struct_size = sizeof opt, .progress = progress, .user_data = user_data};
+  return dsmc_sim_run_with(sim, outdir, &opt);
 }

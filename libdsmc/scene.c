@@ -44,6 +44,56 @@ static const key_spec ENGINE_KEYS[] = {
     {"observe", "hist_bins", "histogram bins per decade of c, default 20"},
     {NULL, NULL, NULL}};
 
+/* Edit distance (insertions, deletions, substitutions, adjacent swaps)
+ * between two short words, for "did you mean" hints. */
+static size_t edit_distance(const char *a, const char *b) {
+  size_t la = strlen(a), lb = strlen(b);
+  if (la > 63 || lb > 63) return 64;
+  size_t d[64][64];
+  for (size_t i = 0; i <= la; i++) d[i][0] = i;
+  for (size_t j = 0; j <= lb; j++) d[0][j] = j;
+  for (size_t i = 1; i <= la; i++)
+    for (size_t j = 1; j <= lb; j++) {
+      size_t best = d[i - 1][j - 1] + (tolower((unsigned char)a[i - 1]) != tolower((unsigned char)b[j - 1]));
+      if (d[i - 1][j] + 1 < best) best = d[i - 1][j] + 1;
+      if (d[i][j - 1] + 1 < best) best = d[i][j - 1] + 1;
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] && d[i - 2][j - 2] + 1 < best)
+        best = d[i - 2][j - 2] + 1;
+      d[i][j] = best;
+    }
+  return d[la][lb];
+}
+
+/* The candidate closest to word, if it is close enough to be a typo. */
+static const char *closest(const char *word, const char *const *cands, size_t n) {
+  const char *best = NULL;
+  size_t bestd = strlen(word) / 3 + 1;
+  for (size_t k = 0; k < n; k++) {
+    size_t dist = edit_distance(word, cands[k]);
+    if (dist <= bestd && (!best || dist < edit_distance(word, best))) best = cands[k];
+  }
+  return best;
+}
+
+/* " (did you mean [system]?)" or "" for an unknown section. */
+static void section_hint(const char *section, char *buf, size_t len) {
+  static const char *const plain[] = {"system", "run", "observe"};
+  static const char *const kinds[] = {"kernel", "forcing"};
+  char first[64];
+  size_t k = 0;
+  while (section[k] && !isspace((unsigned char)section[k]) && k < sizeof first - 1) {
+    first[k] = section[k];
+    k++;
+  }
+  first[k] = 0;
+  const char *rest = section + k;
+  while (isspace((unsigned char)*rest)) rest++;
+  const char *c = *rest ? closest(first, kinds, 2) : closest(section, plain, 3);
+  if (c && *rest) snprintf(buf, len, " (did you mean [%s %s]?)", c, rest);
+  else if (c) snprintf(buf, len, " (did you mean [%s]?)", c);
+  else buf[0] = 0;
+}
+
 const char *dsmc__engine_key_help(const char *section, const char *key) {
   for (const key_spec *k = ENGINE_KEYS; k->section; k++)
     if (strcmp(k->section, section) == 0 && strcmp(k->key, key) == 0) return k->help;
@@ -113,15 +163,21 @@ static dsmc_scene_plugin *find_plugin_section(dsmc_scene *sc, const char *name) 
 }
 
 /* Opens (once) the plugin a section names. */
+static int unknown_section(dsmc_scene *sc, const char *section, const char *where) {
+  char hint[160];
+  section_hint(section, hint, sizeof hint);
+  return dsmc__fail(sc->err, DSMC_ESCENE,
+                    "%s: unknown section [%s]%s (known: system, kernel NAME, forcing NAME, run, "
+                    "observe)",
+                    where, section, hint);
+}
+
 static int open_plugin_section(dsmc_scene *sc, const char *section, const char *where,
                                dsmc_scene_plugin **out) {
   int kind;
   char name[128];
   if (!split_plugin_section(section, &kind, name, sizeof name))
-    return dsmc__fail(sc->err, DSMC_ESCENE,
-                      "%s: unknown section [%s] (known: system, kernel NAME, forcing NAME, run, "
-                      "observe)",
-                      where, section);
+    return unknown_section(sc, section, where);
   dsmc_scene_plugin *p = find_plugin_section(sc, name);
   if (p) {
     if (p->kind != kind)
@@ -192,8 +248,17 @@ static int set_plugin_param(dsmc_scene *sc, dsmc_scene_plugin *p, const char *ke
       }
       if (p->kind == DSMC_PLUGIN_KERNEL)
         strncat(known, p->lp.nparams ? ", alpha" : "alpha", sizeof known - strlen(known) - 1);
-      return dsmc__fail(sc->err, DSMC_ESCENE, "%s: unknown key '%s' for plugin '%s' (known: %s)",
-                        where, key, name, known[0] ? known : "none");
+      const char *names[33];
+      size_t nnames = 0;
+      for (size_t k = 0; k < p->lp.nparams && nnames < 32; k++)
+        names[nnames++] = p->lp.desc->params[k].name;
+      if (p->kind == DSMC_PLUGIN_KERNEL) names[nnames++] = "alpha";
+      const char *c = closest(key, names, nnames);
+      char hint[96] = "";
+      if (c) snprintf(hint, sizeof hint, " (did you mean '%s'?)", c);
+      return dsmc__fail(sc->err, DSMC_ESCENE,
+                        "%s: unknown key '%s' for plugin '%s'%s (known: %s)", where, key, name,
+                        hint, known[0] ? known : "none");
     }
   }
   if (from_file && p->given[idx])
@@ -220,16 +285,20 @@ static int set_entry(dsmc_scene *sc, const char *section, const char *key, const
   if (!dsmc__engine_key_help(section, key)) {
     int known_section = !strcmp(section, "system") || !strcmp(section, "run") ||
                         !strcmp(section, "observe");
-    if (!known_section)
-      return dsmc__fail(sc->err, DSMC_ESCENE, "%s: unknown section [%s]", where, section);
-    char known[512] = "";
+    if (!known_section) return unknown_section(sc, section, where);
+    char known[512] = "", hint[96] = "";
+    const char *names[32];
+    size_t nnames = 0;
     for (const key_spec *k = ENGINE_KEYS; k->section; k++)
       if (strcmp(k->section, section) == 0) {
         strncat(known, known[0] ? ", " : "", sizeof known - strlen(known) - 1);
         strncat(known, k->key, sizeof known - strlen(known) - 1);
+        if (nnames < 32) names[nnames++] = k->key;
       }
-    return dsmc__fail(sc->err, DSMC_ESCENE, "%s: unknown key '%s' in [%s] (known: %s)", where,
-                      key, section, known);
+    const char *c = closest(key, names, nnames);
+    if (c) snprintf(hint, sizeof hint, " (did you mean '%s'?)", c);
+    return dsmc__fail(sc->err, DSMC_ESCENE, "%s: unknown key '%s' in [%s]%s (known: %s)", where,
+                      key, section, hint, known);
   }
   for (size_t k = 0; k < sc->nentries; k++) {
     dsmc_scene_entry *e = &sc->entries[k];
@@ -286,10 +355,7 @@ static int scene_set_at(dsmc_scene *sc, const char *section, const char *key, co
   }
   if (!key) {
     if (strcmp(section, "system") && strcmp(section, "run") && strcmp(section, "observe"))
-      return dsmc__fail(sc->err, DSMC_ESCENE,
-                        "%s: unknown section [%s] (known: system, kernel NAME, forcing NAME, "
-                        "run, observe)",
-                        where, section);
+      return unknown_section(sc, section, where);
     return 0;
   }
   return set_entry(sc, section, key, value, where, from_file);
@@ -328,6 +394,15 @@ static char *reader(char *str, int num, void *stream) {
   }
   if (!got) return NULL;
   c->line++;
+  /* inih's line buffer holds num - 1 characters: a longer line would be
+   * cut and its rest read as a line of its own */
+  size_t len = strlen(got);
+  int more = c->fp ? !feof(c->fp) : *c->text != 0;
+  if (len == (size_t)num - 1 && got[len - 1] != '\n' && more && c->status == 0)
+    c->status = dsmc__fail(c->sc->err, DSMC_ESCENE,
+                           "%s:%d: line longer than %d characters (the INI reader's limit); "
+                           "give a long value as an override (SECTION.KEY=VALUE) instead",
+                           c->origin, c->line, num - 2);
   /* inline comments: '#' or ';' after whitespace ends the value */
   for (char *h = str + 1; *h; h++)
     if ((*h == '#' || *h == ';') && (h[-1] == ' ' || h[-1] == '\t')) {
@@ -400,30 +475,42 @@ int dsmc_scene_load_string(dsmc_scene *sc, const char *text, const char *origin)
 /* "system.dim=3", "kernel.alpha=0.5", "wn.D=2". */
 int dsmc_scene_set_override(dsmc_scene *sc, const char *assignment) {
   if (!sc || !assignment) return DSMC_EINVAL;
-  char buf[512];
-  snprintf(buf, sizeof buf, "%s", assignment);
+  /* any length: the copy is as long as the assignment */
+  char *buf = xstrdup(assignment);
+  if (!buf) return dsmc__fail(sc->err, DSMC_ENOMEM, "override: out of memory");
   char *eq = strchr(buf, '='), *dot = strchr(buf, '.');
-  if (!eq || !dot || dot > eq)
-    return dsmc__fail(sc->err, DSMC_ESCENE,
-                      "override '%s': expected SECTION.KEY=VALUE (SECTION: system, run, observe, "
-                      "kernel, or a plugin named in the scene)",
-                      assignment);
+  int st;
+  /* the message quotes at most 200 characters of a long assignment */
+  char where[DSMC_ERRLEN / 2];
+  snprintf(where, sizeof where, "override '%.200s%s'", assignment,
+           strlen(assignment) > 200 ? "..." : "");
+  if (!eq || !dot || dot > eq) {
+    st = dsmc__fail(sc->err, DSMC_ESCENE,
+                    "%s: expected SECTION.KEY=VALUE (SECTION: system, run, observe, kernel, or a "
+                    "plugin named in the scene)",
+                    where);
+    goto done;
+  }
   *eq = 0;
   *dot = 0;
   const char *sec = buf, *key = dot + 1, *value = eq + 1;
-  char where[DSMC_ERRLEN / 2];
-  snprintf(where, sizeof where, "override '%s'", assignment);
-  if (!strcmp(sec, "system") || !strcmp(sec, "run") || !strcmp(sec, "observe"))
-    return scene_set_at(sc, sec, key, value, where, 0);
+  if (!strcmp(sec, "system") || !strcmp(sec, "run") || !strcmp(sec, "observe")) {
+    st = scene_set_at(sc, sec, key, value, where, 0);
+    goto done;
+  }
   for (size_t k = 0; k < sc->nplugins; k++) {
     dsmc_scene_plugin *p = &sc->plugins[k];
     if ((!strcmp(sec, "kernel") && p->kind == DSMC_PLUGIN_KERNEL) || !strcmp(sec, p->name)) {
       sc->validated = 0;
-      return set_plugin_param(sc, p, key, value, where, 0);
+      st = set_plugin_param(sc, p, key, value, where, 0);
+      goto done;
     }
   }
-  return dsmc__fail(sc->err, DSMC_ESCENE, "%s: the scene has no plugin section for '%s'", where,
-                    sec);
+  st = dsmc__fail(sc->err, DSMC_ESCENE, "%s: the scene has no plugin section for '%s'", where,
+                  sec);
+done:
+  free(buf);
+  return st;
 }
 
 /* ---- reading back ---- */

@@ -133,24 +133,40 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   return 0;
 }
 
+/* A target in collisions per particle is met to the nearest collision. */
+static int count_reached(const dsmc_sim *sim, double until_cpp) {
+  return until_cpp * sim->n / 2 - sim->ncoll < 0.5;
+}
+
 /* Collisions only: the exact jump process for a physical duration or up to
- * a collision count (collisions per particle, absolute). */
-static int collide_for(dsmc_sim *sim, double duration, double until_cpp) {
+ * a collision count (collisions per particle, absolute); *elapsed (may be
+ * NULL) gets the physical time it took.  A free-cooling sim checks the
+ * host's stop flag between batches (a forced one between Strang steps). */
+static int collide_run(dsmc_sim *sim, double duration, double until_cpp, double *elapsed) {
   /* batches of about one collision per particle keep the majorant fresh */
   uint64_t batch = sim->n / 2 > 0 ? sim->n / 2 : 1;
+  if (elapsed) *elapsed = 0;
   for (;;) {
     double todo_coll = isfinite(until_cpp) ? until_cpp * sim->n / 2 - sim->ncoll : INFINITY;
-    if (todo_coll < 0.5 || !(duration > 0)) return 0;
+    if (count_reached(sim, until_cpp) || !(duration > 0)) return 0;
+    if (!sim->nforcings && sim->stop && *sim->stop)
+      return dsmc__fail(sim->err, DSMC_EINTERRUPTED, "interrupted after %.6g collisions per particle",
+                        2 * sim->ncoll / sim->n);
     uint64_t m = todo_coll < (double)batch ? (uint64_t)(todo_coll + 0.5) : batch;
     double used = 0;
     int st = collide_batch(sim, duration, m, &used);
     if (st) return st;
+    if (elapsed) *elapsed += used;
     /* an unbounded duration stays unbounded: once physical time overflows
      * (free cooling, ~1e4 collisions per particle at alpha = 0) a batch's
      * `used` is +Inf and Inf - Inf would end the step early */
     if (isfinite(duration)) duration -= used;
     if (!isfinite(until_cpp) && duration <= 0) return 0;
   }
+}
+
+static int collide_for(dsmc_sim *sim, double duration, double until_cpp) {
+  return collide_run(sim, duration, until_cpp, NULL);
 }
 
 static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
@@ -206,15 +222,20 @@ static double forcing_dt_limit(dsmc_sim *sim) {
   return lim;
 }
 
-/* run.dt_collisions: the step in mean free times.  The collision frequency
- * is beta_sigma <<g^nu>> v0^nu; <<g^nu>> is taken at its Maxwellian value
- * 2^(nu/2) Gamma((d+nu)/2) / Gamma(d/2), so the step follows v0 exactly and
- * the shape of f only approximately (it sets accuracy, not correctness). */
-static double step_in_free_times(const dsmc_sim *sim, double log_v0) {
+/* The collision frequency per particle at thermal speed v0 = exp(log_v0):
+ * beta_sigma <<g^nu>> v0^nu, <<g^nu>> at its Maxwellian value
+ * 2^(nu/2) Gamma((d+nu)/2) / Gamma(d/2).  It follows v0 exactly and the
+ * shape of f only approximately: it sets run.dt_collisions steps, where a
+ * run in collisions ends, and the cost estimate, never a result. */
+double dsmc__collision_rate(const dsmc_sim *sim, double log_v0) {
   const double d = sim->d, nu = sim->kinfo.nu;
   double log_g_nu = 0.5 * nu * M_LN2 + lgamma(0.5 * (d + fmax(nu, 1 - d))) - lgamma(0.5 * d);
-  double log_freq = log(dsmc_beta_s(sim->d, sim->kinfo.sigma)) + log_g_nu + nu * log_v0;
-  return sim->dt_collisions * exp(-log_freq);
+  return exp(log(dsmc_beta_s(sim->d, sim->kinfo.sigma)) + log_g_nu + nu * log_v0);
+}
+
+/* run.dt_collisions: the step in mean free times. */
+static double step_in_free_times(const dsmc_sim *sim, double log_v0) {
+  return sim->dt_collisions / dsmc__collision_rate(sim, log_v0);
 }
 
 /* Strang splitting: F(dt/2) C(dt) F(dt/2), steps of the scene's dt, shortened
@@ -231,7 +252,12 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
   double log_v0 = sim->log_scale + log(dsmc__internal_v0(sim));
   int st = 0;
   for (;;) {
-    if (isfinite(until_cpp) ? 2 * sim->ncoll / sim->n >= until_cpp : !(duration > 0)) break;
+    if (isfinite(until_cpp) ? count_reached(sim, until_cpp) : !(duration > 0)) break;
+    if (sim->stop && *sim->stop) {
+      st = dsmc__fail(sim->err, DSMC_EINTERRUPTED, "interrupted after %.6g collisions per particle",
+                      2 * sim->ncoll / sim->n);
+      break;
+    }
     double dt = sim->dt_collisions > 0 ? step_in_free_times(sim, log_v0) : sim->dt;
     /* the last step takes up a rounding sliver (1 - 10 x 0.1 != 0) instead
      * of leaving it for an extra step of ~1e-16 */
@@ -242,18 +268,35 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
                         "a forcing allows no time step at all at t = %g (its flow blows up)",
                         exp(sim->log_time));
     if (dt > lim) dt = lim;
-    st = forcings_half(sim, 0.5 * dt, 0, pending);
-    pending = 0;
-    if (!st) st = collide_for(sim, dt, INFINITY);
-    if (!st && merge) {
-      /* all but the first forcing now; the first one's half step waits */
-      for (size_t k = sim->nforcings; !st && k-- > 1;)
-        st = forcing_substep(sim, &sim->forcings[k], 0.5 * dt);
-      pending = 0.5 * dt;
-    } else if (!st)
-      st = forcings_half(sim, 0.5 * dt, 1, 0);
+    double used = dt;
+    if (isfinite(until_cpp) &&
+        dsmc__collision_rate(sim, log_v0) * dt >= 0.5 * (until_cpp - 2 * sim->ncoll / sim->n)) {
+      /* the last step of a run in collisions: C(tau) up to the target
+       * count, then the forcings for the same tau (a Lie step: one O(dt^2)
+       * error keeps the run second order), so it ends exactly on the count
+       * and forcing time equals collision time */
+      st = collide_run(sim, fmin(2 * dt, lim), until_cpp, &used);
+      if (!st) st = forcings_half(sim, used, 0, pending);
+      pending = 0;
+    } else {
+      st = forcings_half(sim, 0.5 * dt, 0, pending);
+      pending = 0;
+      /* a full step stops at the target count too; only if the count is
+       * reached before half the step (a many-sigma fluctuation of few
+       * collisions) has the forcing run ahead, by 0.5 dt - used */
+      if (!st) st = collide_run(sim, dt, until_cpp, &used);
+      if (!isfinite(until_cpp) || !count_reached(sim, until_cpp)) used = dt; /* the whole step */
+      double closing = fmax(used - 0.5 * dt, 0);
+      if (!st && merge) {
+        /* all but the first forcing now; the first one's half step waits */
+        for (size_t k = sim->nforcings; !st && k-- > 1;)
+          st = forcing_substep(sim, &sim->forcings[k], closing);
+        pending = closing;
+      } else if (!st)
+        st = forcings_half(sim, closing, 1, 0);
+    }
     if (st) return st;
-    duration -= dt;
+    duration -= used;
     /* one monitor sample per step (mid-step when a half step is pending:
      * v0 differs from the step's end by O(dt), irrelevant to the verdict) */
     double u2 = dsmc_mean_v2(sim->v, sim->n, sim->d);
@@ -263,7 +306,10 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
     log_v0 = sim->log_scale + 0.5 * log(2 * u2 / sim->d);
     dsmc__monitor_record(sim, log_v0);
   }
-  if (pending > 0) st = forcing_substep(sim, &sim->forcings[0], pending);
+  if (pending > 0) {
+    int st2 = forcing_substep(sim, &sim->forcings[0], pending);
+    if (!st) st = st2;
+  }
   return st;
 }
 
@@ -373,6 +419,8 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
     }
   }
   sim->advance = sim->nforcings ? strang_for : collide_for;
+  if ((st = dsmc_scene_format(sc, &sim->scene_text)))
+    return dsmc__fail(sim->err, st, "cannot format the effective scene");
   return 0;
 }
 
@@ -410,6 +458,7 @@ void dsmc_sim_free(dsmc_sim *sim) {
   if (sim->kernel_rng) gsl_rng_free(sim->kernel_rng);
   if (sim->obs_rng) gsl_rng_free(sim->obs_rng);
   dsmc__plan_free(&sim->plan);
+  free(sim->scene_text);
   free(sim->v);
   free(sim);
 }

@@ -25,7 +25,7 @@ check "timeseries.tsv starts with its header" "head -1 '$tmp/demo/timeseries.tsv
 check "histogram.tsv starts with its header" "head -1 '$tmp/demo/histogram.tsv' | grep -q '^c_lo	c_hi	c	f	f_err	count'"
 check "no nan or inf in the output" "! grep -qiE 'nan|inf' '$tmp/demo/timeseries.tsv' '$tmp/demo/histogram.tsv'"
 check "timeseries has one row per collision per particle (6 rows)" "[ \$(tail -n +2 '$tmp/demo/timeseries.tsv' | wc -l) -eq 6 ]"
-check "no temporary file is left" "[ -z \"\$(ls -A '$tmp/demo' | grep -v -e '^timeseries.tsv$' -e '^histogram.tsv$')\" ]"
+check "no temporary file is left" "[ -z \"\$(ls -A '$tmp/demo' | grep -v -e '^timeseries.tsv$' -e '^histogram.tsv$' -e '^scene.ini$' -e '^run.tsv$')\" ]"
 check "the run reports the monitor and the prediction" "grep -q '^stability: ' '$tmp/run.out' && grep -q '^predicted: free cooling' '$tmp/run.out'"
 
 $dsmc plugins >"$tmp/plugins" 2>&1

@@ -39,6 +39,10 @@ static inline void test_rm_run(const char *dir) {
   unlink(p);
   snprintf(p, sizeof p, "%s/histogram.tsv", dir);
   unlink(p);
+  snprintf(p, sizeof p, "%s/scene.ini", dir);
+  unlink(p);
+  snprintf(p, sizeof p, "%s/run.tsv", dir);
+  unlink(p);
   rmdir(dir);
 }
 #endif

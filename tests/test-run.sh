@@ -1,0 +1,186 @@
+#!/bin/sh
+# `dsmc run` as a release reviewer attacks it (issue 11): wrong results
+# reported as success, runs that never end, unsafe or mixed output folders,
+# provenance, and a driver that explains itself.  Every check here fails on
+# 81e439b.  Run by `make check` from the top build directory.
+dsmc=./examples/dsmc
+scenes=${DSMC_SCENES:-examples/scenes}
+tmp=${TMPDIR:-/tmp}/dsmc-run-$$
+n=0
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+notok() { n=$((n + 1)); echo "not ok $n - $1"; }
+check() { if eval "$2"; then ok "$1"; else notok "$1"; fi; }
+show() { sed 's/^/# /' "$1"; }
+# hidden files left in a folder (temporaries)
+hidden() { ls -A "$1" 2>/dev/null | grep '^\.' ; }
+mkdir -p "$tmp"
+trap 'rm -rf "$tmp"' EXIT
+base="$tmp/base.ini"
+printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\nalpha = 0.8\n[run]\ncollisions = 2\n' >"$base"
+
+# ---- 1. observe.every = 1e-300: an overflowing row count was a "success"
+$dsmc run "$base" -o "$tmp/ev" observe.every=1e-300 >"$tmp/out" 2>&1
+rc=$?
+show "$tmp/out"
+check "observe.every = 1e-300 fails (rc 1) and names observe.every" \
+  "[ $rc -eq 1 ] && grep -q 'observe.every = 1e-300' '$tmp/out' && [ ! -e '$tmp/ev' ]"
+
+# ---- 2 and 17. forced runs in collisions end on every observation exactly
+$dsmc run "$scenes/wn-hard-2d.ini" -o "$tmp/dt5" system.particles=200 run.dt=5 \
+  observe.every=0.5 run.collisions=3 observe.hist_from=0 >"$tmp/out" 2>&1
+rc=$?
+check "a splitting step (dt = 5) longer than observe.every = 0.5 runs (rc 0)" "[ $rc -eq 0 ]"
+check "and each row is at k x 0.5 collisions per particle exactly" \
+  "[ \"\$(tail -n +2 '$tmp/dt5/timeseries.tsv' | cut -f2 | tr '\n' ' ')\" = '0 0.5 1 1.5 2 2.5 3 ' ]"
+$dsmc run "$scenes/wn-hard-2d.ini" -o "$tmp/d300" system.particles=200 wn.D=1e300 \
+  run.collisions=3 >"$tmp/out" 2>&1
+check "wn.D = 1e300 runs without a negative collision count (rc 0)" "[ $? -eq 0 ]"
+show "$tmp/out"
+printf '[system]\ndim = 2\nparticles = 400\n[kernel custom]\nalpha = 0.5\nnu = -2\nsigma = 1\ngcut = 0.05\n[forcing wn]\nD = 0.01\n[run]\ncollisions = 4\ndt_collisions = 0.1\n' >"$tmp/nu.ini"
+$dsmc run "$tmp/nu.ini" -o "$tmp/nu" >"$tmp/out" 2>&1
+check "forced nu = -2 with the default observations runs (rc 0)" "[ $? -eq 0 ]"
+check "and ends at 4 collisions per particle, not past them" \
+  "[ \"\$(tail -1 '$tmp/nu/timeseries.tsv' | cut -f2)\" = 4 ]"
+
+# ---- 3. t beyond a double (N = 2) and T = 0 (alpha = 0) printed from logs
+printf '[system]\ndim = 2\nparticles = 2\n[kernel hard]\nalpha = 0.5\n[run]\ncollisions = 1e6\n' >"$tmp/n2.ini"
+$dsmc run "$tmp/n2.ini" -o "$tmp/n2" >"$tmp/out" 2>&1
+check "N = 2 over 1e6 collisions: no inf in the TSV or on stdout" \
+  "! grep -qi 'inf' '$tmp/n2/timeseries.tsv' '$tmp/out'"
+check "and the last t has a decimal exponent beyond 1e4932" \
+  "tail -1 '$tmp/n2/timeseries.tsv' | cut -f1 | grep -qE '^[1-9][.0-9]*e\\+[0-9]{5,}$'"
+printf '[system]\ndim = 3\nparticles = 100\n[kernel hard]\nalpha = 0\n[run]\ncollisions = 1e4\n' >"$tmp/a0.ini"
+$dsmc run "$tmp/a0.ini" -o "$tmp/a0" >"$tmp/out" 2>&1
+show "$tmp/out"
+check "alpha = 0 over 1e4 collisions: stdout has no t = inf or T = 0" \
+  "! grep -qE 't = inf|T = 0,' '$tmp/out'"
+
+# ---- 4. runs that would never end are refused with the estimate
+refused() { # scene, overrides...
+  s=$1
+  shift
+  timeout 20 $dsmc run "$s" -o "$tmp/never" "$@" >"$tmp/out" 2>&1
+  rc=$?
+  show "$tmp/out"
+  [ $rc -eq 1 ] && grep -q 'refusing a run over the limits' "$tmp/out" &&
+    grep -q 'estimated .* CPU' "$tmp/out" && grep -q 'run.force' "$tmp/out" && [ ! -e "$tmp/never" ]
+}
+printf '[system]\ndim = 2\nparticles = 1000\n[kernel custom]\nalpha = 0.5\nnu = -2\ngcut = 1e-6\n[run]\ncollisions = 5\n' >"$tmp/gcut.ini"
+check "nu = -2, gcut = 1e-6 (weeks) is refused with its estimate" "refused '$tmp/gcut.ini'"
+check "collisions = 1e15 is refused" "refused '$base' run.collisions=1e15"
+check "observe.every = 1e-12 (a TSV of 1e14 bytes) is refused" \
+  "refused '$base' run.collisions=10 observe.every=1e-12"
+printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\n[forcing wn]\n[run]\nduration = 1e300\ndt = 0.01\n' >"$tmp/wn300.ini"
+check "duration = 1e300 with wn is refused" "refused '$tmp/wn300.ini'"
+$dsmc check "$tmp/gcut.ini" >"$tmp/out" 2>&1
+check "dsmc check prints the cost estimate" "grep -q '^estimated cost: .* CPU days' '$tmp/out'"
+
+# ---- 4 and 8. --force runs it; SIGINT / SIGTERM end it cleanly
+interrupted() { # signal, outdir, extra args
+  sig=$1
+  out=$2
+  shift 2
+  timeout --preserve-status -s "$sig" 1 $dsmc run "$base" -o "$out" run.collisions=1e15 "$@" >"$tmp/out" 2>&1
+  rc=$?
+  show "$tmp/out"
+  echo "# rc $rc"
+}
+interrupted INT "$tmp/int" --force
+check "--force runs the refused scene; SIGINT stops it with rc 130" "[ $rc -eq 130 ]"
+check "and the message says interrupted and where the output is" \
+  "grep -q 'interrupted after .* collisions per particle.*output in' '$tmp/out'"
+check "the complete rows are kept, run.tsv says interrupted" \
+  "head -1 '$tmp/int/timeseries.tsv' | grep -q '^t	collisions' && grep -q '^status	interrupted' '$tmp/int/run.tsv'"
+check "no temporary file is left after SIGINT" "[ -z \"\$(hidden '$tmp/int')\" ]"
+interrupted TERM "$tmp/term" run.force=yes
+check "run.force = yes runs it too; SIGTERM stops it with rc 143, no temporary left" \
+  "[ $rc -eq 143 ] && [ -s '$tmp/term/timeseries.tsv' ] && [ -z \"\$(hidden '$tmp/term')\" ]"
+
+# ---- 6. a long override is not cut
+m=$(seq 1 251 | awk '{printf "%s%.3f", (NR > 1 ? " " : ""), 1 + $1 / 1000}')
+$dsmc run "$base" -o "$tmp/long" "observe.moments=$m" >"$tmp/out" 2>&1
+check "an override of ${#m} characters keeps all 251 moments" \
+  "[ \$(head -1 '$tmp/long/timeseries.tsv' | awk -F'\t' '{print NF}') -eq 257 ]"
+printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\n[run]\ncollisions = 1\n[observe]\nmoments = %s\n' "$m" >"$tmp/long.ini"
+$dsmc run "$tmp/long.ini" -o "$tmp/longf" >"$tmp/out" 2>&1
+rc=$?
+show "$tmp/out"
+check "a scene line over the reader's limit is a clear error, not a cut" \
+  "[ $rc -eq 2 ] && grep -q 'long.ini:8: line longer than' '$tmp/out'"
+
+# ---- 7. a symlink planted at the old temporary name is not followed
+mkdir -p "$tmp/sym"
+echo precious >"$tmp/victim"
+# exec keeps the shell's PID, the name 81e439b derived its temporary from
+sh -c 'ln -s "$1" "$2/.timeseries.tsv.tmp$$"; exec "$3" run "$4" -o "$2"' sh \
+  "$tmp/victim" "$tmp/sym" "$dsmc" "$base" >"$tmp/out" 2>&1
+check "a planted symlink at .timeseries.tsv.tmpPID does not overwrite its target" \
+  "[ \"\$(cat '$tmp/victim')\" = precious ]"
+
+# ---- 8. a write failure between outputs leaves the previous run whole
+hist="observe.histogram=yes observe.hist_bins=1000"
+$dsmc run "$base" -o "$tmp/full" $hist >/dev/null 2>&1
+cksum "$tmp/full/timeseries.tsv" "$tmp/full/histogram.tsv" >"$tmp/before"
+# files may grow to 64 KB: the time series fits, the 1000-bins-per-decade
+# histogram (~400 KB) does not
+(trap '' XFSZ; ulimit -f 128; exec $dsmc run "$base" -o "$tmp/full" $hist system.seed=2 \
+  observe.every=0.05) >"$tmp/out" 2>&1
+rc=$?
+show "$tmp/out"
+cksum "$tmp/full/timeseries.tsv" "$tmp/full/histogram.tsv" >"$tmp/after"
+check "a run whose histogram cannot be written fails (rc 1)" "[ $rc -eq 1 ]"
+check "and the folder still holds the previous run's files, both" "cmp -s '$tmp/before' '$tmp/after'"
+check "and no temporary file" "[ -z \"\$(hidden '$tmp/full')\" ]"
+
+# ---- 9. rerunning with fewer outputs leaves no stale file
+$dsmc run "$base" -o "$tmp/full" >/dev/null 2>&1
+check "rerun without histogram: the old histogram.tsv is gone" "[ ! -e '$tmp/full/histogram.tsv' ]"
+
+# ---- 10. provenance: scene.ini and run.tsv; scene.ini reproduces the run
+$dsmc run "$scenes/wn-hard-2d.ini" -o "$tmp/p1" system.particles=300 run.collisions=4 \
+  observe.every=0.5 observe.hist_from=1 system.seed=5 >/dev/null 2>&1
+check "run.tsv records status, library, plugins, command, host, times, CPU" \
+  "for k in status library kernel forcing command host start end cpu_seconds; do grep -q \"^\$k	.\" '$tmp/p1/run.tsv' || exit 1; done"
+check "run.tsv records the command line with its overrides" \
+  "grep -q '^command	.*dsmc run .*wn-hard-2d.ini -o .* system.seed=5' '$tmp/p1/run.tsv'"
+check "scene.ini holds the overrides and the defaults" \
+  "grep -q '^particles = 300' '$tmp/p1/scene.ini' && grep -q '^seed = 5' '$tmp/p1/scene.ini' && grep -q '^pairs = 100000' '$tmp/p1/scene.ini'"
+$dsmc run "$tmp/p1/scene.ini" -o "$tmp/p2" >/dev/null 2>&1
+check "dsmc run OUTDIR/scene.ini reproduces timeseries.tsv byte for byte" \
+  "cmp -s '$tmp/p1/timeseries.tsv' '$tmp/p2/timeseries.tsv'"
+check "and histogram.tsv, and scene.ini itself" \
+  "cmp -s '$tmp/p1/histogram.tsv' '$tmp/p2/histogram.tsv' && cmp -s '$tmp/p1/scene.ini' '$tmp/p2/scene.ini'"
+
+# ---- 14. GNU conventions: --help, --version, one-line errors with a reason
+$dsmc --help >"$tmp/out" 2>"$tmp/err"
+check "--help: usage on stdout, rc 0, points to man dsmc" \
+  "[ $? -eq 0 ] && grep -q '^Usage: dsmc run' '$tmp/out' && grep -q 'man dsmc' '$tmp/out' && [ ! -s '$tmp/err' ]"
+$dsmc --version >"$tmp/out" 2>&1
+check "--version prints the version, rc 0" "[ $? -eq 0 ] && grep -qE '^dsmc \\(libdsmc\\) [0-9]+\\.[0-9]+' '$tmp/out'"
+one_line_error() { # expected text, args...
+  want=$1
+  shift
+  $dsmc "$@" >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  show "$tmp/err"
+  [ $rc -eq 2 ] && [ ! -s "$tmp/out" ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] &&
+    grep -q "^dsmc: .*$want" "$tmp/err"
+}
+check "dsmc alone: one line 'dsmc: no command given', rc 2" "one_line_error 'no command given'"
+check "dsmc run without a scene: one line with the reason, rc 2" "one_line_error 'no scene file given' run"
+check "dsmc foo: one line 'unknown command', rc 2" "one_line_error \"unknown command 'foo'\" foo"
+check "dsmc run SCENE --bogus: one line 'unknown option', rc 2" "one_line_error \"unknown option '--bogus'\" run '$base' --bogus"
+printf '[sytem]\ndim = 2\n' >"$tmp/sytem.ini"
+check "a misspelt section gets a suggestion" "one_line_error 'unknown section \\[sytem\\] (did you mean \\[system\\]?)' check '$tmp/sytem.ini'"
+printf '[system]\ndim = 2\nparticles = 10\n[kernal hard]\n' >"$tmp/kernal.ini"
+check "a misspelt plugin section kind too" "one_line_error 'did you mean \\[kernel hard\\]?' check '$tmp/kernal.ini'"
+
+# ---- 15. the progress line (on a terminal) never shows a zero rate
+script -qec "$dsmc run '$base' -o '$tmp/prog' run.collisions=10000 system.particles=2000" /dev/null \
+  >"$tmp/prog.out" 2>&1
+tr '\r' '\n' <"$tmp/prog.out" | grep '%' >"$tmp/prog.lines"
+show "$tmp/prog.lines" | tail -5
+check "the progress line shows percent" "grep -q '100.0%' '$tmp/prog.lines'"
+check "and never '0 collisions/s' or '0 s left' before the end" \
+  "! grep -qE '(^| )0 collisions/s| 0 s left' '$tmp/prog.lines'"
+echo "1..$n"
