@@ -231,14 +231,22 @@ static int cmd_check(const char *path, int argc, char **argv, int theory) {
   int st = 0;
   if (theory) st = dsmc_theory_command(sc, stdout);
   else {
-    printf("%s: scene is valid\n", path);
-    dsmc_sim *sim;
+    /* the estimate needs a sim (the kernel's nu, the initial speeds); not
+     * for a scene whose velocities alone take gigabytes */
+    const char *np = dsmc_scene_get(sc, "system", "particles"), *dp = dsmc_scene_get(sc, "system", "dim");
+    int huge = np && dp && atof(np) * atof(dp) > 5e7;
+    dsmc_sim *sim = NULL;
     dsmc_run_cost c;
-    if (!dsmc_sim_create(sc, &sim) && !dsmc_sim_run_cost(sim, &c)) {
-      char b[512];
-      printf("estimated cost: %s\n", dsmc_run_cost_format(&c, b, sizeof b));
-      dsmc_sim_free(sim);
+    char b[512];
+    if (!huge && (st = dsmc_sim_create(sc, &sim)))
+      fprintf(stderr, "dsmc: %s\n", dsmc_scene_errmsg(sc)); /* a plugin's init refused */
+    else {
+      printf("%s: scene is valid\n", path);
+      if (huge) printf("estimated cost: not computed here for N d > 5e7 (dsmc run computes it)\n");
+      else if (!dsmc_sim_run_cost(sim, &c))
+        printf("estimated cost: %s\n", dsmc_run_cost_format(&c, b, sizeof b));
     }
+    dsmc_sim_free(sim);
   }
   dsmc_scene_free(sc);
   return st ? 1 : 0;

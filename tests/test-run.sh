@@ -75,6 +75,11 @@ check "duration = 1e300 with wn is refused" "refused '$tmp/wn300.ini'"
 $dsmc check "$tmp/gcut.ini" >"$tmp/out" 2>&1
 check "dsmc check prints the cost estimate" "grep -q '^estimated cost: .* CPU days' '$tmp/out'"
 
+printf '[system]\ndim = 2\nparticles = 10\n[kernel soft]\n[run]\ncollisions = 1\n' >"$tmp/soft.ini"
+$dsmc check "$tmp/soft.ini" >"$tmp/out" 2>&1
+check "dsmc check reports a plugin init error too (rc 1), not 'valid'" \
+  "[ $? -eq 1 ] && grep -q 'give exactly one of a' '$tmp/out' && ! grep -q valid '$tmp/out'"
+
 # ---- 4 and 8. --force runs it; SIGINT / SIGTERM end it cleanly
 interrupted() { # signal, outdir, extra args
   sig=$1
