@@ -14,11 +14,6 @@
 #define COST_PAIR 3e-8          /* one pair of a pair-moment estimate */
 #define BYTES_PER_NUMBER 16.0   /* a %.9g value and its tab */
 
-/* <<g^nu>> of a Maxwellian at v0 = 1 (the integrable part for nu <= -d+1). */
-static double log_g_nu(int d, double nu) {
-  return 0.5 * nu * M_LN2 + lgamma(0.5 * (d + fmax(nu, 1 - d))) - lgamma(0.5 * d);
-}
-
 /* Collisions per particle a run of physical `duration` makes from v0 = 1.
  * Free cooling: d ln v0 / d(collisions per particle) = -kappa with
  * kappa = (1 - alpha^2)(d + nu) / (4 d^2) (Maxwellian average of the loss
@@ -44,9 +39,12 @@ int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
   double cpp = pl->by_collisions ? pl->length : collisions_in(sim, pl->length);
   c->collisions = cpp * n / 2;
   /* candidates per collision: the majorant over <<g^nu>> (internal v0 = 1) */
-  double log_major = log(dsmc_majorant(sim->kinfo.nu, sim->vmax > 0 ? sim->vmax : 1,
-                                       sim->kinfo.gcut > 0 ? sim->kinfo.gcut : 1));
-  c->candidates = c->collisions * exp(log_major - log_g_nu(sim->d, sim->kinfo.nu));
+  /* the loop's majorant of g^nu: (2 vmax)^nu, 1, or gcut^nu for nu < 0 */
+  const double nu = sim->kinfo.nu, vmax = sim->vmax > 0 ? sim->vmax : 1;
+  double log_major = nu > 0 ? nu * log(2 * vmax) : nu < 0 ? nu * log(sim->kinfo.gcut) : 0;
+  /* the Maxwellian <<g^nu>> at v0 = 1 is the collision rate over beta_sigma */
+  double g_nu = dsmc__collision_rate(sim, 0) / dsmc_beta_s(sim->d, sim->kinfo.sigma);
+  c->candidates = c->collisions * exp(log_major) / g_nu;
   c->rows = floor(pl->length / pl->every) + 2;
   if (sim->nforcings) {
     double rate = dsmc__collision_rate(sim, 0);
