@@ -40,7 +40,7 @@ int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
   c->collisions = cpp * n / 2;
   /* candidates per collision: the majorant over <<g^nu>> (internal v0 = 1) */
   /* the loop's majorant of g^nu: (2 vmax)^nu, 1, or gcut^nu for nu < 0 */
-  const double nu = sim->kinfo.nu, vmax = sim->vmax > 0 ? sim->vmax : 1;
+  const double nu = sim->kinfo.nu, vmax = sim->store.vmax > 0 ? sim->store.vmax : 1;
   double log_major = nu > 0 ? nu * log(2 * vmax) : nu < 0 ? nu * log(sim->kinfo.gcut) : 0;
   /* the Maxwellian <<g^nu>> at v0 = 1 is the collision rate over beta_sigma */
   double g_nu = dsmc__collision_rate(sim, 0) / dsmc_beta_s(sim->d, sim->kinfo.sigma);
@@ -55,8 +55,8 @@ int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
       for (size_t k = 0; k < sim->nforcings; k++) {
         const dsmc_forcing_inst *f = &sim->forcings[k];
         if (!f->desc->max_dt) continue;
-        dsmc_forcing_job job = {.v = sim->v, .n = sim->n, .dim = sim->d,
-                                .log_scale = sim->log_scale, .rng = f->rng};
+        dsmc_forcing_job job = {.struct_size = sizeof job, .v = sim->store.v, .n = sim->n,
+                                .dim = sim->d, .log_scale = sim->store.log_scale, .rng = f->rng};
         double m = f->desc->max_dt(f->state, &job);
         if (m > 0 && m < dt) dt = m;
       }
