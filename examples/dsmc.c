@@ -174,6 +174,7 @@ static char *command_line(int argc, char **argv) {
 }
 
 static int cmd_run(const char *path, int argc, char **argv, int full_argc, char **full_argv) {
+  catch_signals(); /* from the start: a signal during setup stops the run at once */
   run_args ra = {.outdir = "dsmc-out"};
   dsmc_scene *sc = load_scene(path, argc, argv, &ra);
   if (!sc) return 2;
@@ -190,7 +191,6 @@ static int cmd_run(const char *path, int argc, char **argv, int full_argc, char 
   double t0 = monotonic();
   progress_ctx pc = {.tty = isatty(2), .start = t0, .last_time = t0, .last_print = t0};
   char *cmd = command_line(full_argc, full_argv);
-  catch_signals();
   dsmc_run_options opt = {.struct_size = sizeof opt,
                           .progress = progress,
                           .user_data = &pc,

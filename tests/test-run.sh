@@ -85,7 +85,7 @@ interrupted() { # signal, outdir, extra args
   sig=$1
   out=$2
   shift 2
-  timeout --preserve-status -s "$sig" 1 $dsmc run "$base" -o "$out" run.collisions=1e15 "$@" >"$tmp/out" 2>&1
+  timeout --preserve-status -s "$sig" 3 $dsmc run "$base" -o "$out" run.collisions=1e15 "$@" >"$tmp/out" 2>&1
   rc=$?
   show "$tmp/out"
   echo "# rc $rc"
