@@ -2,6 +2,7 @@
  *   dsmc run SCENE [-o OUTDIR] [--force] [SECTION.KEY=VALUE ...]
  *   dsmc check SCENE [SECTION.KEY=VALUE ...]   parse and validate only
  *   dsmc theory SCENE [SECTION.KEY=VALUE ...]  the seed's predictions for it
+ *   dsmc ensemble SCENE -o DIR [...]           replicas and sweeps (dsmc-ensemble.c)
  *   dsmc plugins                               list plugins and parameters
  *   dsmc help PLUGIN                           one plugin's parameters
  *   dsmc --help | --version
@@ -19,6 +20,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "dsmc-ensemble-cmd.h"
 #include "dsmc-theory-cmd.h"
 
 static void usage(FILE *out) {
@@ -26,6 +28,7 @@ static void usage(FILE *out) {
           "Usage: dsmc run SCENE [-o OUTDIR] [--force] [SECTION.KEY=VALUE ...]\n"
           "       dsmc check SCENE [SECTION.KEY=VALUE ...]\n"
           "       dsmc theory SCENE [SECTION.KEY=VALUE ...]\n"
+          "       dsmc ensemble SCENE -o DIR [--replicas R] [--sweep KEY=LIST ...]\n"
           "       dsmc plugins\n"
           "       dsmc help PLUGIN\n"
           "       dsmc --help | --version\n"
@@ -34,6 +37,7 @@ static void usage(FILE *out) {
           "           and run.tsv into OUTDIR (default dsmc-out)\n"
           "  check    parse and validate the scene, print its cost estimate\n"
           "  theory   the predictions for the scene's kernel and forcings\n"
+          "  ensemble replicas and parameter sweeps of the scene (dsmc ensemble --help)\n"
           "  plugins  list the plugins found and their parameters\n"
           "  help     one plugin's parameters\n"
           "\n"
@@ -270,6 +274,7 @@ int main(int argc, char **argv) {
     printf("dsmc (libdsmc) %s\n", dsmc_version_string());
     return 0;
   }
+  if (!strcmp(cmd, "ensemble")) return dsmc_ensemble_command(argc - 2, argv + 2);
   for (int k = 2; k < argc; k++)
     if (!strcmp(argv[k], "--help")) {
       usage(stdout);
