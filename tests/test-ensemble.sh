@@ -39,7 +39,8 @@ ensemble() {
 
 # every file of a campaign, the cpu_s column cut out, as one listing
 fingerprint() {
-  (cd "$1" && find . -type f -name '*.tsv' | LC_ALL=C sort | while read -r f; do
+  # run.tsv is each replica's run record (times, CPU, command): not a result
+  (cd "$1" && find . -type f -name '*.tsv' ! -name run.tsv | LC_ALL=C sort | while read -r f; do
     echo "== $f"
     awk -F'\t' 'NR == 1 { for (j = 1; j <= NF; j++) if ($j == "cpu_s") c = j }
       { s = ""; for (j = 1; j <= NF; j++) if (j != c) s = s (s == "" ? "" : "\t") $j; print s }' "$f"
