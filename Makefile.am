@@ -105,7 +105,8 @@ AM_TESTS_ENVIRONMENT = \
 	export DSMC_PLUGIN_PATH; \
 	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES; \
 	CC='$(CC)'; CXX='$(CXX)'; GSL_CFLAGS='$(GSL_CFLAGS)'; export CC CXX GSL_CFLAGS; \
-	MPIRUN='$(MPIRUN)'; export MPIRUN;
+	MPIRUN='$(MPIRUN)'; export MPIRUN; \
+	PYTHON='$(PYTHON)'; export PYTHON;
 # every test and benchmark program links the library
 LDADD = libdsmc/libdsmc.la $(GSL_LIBS) -lm
 DSMC_TESTS = \
@@ -125,9 +126,9 @@ FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 # tests/test-ensemble.sh runs the campaign checker tests/ensemble-coverage
 check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
-	tests/test-ensemble.sh tests/test-run.sh
+	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
-	tests/test-ensemble.sh tests/test-run.sh
+	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.
@@ -164,7 +165,7 @@ EXTRA_PROGRAMS = tests/bench/bench-kernels
 tests_bench_bench_kernels_SOURCES = tests/bench/bench-kernels.c
 bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
-CLEANFILES = $(EXTRA_PROGRAMS)
+CLEANFILES = $(EXTRA_PROGRAMS) python/dsmc/_config.py
 .PHONY: bench
 
 # ---- every number and plot of doc/results.md (make figures; ~10 CPU minutes) ----
@@ -174,3 +175,28 @@ FIGURES_DIR = $(abs_top_builddir)/figures
 figures: all
 	sh $(srcdir)/examples/figures/regenerate.sh $(abs_top_builddir) $(FIGURES_DIR) $(FIGURES_STAGES)
 .PHONY: figures
+
+# ---- Python bindings: the dsmc package (python/dsmc) over the public C API ----
+# _config.py records where libdsmc is installed, so the installed package
+# loads that library; the build tree's tests use $DSMC_LIBRARY instead.
+if HAVE_PYTHON
+dsmcpythondir = $(pythondir)/dsmc
+dsmcpython_PYTHON = python/dsmc/__init__.py python/dsmc/_capi.py python/dsmc/_handle.py \
+	python/dsmc/errors.py python/dsmc/plugins.py python/dsmc/scene.py python/dsmc/sim.py \
+	python/dsmc/theory.py
+nodist_dsmcpython_PYTHON = python/dsmc/_config.py
+noinst_DATA = python/dsmc/_config.py
+endif
+python/dsmc/_config.py: Makefile
+	$(AM_V_GEN)$(MKDIR_P) python/dsmc && \
+	{ echo '"""Written by make: where the installed libdsmc is."""'; \
+	  echo 'LIBDIR = "$(libdir)"'; echo 'PLUGINDIR = "$(pkglibdir)"'; \
+	  echo 'VERSION = "$(VERSION)"'; } >$@-t && mv $@-t $@
+# the C side of the Python tests: struct layouts and theory values
+check_PROGRAMS += tests/python/oracle
+tests_python_oracle_SOURCES = tests/python/oracle.c
+EXTRA_DIST += examples/python/alpha_sweep.py examples/python/demo_fc.py \
+	tests/python/common.py tests/python/tap.py tests/python/test_arrays.py \
+	tests/python/test_c_agreement.py tests/python/test_errors.py \
+	tests/python/test_examples.py tests/python/test_leak.py tests/python/test_newer_api.py \
+	tests/python/test_plugins.py tests/python/test_theory.py
