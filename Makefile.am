@@ -102,7 +102,7 @@ DSMC_TESTS = \
 	$(THEORY_TESTS)
 THEORY_TESTS = tests/test-theory
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
-	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-determinism \
+	tests/test-elastic-relaxation tests/test-loader tests/test-loader-paths tests/test-scene tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
@@ -131,6 +131,11 @@ tests_plugins_misnamed_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_counting_la_SOURCES = tests/plugins/counting.c
 tests_plugins_counting_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_counting_la_LIBADD = $(PLUGIN_LIBS)
+# not a plugin, and in no plugin folder: the loader must never open it
+check_LTLIBRARIES += tests/stray/stray.la
+tests_stray_stray_la_SOURCES = tests/stray/stray.c
+tests_stray_stray_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_test_loader_paths_LDADD = $(LDADD) -ldl
 
 # ---- benchmarks (make bench; not part of check) ----
 EXTRA_PROGRAMS = tests/bench/bench-kernels

@@ -1,14 +1,20 @@
 /* The plugin loader: finds a plugin's descriptor among the preloaded symbol
- * lists first, then as a libtool module on $DSMC_PLUGIN_PATH and the
- * installed plugin directory, and checks its ABI before anything uses it. */
+ * lists first, then as a libtool module in each folder of $DSMC_PLUGIN_PATH
+ * and in the installed plugin directory, and checks its ABI before anything
+ * uses it.  Modules are opened by full path only, so a plugin name never
+ * reaches ltdl's or the dynamic linker's own search (LD_LIBRARY_PATH,
+ * LTDL_LIBRARY_PATH, system folders): `[kernel libz]` does not load libz. */
 #include "internal.h"
 
 #include <ltdl.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
+/* The installed plugin directory, $(pkglibdir), from the build (Makefile.am);
+ * no default here, so it cannot drift from where `make install` puts them. */
 #ifndef DSMC_PLUGIN_DIR
-#define DSMC_PLUGIN_DIR "/usr/local/lib/dsmc"
+#error "DSMC_PLUGIN_DIR (the installed plugin directory) must be defined by the build"
 #endif
 
 #define DSMC_MAX_PRELOAD 8
@@ -44,12 +50,46 @@ static int ltdl_init(char *err) {
   return 0;
 }
 
-/* $DSMC_PLUGIN_PATH, then the installed directory. */
+/* $DSMC_PLUGIN_PATH, then the installed directory, ':'-separated. */
 static const char *search_path(char *buf, size_t len) {
   const char *env = getenv("DSMC_PLUGIN_PATH");
   if (env && *env) snprintf(buf, len, "%s:%s", env, DSMC_PLUGIN_DIR);
   else snprintf(buf, len, "%s", DSMC_PLUGIN_DIR);
   return buf;
+}
+
+static int file_exists(const char *dir, const char *name, const char *ext) {
+  char f[4200];
+  snprintf(f, sizeof f, "%s/%s%s", dir, name, ext);
+  return access(f, R_OK) == 0;
+}
+
+/* Opens DIR/NAME(.la|.so) from the first folder of the search path that holds
+ * one, by full path.  Empty folders in the path are skipped (not taken as the
+ * current directory).  *h stays NULL when no folder has the plugin. */
+static int open_module(const char *name, lt_dlhandle *h, char *err) {
+  char path[4096], file[4200];
+  *h = NULL;
+  int st = ltdl_init(err);
+  if (st) return st;
+  search_path(path, sizeof path);
+  for (char *dir = path, *end; dir; dir = end ? end + 1 : NULL) {
+    end = strchr(dir, ':');
+    if (end) *end = 0;
+    if (!*dir || !(file_exists(dir, name, ".la") || file_exists(dir, name, ".so"))) continue;
+    snprintf(file, sizeof file, "%s/%s", dir, name);
+    *h = lt_dlopenext(file);
+    if (!*h)
+      return dsmc__fail(err, DSMC_ENOPLUGIN,
+                        "plugin '%s': %s.la or .so is there but cannot be loaded: %s", name, file,
+                        lt_dlerror());
+    return 0;
+  }
+  const char *env = getenv("DSMC_PLUGIN_PATH");
+  return dsmc__fail(err, DSMC_ENOPLUGIN,
+                    "plugin '%s' not found: no %s.la or %s.so among the preloaded plugins, in "
+                    "$DSMC_PLUGIN_PATH (%s) or in %s; put its folder on DSMC_PLUGIN_PATH",
+                    name, name, name, env && *env ? env : "unset", DSMC_PLUGIN_DIR);
 }
 
 static int valid_name(const char *name) {
@@ -102,14 +142,8 @@ int dsmc__plugin_open(const char *name, int kind, dsmc_loaded_plugin *out, char 
   const dsmc_plugin *desc = find_preloaded(name);
   lt_dlhandle h = NULL;
   if (!desc) {
-    int st = ltdl_init(err);
+    int st = open_module(name, &h, err);
     if (st) return st;
-    char path[4096];
-    lt_dlsetsearchpath(search_path(path, sizeof path));
-    h = lt_dlopenext(name);
-    if (!h)
-      return dsmc__fail(err, DSMC_ENOPLUGIN, "plugin '%s' not found (searched preloaded, %s): %s",
-                        name, path, lt_dlerror());
     desc = lt_dlsym(h, "dsmc_plugin");
     if (!desc) {
       lt_dlclose(h);
