@@ -1,9 +1,10 @@
 AC_PREREQ([2.69])
+dnl The version is kept here only: configure writes it into libdsmc/dsmc-version.h
+dnl (dsmc.h's macros), libdsmc.pc and the installed man page.
 AC_INIT([libdsmc], [0.1.0], [], [libdsmc])
 AC_CONFIG_SRCDIR([libdsmc/dsmc.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
-AC_CONFIG_HEADERS([config.h])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
 AM_PROG_AR
 AC_PROG_CC
@@ -31,5 +32,15 @@ AC_SUBST([SANITIZE_CFLAGS])
 WARN_CFLAGS="-Wall -Wextra -Wno-unused-parameter"
 AC_SUBST([WARN_CFLAGS])
 
-AC_CONFIG_FILES([Makefile libdsmc.pc])
+dnl MAJOR.MINOR.PATCH of AC_INIT's version, for dsmc-version.h
+AS_IF([! echo "$PACKAGE_VERSION" | grep -q '^[[0-9]]*\.[[0-9]]*\.[[0-9]]*$'],
+      [AC_MSG_ERROR([version $PACKAGE_VERSION is not MAJOR.MINOR.PATCH])])
+DSMC_VERSION_MAJOR=`echo "$PACKAGE_VERSION" | cut -d. -f1`
+DSMC_VERSION_MINOR=`echo "$PACKAGE_VERSION" | cut -d. -f2`
+DSMC_VERSION_PATCH=`echo "$PACKAGE_VERSION" | cut -d. -f3`
+AC_SUBST([DSMC_VERSION_MAJOR])
+AC_SUBST([DSMC_VERSION_MINOR])
+AC_SUBST([DSMC_VERSION_PATCH])
+
+AC_CONFIG_FILES([Makefile libdsmc.pc libdsmc/dsmc-version.h])
 AC_OUTPUT

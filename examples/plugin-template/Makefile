@@ -15,7 +15,7 @@ PLUGIN_CFLAGS = $(shell $(PKG_CONFIG) --cflags libdsmc)
 # dsmc-plugin.h is static inline, and the host already has libdsmc loaded
 PLUGIN_LIBS = $(shell $(PKG_CONFIG) --libs gsl) -lm
 PLUGINDIR = $(shell $(PKG_CONFIG) --variable=plugindir libdsmc)
-BINDIR = $(shell $(PKG_CONFIG) --variable=prefix libdsmc)/bin
+BINDIR = $(shell $(PKG_CONFIG) --variable=bindir libdsmc)
 DSMC = $(BINDIR)/dsmc
 
 all: drag.so
