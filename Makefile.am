@@ -102,7 +102,9 @@ EXTRA_DIST = quickstart README.md doc examples/scenes examples/plot-demo.gp exam
 	examples/plugin-template
 
 # ---- tests (TAP) ----
-LOG_DRIVER = env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
+# tests/tap-progress.sh prints one line per test program as it ends
+LOG_DRIVER = $(SHELL) $(top_srcdir)/tests/tap-progress.sh \
+	env AM_TAP_AWK='$(AWK)' $(SHELL) $(top_srcdir)/build-aux/tap-driver.sh
 AM_TESTS_ENVIRONMENT = \
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins:$(abs_top_builddir)/tests/plugins'; \
 	export DSMC_PLUGIN_PATH; \
@@ -124,8 +126,10 @@ FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
-TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-install.sh
-dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-install.sh
+TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-install.sh \
+	tests/test-fuzz-scene.sh
+dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-install.sh \
+	tests/test-fuzz-scene.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.
@@ -151,6 +155,32 @@ check_LTLIBRARIES += tests/stray/stray.la
 tests_stray_stray_la_SOURCES = tests/stray/stray.c
 tests_stray_stray_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_test_loader_paths_LDADD = $(LDADD) -ldl
+
+# ---- the scene-parser fuzzer (clang + libFuzzer; see tests/fuzz-scene.c) ----
+# The library's sources are compiled into it with FUZZ_CC so that libFuzzer's
+# coverage reaches the parser; plugins are loaded from the build's plugins/.
+EXTRA_DIST += tests/fuzz-scene.c tests/fuzz-scene.dict tests/tap-progress.sh
+FUZZ_SECONDS = 600
+if HAVE_FUZZER
+check_SCRIPTS = tests/fuzz-scene
+tests/fuzz-scene: $(srcdir)/tests/fuzz-scene.c $(libdsmc_libdsmc_la_SOURCES) libdsmc/dsmc-version.h
+	$(AM_V_GEN)srcs=; for f in $(libdsmc_libdsmc_la_SOURCES); do \
+	  case $$f in *.c) srcs="$$srcs $(srcdir)/$$f" ;; esac; done; \
+	$(FUZZ_CC) $(FUZZ_FLAGS) -std=gnu11 $(AM_CPPFLAGS) \
+	  -DFUZZ_PLUGIN_DIR='"$(abs_top_builddir)/plugins"' $(GSL_CFLAGS) $(INIH_CFLAGS) \
+	  -o $@ $(srcdir)/tests/fuzz-scene.c $$srcs $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lm
+CLEANFILES += tests/fuzz-scene
+# the long run, with a corpus kept in fuzz-corpus/: make fuzz FUZZ_SECONDS=3600
+fuzz: tests/fuzz-scene $(BUILTIN_PLUGINS)
+	$(MKDIR_P) fuzz-corpus
+	./tests/fuzz-scene -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=2048 \
+	  -dict=$(srcdir)/tests/fuzz-scene.dict -artifact_prefix=fuzz-corpus/ \
+	  fuzz-corpus $(srcdir)/examples/scenes
+else
+fuzz:
+	@echo "make fuzz: configure found no clang with libFuzzer (set FUZZ_CC)" >&2; exit 1
+endif
+.PHONY: fuzz
 
 # ---- benchmarks (make bench; not part of check) ----
 EXTRA_PROGRAMS = tests/bench/bench-kernels

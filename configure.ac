@@ -6,6 +6,8 @@ AC_CONFIG_SRCDIR([libdsmc/dsmc.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
+dnl one short line per build step ("CC libdsmc/scene.lo"): quickstart shows them
+AM_SILENT_RULES([yes])
 AM_PROG_AR
 AC_PROG_CC
 AC_REQUIRE_AUX_FILE([tap-driver.sh])
@@ -28,6 +30,26 @@ AC_ARG_ENABLE([sanitizers],
   [SANITIZE_CFLAGS="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"],
   [SANITIZE_CFLAGS=])
 AC_SUBST([SANITIZE_CFLAGS])
+
+dnl The scene-parser fuzzer (tests/fuzz-scene.c) needs clang's libFuzzer; it is
+dnl built only when $FUZZ_CC (default: clang) links -fsanitize=fuzzer.
+AC_ARG_VAR([FUZZ_CC], [C compiler with libFuzzer for tests/fuzz-scene (default: clang)])
+AS_IF([test -z "$FUZZ_CC"], [AC_CHECK_PROGS([FUZZ_CC], [clang clang-14])])
+FUZZ_FLAGS="-g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined"
+AC_SUBST([FUZZ_FLAGS])
+have_fuzzer=no
+AS_IF([test -n "$FUZZ_CC"], [
+  AC_MSG_CHECKING([whether $FUZZ_CC builds a libFuzzer target])
+  cat >conftest-fuzz.c <<_ACEOF
+#include <stddef.h>
+#include <stdint.h>
+int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size) { return (int)(size & 0) + (data ? 0 : 0); }
+_ACEOF
+  AS_IF([$FUZZ_CC $FUZZ_FLAGS conftest-fuzz.c -o conftest-fuzz >&AS_MESSAGE_LOG_FD 2>&1],
+        [have_fuzzer=yes])
+  rm -f conftest-fuzz.c conftest-fuzz
+  AC_MSG_RESULT([$have_fuzzer])])
+AM_CONDITIONAL([HAVE_FUZZER], [test "$have_fuzzer" = yes])
 
 WARN_CFLAGS="-Wall -Wextra -Wno-unused-parameter"
 AC_SUBST([WARN_CFLAGS])

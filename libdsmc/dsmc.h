@@ -61,8 +61,10 @@ int dsmc_scene_load_string(dsmc_scene *sc, const char *text, const char *origin)
 /* Set one key; section as in the file ("system", "kernel hard", ...).
  * Later sets of the same key override earlier ones. */
 int dsmc_scene_set(dsmc_scene *sc, const char *section, const char *key, const char *value);
-/* "key=value" (for system/run/observe keys, or section.key=value, e.g.
- * "kernel.alpha=0.5" applies to the scene's kernel section). */
+/* One "SECTION.KEY=VALUE" assignment, as on the driver's command line:
+ * SECTION is system, run, observe, kernel (the scene's kernel section) or the
+ * name of a plugin in the scene ("kernel.alpha=0.5", "wn.D=0.01",
+ * "run.collisions=10").  A bare "key=value" is rejected with DSMC_ESCENE. */
 int dsmc_scene_set_override(dsmc_scene *sc, const char *assignment);
 /* Checks the whole scene (required keys, cross-key constraints). */
 int dsmc_scene_validate(dsmc_scene *sc);
@@ -89,8 +91,9 @@ int dsmc_sim_create(dsmc_scene *sc, dsmc_sim **out);
 void dsmc_sim_free(dsmc_sim *sim);
 const char *dsmc_sim_errmsg(const dsmc_sim *sim);
 
-/* Advance by a physical duration, or until the collisions per particle
- * (2 x accepted collisions / N, counted from the start) reach a target. */
+/* Advance by a physical duration, or by a number of collisions per particle
+ * (2 x accepted collisions / N): dsmc_sim_step_collisions(sim, 1.0) moves
+ * the count on by one from wherever it is, it does not set a target. */
 int dsmc_sim_step(dsmc_sim *sim, double duration);
 int dsmc_sim_step_collisions(dsmc_sim *sim, double per_particle);
 

@@ -1,7 +1,9 @@
 # Accuracy vs cost for R = <c^4>/<c^2>^2 (WN, d = 3 Maxwell, alpha = 0.5).
 # usage (from the source tree top): gnuplot examples/accuracy-cost/plot.gp
-if (!exists("res")) res = "doc/results"
-if (!exists("out")) out = "doc/figures"
+#   reads and writes out/accuracy-cost; the tracked files:
+#   gnuplot -e "res='doc/results'; out='doc/figures'" examples/accuracy-cost/plot.gp
+if (!exists("res")) res = "out/accuracy-cost"
+if (!exists("out")) out = "out/accuracy-cost"
 set terminal pngcairo size 1100,500 font ",11"
 set output out."/accuracy-cost.png"
 set datafile separator "\t"

@@ -4,18 +4,27 @@
 #   N   (particles) at fixed N*T = 1e7 particle-time, dt = 0.5
 #   dt  (splitting step) at N = 1e4, T = 1000
 #   T   (run length) at N = 1e4, dt = 0.5
-# Writes doc/results/accuracy-cost.tsv (CPU seconds from /usr/bin/time).
-# Usage: examples/accuracy-cost/run.sh DSMC_BINARY [OUTDIR]   (~2 CPU minutes)
+# Writes out/accuracy-cost/accuracy-cost.tsv (CPU seconds from GNU time), or
+# the tracked doc/results/accuracy-cost.tsv when given --doc.
+# Usage: examples/accuracy-cost/run.sh DSMC_BINARY [WORKDIR] [--doc]
+#   WORKDIR: where the runs go (default: out/accuracy-cost/runs in the source tree)
+#   about 35 CPU seconds (the sum of cpu_s in doc/results/accuracy-cost.tsv)
+# Needs GNU time (/usr/bin/time) and bc; ./quickstart installs both.
 set -e
-DSMC=${1:?usage: run.sh path/to/dsmc [workdir]}
-W=${2:-/tmp/accuracy-cost}
+DSMC=${1:?usage: run.sh path/to/dsmc [workdir] [--doc]}
 HERE=$(cd "$(dirname "$0")" && pwd)
 TOP=$(cd "$HERE/../.." && pwd)
+W=$TOP/out/accuracy-cost/runs
+RES=$TOP/out/accuracy-cost
+shift
+for a in "$@"; do case $a in --doc) RES=$TOP/doc/results ;; *) W=$a ;; esac; done
+[ -x /usr/bin/time ] || { echo "run.sh: needs GNU time as /usr/bin/time (apt-get install time)" >&2; exit 1; }
+command -v bc >/dev/null || { echo "run.sh: needs bc (apt-get install bc)" >&2; exit 1; }
 SC=$HERE/wn-maxwell-3d.ini
 REX=1.788124157
 T0=80                    # discard the transient (R relaxes at rate ~ lambda_2 = 0.125)
-mkdir -p "$W" "$TOP/doc/results"
-OUT=$TOP/doc/results/accuracy-cost.tsv
+mkdir -p "$W" "$RES"
+OUT=$RES/accuracy-cost.tsv
 printf 'knob\tN\tdt\tT\tcpu_s\tR\tR_err\tR_minus_exact\tsplit_bias\n' > "$OUT"
 one() { # knob N dt T seed
   d=$W/$1-N$2-dt$3-T$4-s$5

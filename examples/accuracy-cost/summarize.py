@@ -1,9 +1,11 @@
 #!/usr/bin/env python3
-"""Summary of doc/results/accuracy-cost.tsv: per-knob aggregates, written to
-doc/results/accuracy-cost-summary.tsv and printed.  Usage: summarize.py [TSV]"""
+"""Summary of accuracy-cost.tsv: per-knob aggregates, written beside it as
+accuracy-cost-summary.tsv and printed.  Usage: summarize.py [TSV]
+(default TSV: out/accuracy-cost/accuracy-cost.tsv, what run.sh writes; give
+doc/results/accuracy-cost.tsv to refresh the tracked summary)"""
 import math, os, sys
 HERE = os.path.dirname(os.path.abspath(__file__))
-path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "..", "doc", "results", "accuracy-cost.tsv")
+path = sys.argv[1] if len(sys.argv) > 1 else os.path.join(HERE, "..", "..", "out", "accuracy-cost", "accuracy-cost.tsv")
 rows = []
 with open(path) as f:
     h = f.readline().rstrip("\n").split("\t")

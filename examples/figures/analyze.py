@@ -1,6 +1,8 @@
 #!/usr/bin/env python3
 """Analysis of the runs made by examples/figures/run.sh.
-Usage: analyze.py WORKDIR [RESULTSDIR]   (default RESULTSDIR: doc/results)
+Usage: analyze.py WORKDIR [RESULTSDIR | --doc]
+  default RESULTSDIR: out/figures/results in the source tree; --doc writes the
+  tracked doc/results instead.
 Writes per-study TSVs (header line first) and prints a summary.
 Fits are weighted least squares on ln f with Poisson weights; the quoted
 error is the least-squares error scaled by sqrt(chi2/dof) when that exceeds 1
@@ -8,9 +10,13 @@ error is the least-squares error scaled by sqrt(chi2/dof) when that exceeds 1
 and window-to-window spreads are listed separately."""
 import math, os, sys
 
+if len(sys.argv) < 2: sys.exit(__doc__)
 W = sys.argv[1]
 HERE = os.path.dirname(os.path.abspath(__file__))
-R = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "..", "..", "doc", "results")
+TOP = os.path.join(HERE, "..", "..")
+if len(sys.argv) > 2 and sys.argv[2] == "--doc": R = os.path.join(TOP, "doc", "results")
+elif len(sys.argv) > 2: R = sys.argv[2]
+else: R = os.path.join(TOP, "out", "figures", "results")
 os.makedirs(R, exist_ok=True)
 
 def table(path):

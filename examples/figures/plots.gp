@@ -1,8 +1,9 @@
 # Seed figures from the TSVs written by examples/figures/analyze.py.
 # usage (from the source tree top): gnuplot examples/figures/plots.gp
-#   optional: -e "res='doc/results'; out='doc/figures'"
-if (!exists("res")) res = "doc/results"
-if (!exists("out")) out = "doc/figures"
+#   reads out/figures/results, writes PNGs into out/figures; the tracked ones:
+#   gnuplot -e "res='doc/results'; out='doc/figures'" examples/figures/plots.gp
+if (!exists("res")) res = "out/figures/results"
+if (!exists("out")) out = "out/figures"
 set terminal pngcairo size 900,600 font ",12"
 set datafile separator "\t"
 set key top right

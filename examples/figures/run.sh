@@ -1,14 +1,24 @@
 #!/bin/sh
 # Reproduces the seed's figures (and the chi_WN measurement) with libdsmc.
 # Usage: examples/figures/run.sh DSMC_BINARY [WORKDIR] [STAGE ...]
-#   stages: fig1r fig1l fig2 chi chilong source (default: all; ~8 CPU minutes total)
-# Then: python3 examples/figures/analyze.py WORKDIR  (TSVs into doc/results/)
-#       cd doc/figures && gnuplot ../../examples/figures/*.gp
+#   WORKDIR: where the runs go (default: out/figures/runs in the source tree)
+#   stages: fig1r fig1l fig2 chi chilong source (default: all; about 4 CPU minutes
+#   in total: fig2 114 s, chi 14 s, chilong 56 s, fig1r 25 s, fig1l 20 s, source 6 s,
+#   the cpu_s recorded in doc/results on the 2-core development machine)
+# Then, from the source tree top (results and plots go to out/figures, not doc/):
+#   python3 examples/figures/analyze.py out/figures/runs    # TSVs into out/figures/results
+#   gnuplot examples/figures/plots.gp                       # PNGs into out/figures
+# To replace the tracked files in doc/ instead, say so:
+#   python3 examples/figures/analyze.py out/figures/runs --doc
+#   gnuplot -e "res='doc/results'; out='doc/figures'" examples/figures/plots.gp
+# Needs GNU time (/usr/bin/time) and bc; ./quickstart installs both.
 set -e
 DSMC=${1:?usage: run.sh path/to/dsmc [workdir] [stage ...]}
-W=${2:-/tmp/figures}
-shift; [ $# -gt 0 ] && shift
 HERE=$(cd "$(dirname "$0")" && pwd)
+W=${2:-$HERE/../../out/figures/runs}
+shift; [ $# -gt 0 ] && shift
+[ -x /usr/bin/time ] || { echo "run.sh: needs GNU time as /usr/bin/time (apt-get install time)" >&2; exit 1; }
+command -v bc >/dev/null || { echo "run.sh: needs bc (apt-get install bc)" >&2; exit 1; }
 STAGES=${*:-fig1r fig1l fig2 chi chilong source}
 mkdir -p "$W"
 run() { # outdir scene overrides...

@@ -1,0 +1,31 @@
+#!/bin/sh
+# A short libFuzzer run of the scene parser (tests/fuzz-scene.c), seeded
+# with examples/scenes: a fixed number of inputs from a fixed seed, so the
+# run is repeatable and bounded (about 10 CPU seconds).  Any crash, leak,
+# timeout or UBSan report fails the test and leaves the input in the log.
+# Skipped when configure found no clang with libFuzzer.
+# The long run: make -C build fuzz FUZZ_SECONDS=3600
+fuzz=./tests/fuzz-scene
+srcdir=${srcdir:-.}
+runs=${DSMC_FUZZ_RUNS:-40000}
+if [ ! -x "$fuzz" ]; then
+  echo "1..0 # SKIP no libFuzzer (configure looks for clang with -fsanitize=fuzzer)"
+  exit 0
+fi
+echo "1..1"
+corpus=$(mktemp -d "${TMPDIR:-/tmp}/dsmc-fuzz-XXXXXX") || exit 1
+trap 'rm -rf "$corpus"' EXIT
+"$fuzz" -seed=1 -runs="$runs" -max_total_time=120 -timeout=10 -rss_limit_mb=2048 \
+  -dict="$srcdir/tests/fuzz-scene.dict" -artifact_prefix="$corpus/" \
+  "$corpus" "$srcdir/examples/scenes" >"$corpus/log" 2>&1
+rc=$?
+stats=$(grep -E '^(#[0-9]+|Done)' "$corpus/log" | tail -1)
+if [ $rc -eq 0 ]; then
+  echo "ok 1 - scene parser fuzzed: $runs inputs from seed 1, no crash/leak/UB ($stats)"
+else
+  echo "not ok 1 - scene parser fuzzed: exit $rc"
+  tail -40 "$corpus/log" | sed 's/^/# /'
+  for a in "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-*; do
+    [ -f "$a" ] && { echo "# input $a:"; od -c "$a" | head -20 | sed 's/^/# /'; }
+  done
+fi
