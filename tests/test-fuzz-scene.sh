@@ -12,20 +12,27 @@ if [ ! -x "$fuzz" ]; then
   echo "1..0 # SKIP no libFuzzer (configure looks for clang with -fsanitize=fuzzer)"
   exit 0
 fi
+# The fuzzer carries clang's ASan runtime; plugins built with gcc's
+# sanitizers (./quickstart asan) cannot load into it.  The normal build runs it.
+case "${DSMC_SANITIZE_CFLAGS:-}" in
+  *sanitize*) echo "1..0 # SKIP sanitizer build: the fuzzer runs in the normal build"; exit 0 ;;
+esac
 echo "1..1"
-corpus=$(mktemp -d "${TMPDIR:-/tmp}/dsmc-fuzz-XXXXXX") || exit 1
-trap 'rm -rf "$corpus"' EXIT
+tmp=$(mktemp -d "${TMPDIR:-/tmp}/dsmc-fuzz-XXXXXX") || exit 1
+trap 'rm -rf "$tmp"' EXIT
+corpus=$tmp/corpus
+mkdir "$corpus"
 "$fuzz" -seed=1 -runs="$runs" -max_total_time=120 -timeout=10 -rss_limit_mb=2048 \
-  -dict="$srcdir/tests/fuzz-scene.dict" -artifact_prefix="$corpus/" \
-  "$corpus" "$srcdir/examples/scenes" >"$corpus/log" 2>&1
+  -dict="$srcdir/tests/fuzz-scene.dict" -artifact_prefix="$tmp/" \
+  "$corpus" "$srcdir/examples/scenes" >"$tmp/log" 2>&1
 rc=$?
-stats=$(grep -E '^(#[0-9]+|Done)' "$corpus/log" | tail -1)
+stats=$(grep -E '^(#[0-9]+|Done)' "$tmp/log" | tail -1)
 if [ $rc -eq 0 ]; then
   echo "ok 1 - scene parser fuzzed: $runs inputs from seed 1, no crash/leak/UB ($stats)"
 else
   echo "not ok 1 - scene parser fuzzed: exit $rc"
-  tail -40 "$corpus/log" | sed 's/^/# /'
-  for a in "$corpus"/crash-* "$corpus"/leak-* "$corpus"/timeout-*; do
+  tail -40 "$tmp/log" | sed 's/^/# /'
+  for a in "$tmp"/crash-* "$tmp"/leak-* "$tmp"/timeout-*; do
     [ -f "$a" ] && { echo "# input $a:"; od -c "$a" | head -20 | sed 's/^/# /'; }
   done
 fi
