@@ -25,7 +25,7 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/monitor.c \
 	$(THEORY_SOURCES)
 THEORY_SOURCES = libdsmc/theory.c libdsmc/theory-lambda.c libdsmc/theory-roots.c \
-	libdsmc/theory-tails.c libdsmc/theory-maxwell.c
+	libdsmc/theory-tails.c libdsmc/theory-maxwell.c libdsmc/theory-sonine.c
 libdsmc_libdsmc_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS)
 libdsmc_libdsmc_la_LIBADD = $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lm
 # -version-info current:revision:age (libtool rules); only dsmc_* is exported
@@ -121,7 +121,7 @@ DSMC_TESTS = \
 	$(CORE_TESTS) \
 	$(FORCING_TESTS) \
 	$(THEORY_TESTS)
-THEORY_TESTS = tests/test-theory
+THEORY_TESTS = tests/test-theory tests/test-theory-chi tests/test-theory-sonine
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
 	tests/test-elastic-relaxation tests/test-loader tests/test-loader-paths tests/test-scene \
 	tests/test-determinism tests/test-pipeline tests/test-kernels-nu tests/test-own-collide \
@@ -204,3 +204,11 @@ bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES += $(EXTRA_PROGRAMS)
 .PHONY: bench
+
+# ---- every number and plot of doc/results.md (make figures; ~10 CPU minutes) ----
+# Into $(FIGURES_DIR) (default: figures/ in the build folder); the tracked
+# doc/results and doc/figures are rewritten only with FIGURES_DIR=$(abs_top_srcdir)/doc.
+FIGURES_DIR = $(abs_top_builddir)/figures
+figures: all
+	sh $(srcdir)/examples/figures/regenerate.sh $(abs_top_builddir) $(FIGURES_DIR) $(FIGURES_STAGES)
+.PHONY: figures

@@ -5,8 +5,9 @@
 #   dt  (splitting step) at N = 1e4, T = 1000
 #   T   (run length) at N = 1e4, dt = 0.5
 # Writes out/accuracy-cost/accuracy-cost.tsv (CPU seconds from GNU time), or
-# the tracked doc/results/accuracy-cost.tsv when given --doc.
-# Usage: examples/accuracy-cost/run.sh DSMC_BINARY [WORKDIR] [--doc]
+# RESULTSDIR/accuracy-cost.tsv, or the tracked doc/results/accuracy-cost.tsv
+# when given --doc (`make figures` passes its own folders).
+# Usage: examples/accuracy-cost/run.sh DSMC_BINARY [WORKDIR [RESULTSDIR]] [--doc]
 #   WORKDIR: where the runs go (default: out/accuracy-cost/runs in the source tree)
 #   about 35 CPU seconds (the sum of cpu_s in doc/results/accuracy-cost.tsv)
 # Needs GNU time (/usr/bin/time) and bc; ./quickstart installs both.
@@ -17,7 +18,13 @@ TOP=$(cd "$HERE/../.." && pwd)
 W=$TOP/out/accuracy-cost/runs
 RES=$TOP/out/accuracy-cost
 shift
-for a in "$@"; do case $a in --doc) RES=$TOP/doc/results ;; *) W=$a ;; esac; done
+npos=0
+for a in "$@"; do
+  case $a in
+    --doc) RES=$TOP/doc/results ;;
+    *) npos=$((npos + 1)); if [ $npos -eq 1 ]; then W=$a; else RES=$a; fi ;;
+  esac
+done
 [ -x /usr/bin/time ] || { echo "run.sh: needs GNU time as /usr/bin/time (apt-get install time)" >&2; exit 1; }
 command -v bc >/dev/null || { echo "run.sh: needs bc (apt-get install bc)" >&2; exit 1; }
 SC=$HERE/wn-maxwell-3d.ini

@@ -1,14 +1,14 @@
 #!/bin/sh
 # The seed's Fig. 2 inset: the power-law exponent a(alpha) = s* + d + nu of
 # WN at threshold (d = 2, nu = -2, sigma = 1), from the TE roots that
-# `dsmc theory` finds, on a grid of alpha.  Writes out/figures/results/fig2-inset.tsv,
-# or the tracked doc/results/fig2-inset.tsv when given --doc.
-# usage (from the source tree top, after a build): sh examples/figures/fig2-inset.sh [BUILD] [--doc]
+# `dsmc theory` finds, on a grid of alpha.  Writes OUT, by default
+# out/figures/results/fig2-inset.tsv; --doc writes the tracked doc/results/fig2-inset.tsv.
+# usage (from the source tree top, after a build): sh examples/figures/fig2-inset.sh [BUILD [OUT | --doc]]
 set -e
 build=${1:-build}
 scene=examples/figures/fig2-wn-threshold-2d.ini
-out=out/figures/results/fig2-inset.tsv
-[ "${2:-}" = --doc ] && out=doc/results/fig2-inset.tsv
+out=${2:-out/figures/results/fig2-inset.tsv}
+[ "$out" = --doc ] && out=doc/results/fig2-inset.tsv
 mkdir -p "$(dirname "$out")"
 tmp=$out.tmp$$
 printf 'alpha\ts_star\ta\n' >"$tmp"
