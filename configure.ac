@@ -5,6 +5,9 @@ AC_INIT([libdsmc], [0.1.0], [], [libdsmc])
 AC_CONFIG_SRCDIR([libdsmc/dsmc.h])
 AC_CONFIG_AUX_DIR([build-aux])
 AC_CONFIG_MACRO_DIR([m4])
+dnl config.h: HAVE_MPI and the like, for the programs that include it (the
+dnl ensemble driver); the library and its headers do not use it
+AC_CONFIG_HEADERS([config.h])
 AM_INIT_AUTOMAKE([foreign subdir-objects -Wall -Werror parallel-tests color-tests])
 dnl one short line per build step ("CC libdsmc/scene.lo"): quickstart shows them
 AM_SILENT_RULES([yes])
