@@ -6,6 +6,7 @@
 #include "dsmc.h"
 #include "store.h"
 
+#include <signal.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -141,11 +142,14 @@ struct dsmc_sim {
   dsmc_work work;
   dsmc_plan plan;
   dsmc_monitor mon;   /* stability monitor history */
-  char *scene_text;   /* the effective scene (dsmc_scene_format), for snapshots */
+  const volatile sig_atomic_t *stop; /* host's stop flag, during dsmc_sim_run */
+  char *scene_text;   /* the effective scene (dsmc_scene_format), for provenance and snapshots */
   char err[DSMC_ERRLEN];
 };
 
 double dsmc__log_add(double a, double b);
+/* Collisions per particle per unit time at ln v0 (Maxwellian estimate). */
+double dsmc__collision_rate(const dsmc_sim *sim, double log_v0);
 /* Public out-structs: writes min(size, full_size) bytes of full to out. */
 int dsmc__copy_out(void *out, size_t size, const void *full, size_t full_size);
 

@@ -4,7 +4,8 @@
 # C++11, so a plugin or host in any of them can include them.
 #   env: CC, CXX (default g++), srcdir, GSL_CFLAGS
 : "${CC:=cc}" "${CXX:=g++}" "${srcdir:=.}"
-inc="-I$srcdir/libdsmc $GSL_CFLAGS"
+# libdsmc/ of the build tree holds the generated dsmc-version.h
+inc="-I$srcdir/libdsmc -Ilibdsmc $GSL_CFLAGS"
 tmp=$(mktemp -d) || exit 99
 trap 'rm -rf "$tmp"' EXIT
 headers="dsmc.h dsmc-plugin.h dsmc-sdk.h dsmc-theory.h"
