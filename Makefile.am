@@ -202,8 +202,8 @@ tests/fuzz-scene: $(srcdir)/tests/fuzz-scene.c $(libdsmc_libdsmc_la_SOURCES) lib
 	$(AM_V_GEN)srcs=; for f in $(libdsmc_libdsmc_la_SOURCES); do \
 	  case $$f in *.c) srcs="$$srcs $(srcdir)/$$f" ;; esac; done; \
 	$(FUZZ_CC) $(FUZZ_FLAGS) -std=gnu11 $(AM_CPPFLAGS) \
-	  -DFUZZ_PLUGIN_DIR='"$(abs_top_builddir)/plugins"' $(GSL_CFLAGS) $(INIH_CFLAGS) \
-	  -o $@ $(srcdir)/tests/fuzz-scene.c $$srcs $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lm
+	  -DFUZZ_PLUGIN_DIR='"$(abs_top_builddir)/plugins"' $(GSL_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) -pthread \
+	  -o $@ $(srcdir)/tests/fuzz-scene.c $$srcs $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) -lpthread -lm
 CLEANFILES += tests/fuzz-scene
 # the long run, with a corpus kept in fuzz-corpus/: make fuzz FUZZ_SECONDS=3600
 fuzz: tests/fuzz-scene $(BUILTIN_PLUGINS)
