@@ -2,9 +2,9 @@
 # Regenerates every number and plot of doc/results.md into OUTDIR (results/
 # for the TSVs, figures/ for the PNGs, work/ for the raw runs), never over the
 # tracked doc/ unless OUTDIR is the doc folder itself.  `make figures` runs it
-# with OUTDIR = BUILD/figures.  About 10 CPU minutes.
+# with OUTDIR = BUILD/figures.  About 15 CPU minutes (source: 5).
 # Usage: examples/figures/regenerate.sh BUILD_DIR OUTDIR [STAGE ...]
-#   stages: demo accuracy figures inset replicas local (default: all)
+#   stages: demo accuracy figures inset replicas local source (default: all)
 set -e
 B=${1:?usage: regenerate.sh build_dir outdir [stage ...]}
 O=${2:?usage: regenerate.sh build_dir outdir [stage ...]}
@@ -19,7 +19,7 @@ PY=/usr/bin/python3              # Debian's, which has numpy
 mkdir -p "$O/work" "$O/results" "$O/figures"
 O=$(cd "$O" && pwd)
 cd "$TOP"
-for st in ${*:-demo accuracy figures inset replicas local}; do
+for st in ${*:-demo accuracy figures inset replicas local source}; do
   echo "== $st"
   case $st in
   demo)     "$DSMC" run examples/scenes/demo-hcs-disks.ini -o "$O/work/demo" >"$O/work/demo.log"
@@ -36,6 +36,9 @@ for st in ${*:-demo accuracy figures inset replicas local}; do
   replicas) sh examples/figures/replicas.sh "$DSMC" "$O/work/figures" 4 ;;
   local)    "$PY" examples/figures/local.py "$O/work/figures" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/local.gp ;;
+  source)   sh examples/figures/source-finite-n.sh "$DSMC" "$O/work/source" 4
+            "$PY" examples/figures/source-finite-n.py "$DSMC" "$O/work/source" "$O/results"
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/source-finite-n.gp ;;
   *) echo "regenerate.sh: unknown stage '$st'" >&2; exit 2 ;;
   esac
 done

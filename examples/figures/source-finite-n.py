@@ -1,0 +1,115 @@
+#!/usr/bin/python3
+"""Energy source at infinity in d = 2, 3: tail exponent against N and epsilon.
+
+Usage: source-finite-n.py DSMC WORKDIR [RESULTSDIR]   (default RESULTSDIR: doc/results)
+
+Reads the campaigns of source-finite-n.sh (WORKDIR/source-CASE/point-K/rI/).
+For every replica: epsilon = V^2 / (N <v^2>), the energy one injection brings
+in units of the gas's energy (<v^2> = d T, T averaged over t >= T_FROM), and
+the local exponent a(c) = -d ln f / d ln c in sliding windows of WIDTH bins.
+Means and errors are over the independent replicas (their spread / sqrt R).
+The fitted exponent is the replicas' mean of a weighted least-squares slope of
+ln f on ln c over the window [C_LO, C_HI]; the prediction s* + d + nu comes
+from `dsmc theory` on the same scene.
+
+Writes source-local.tsv (local exponents against c) and source-exponent.tsv
+(fits against N and epsilon), and prints both."""
+import glob, math, os, re, subprocess, sys
+import numpy as np
+
+DSMC, W = sys.argv[1], sys.argv[2]
+HERE = os.path.dirname(os.path.abspath(__file__))
+R = sys.argv[3] if len(sys.argv) > 3 else os.path.join(HERE, "..", "..", "doc", "results")
+os.makedirs(R, exist_ok=True)
+WIDTH = 5            # bins per local window (a quarter decade at 20 bins per decade)
+MINCOUNT = 20        # bins with fewer counts are not used
+T_FROM = 100         # start of the steady window (physical time)
+C_LO, C_HI = 3.0, 12.0   # fit window in c: above the bulk, below the source's reach
+V = 50.0             # the scenes' injection speed
+CASES = ("maxwell-2d", "hard-2d", "maxwell-3d", "hard-3d")
+
+
+def num(x):
+    try: return float(x)
+    except ValueError: return float("nan")      # text columns (stability, message)
+
+
+def read_tsv(path):
+    with open(path) as f:
+        head = f.readline().rstrip("\n").split("\t")
+        data = np.array([[num(x) for x in l.split("\t")] for l in f if l.strip()])
+    return head, data
+
+
+def slope(x, y, w):
+    """weighted least-squares slope of y on x"""
+    sw = w.sum(); xm = (w * x).sum() / sw; ym = (w * y).sum() / sw
+    return (w * (x - xm) * (y - ym)).sum() / (w * (x - xm) ** 2).sum()
+
+
+def histogram(run):
+    h, d = read_tsv(os.path.join(run, "histogram.tsv"))
+    c, f, fe, n = (d[:, h.index(k)] for k in ("c", "f", "f_err", "count"))
+    keep = (n >= MINCOUNT) & (f > 0)
+    return c[keep], f[keep], (f[keep] / fe[keep]) ** 2
+
+
+def theory(scene):
+    out = subprocess.run([DSMC, "theory", scene], capture_output=True, text=True, check=True).stdout
+    return float(re.search(r"h\(c\) ~ c\^-([0-9.]+)", out).group(1))
+
+
+loc_rows, fit_rows = [], []
+for case in CASES:
+    camp = os.path.join(W, "source-" + case)
+    if not os.path.isdir(camp): continue
+    kernel, d = case.split("-")[0], int(case[-2])
+    a_th = theory(os.path.join(HERE, f"source-{case}.ini"))
+    for pt in sorted(glob.glob(os.path.join(camp, "point-*"))):
+        h, row = read_tsv(os.path.join(pt, "point.tsv"))
+        N = int(row[0, h.index("system.particles")])
+        h, rep = read_tsv(os.path.join(pt, "replicas.tsv"))
+        cpu = rep[:, h.index("cpu_s")].sum()
+        runs = sorted(glob.glob(os.path.join(pt, "r[0-9]*")))
+        eps, fits, curves = [], [], {}
+        for r in runs:
+            ht, ts = read_tsv(os.path.join(r, "timeseries.tsv"))
+            T = ts[ts[:, ht.index("t")] >= T_FROM, ht.index("T")]
+            eps.append(V * V / (N * d * T.mean()))
+            c, f, w = histogram(r)
+            x, y = np.log(c), np.log(f)
+            m = (c >= C_LO) & (c <= C_HI)
+            fits.append(-slope(x[m], y[m], w[m]))
+            for i in range(len(c) - WIDTH + 1):
+                cc = round(math.exp(x[i:i + WIDTH].mean()), 6)
+                curves.setdefault(cc, []).append(-slope(x[i:i + WIDTH], y[i:i + WIDTH], w[i:i + WIDTH]))
+        k = len(runs)
+        se = lambda v: np.std(v, ddof=1) / math.sqrt(len(v))
+        for cc in sorted(curves):
+            v = curves[cc]
+            if len(v) == k and cc >= 1:
+                loc_rows.append([case, N, np.mean(eps), cc, np.mean(v), se(v), k, a_th])
+        a, ae = np.mean(fits), se(fits)
+        fit_rows.append([case, kernel, d, N, np.mean(eps), se(eps), C_LO, C_HI, a, ae, a_th,
+                         a / a_th - 1, ae / a_th, k, cpu])
+
+
+def fmt(x):
+    return x if isinstance(x, str) else f"{x:.6g}"
+
+
+def write(fname, header, rows):
+    with open(os.path.join(R, fname), "w") as f:
+        f.write("\t".join(header) + "\n")
+        for r in rows: f.write("\t".join(fmt(x) for x in r) + "\n")
+    print(f"== {fname}")
+    if fname.endswith("exponent.tsv"):
+        print("\t".join(header))
+        for r in rows: print("\t".join(fmt(x) for x in r))
+
+
+write("source-local.tsv", ["case", "N", "epsilon", "c", "local", "err_replicas", "replicas",
+                           "theory"], loc_rows)
+write("source-exponent.tsv", ["case", "kernel", "d", "N", "epsilon", "epsilon_se", "fit_cmin",
+                              "fit_cmax", "exponent", "err_replicas", "theory", "rel_bias",
+                              "rel_bias_err", "replicas", "cpu_s"], fit_rows)
