@@ -19,7 +19,7 @@ set xrange [0:0.7]
 set key top left
 set grid
 f = res.'/source-exponent.tsv'
-plot for [i=1:4] f u ((strcol(1) eq word(cases,i)) ? $5 : NaN):12:13 w yerrorlines pt 7 title word(cases,i), \
+plot for [i=1:4] f u ((strcol(1) eq word(cases,i) && $7 == 3) ? $5 : NaN):12:13 w yerrorlines pt 7 title word(cases,i), \
      0 w l lc black dt 2 notitle
 set logscale x
 set xrange [1:40]

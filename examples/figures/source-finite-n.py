@@ -9,11 +9,12 @@ in units of the gas's energy (<v^2> = d T, T averaged over t >= T_FROM), and
 the local exponent a(c) = -d ln f / d ln c in sliding windows of WIDTH bins.
 Means and errors are over the independent replicas (their spread / sqrt R).
 The fitted exponent is the replicas' mean of a weighted least-squares slope of
-ln f on ln c over the window [C_LO, C_HI]; the prediction s* + d + nu comes
+ln f on ln c over each of the WINDOWS; the prediction s* + d + nu comes
 from `dsmc theory` on the same scene.
 
 Writes source-local.tsv (local exponents against c) and source-exponent.tsv
-(fits against N and epsilon), and prints both."""
+(fits against N and epsilon) and source-epsilon-fit.tsv (the relative bias
+against epsilon as a straight line b0 + k epsilon), and prints the last two."""
 import glob, math, os, re, subprocess, sys
 import numpy as np
 
@@ -24,7 +25,7 @@ os.makedirs(R, exist_ok=True)
 WIDTH = 5            # bins per local window (a quarter decade at 20 bins per decade)
 MINCOUNT = 20        # bins with fewer counts are not used
 T_FROM = 100         # start of the steady window (physical time)
-C_LO, C_HI = 3.0, 12.0   # fit window in c: above the bulk, below the source's reach
+WINDOWS = ((3.0, 12.0), (5.0, 15.0))   # fit windows in c: above the bulk, below V / v0
 V = 50.0             # the scenes' injection speed
 CASES = ("maxwell-2d", "hard-2d", "maxwell-3d", "hard-3d")
 
@@ -71,15 +72,16 @@ for case in CASES:
         h, rep = read_tsv(os.path.join(pt, "replicas.tsv"))
         cpu = rep[:, h.index("cpu_s")].sum()
         runs = sorted(glob.glob(os.path.join(pt, "r[0-9]*")))
-        eps, fits, curves = [], [], {}
+        eps, fits, curves = [], {wd: [] for wd in WINDOWS}, {}
         for r in runs:
             ht, ts = read_tsv(os.path.join(r, "timeseries.tsv"))
             T = ts[ts[:, ht.index("t")] >= T_FROM, ht.index("T")]
             eps.append(V * V / (N * d * T.mean()))
             c, f, w = histogram(r)
             x, y = np.log(c), np.log(f)
-            m = (c >= C_LO) & (c <= C_HI)
-            fits.append(-slope(x[m], y[m], w[m]))
+            for lo, hi in WINDOWS:
+                m = (c >= lo) & (c <= hi)
+                fits[lo, hi].append(-slope(x[m], y[m], w[m]))
             for i in range(len(c) - WIDTH + 1):
                 cc = round(math.exp(x[i:i + WIDTH].mean()), 6)
                 curves.setdefault(cc, []).append(-slope(x[i:i + WIDTH], y[i:i + WIDTH], w[i:i + WIDTH]))
@@ -89,9 +91,10 @@ for case in CASES:
             v = curves[cc]
             if len(v) == k and cc >= 1:
                 loc_rows.append([case, N, np.mean(eps), cc, np.mean(v), se(v), k, a_th])
-        a, ae = np.mean(fits), se(fits)
-        fit_rows.append([case, kernel, d, N, np.mean(eps), se(eps), C_LO, C_HI, a, ae, a_th,
-                         a / a_th - 1, ae / a_th, k, cpu])
+        for lo, hi in WINDOWS:
+            a, ae = np.mean(fits[lo, hi]), se(fits[lo, hi])
+            fit_rows.append([case, kernel, d, N, np.mean(eps), se(eps), lo, hi, a, ae, a_th,
+                             a / a_th - 1, ae / a_th, k, cpu])
 
 
 def fmt(x):
@@ -103,13 +106,29 @@ def write(fname, header, rows):
         f.write("\t".join(header) + "\n")
         for r in rows: f.write("\t".join(fmt(x) for x in r) + "\n")
     print(f"== {fname}")
-    if fname.endswith("exponent.tsv"):
+    if not fname.endswith("local.tsv"):
         print("\t".join(header))
         for r in rows: print("\t".join(fmt(x) for x in r))
 
+
+# Bias against epsilon: weighted straight line rel_bias = b0 + k epsilon per
+# case (b0: what the fit window leaves at epsilon -> 0, the approach of the
+# local exponent from the bulk side; k: the finite-N effect).
+lin_rows = []
+for case, (lo, hi) in ((cs, wd) for cs in CASES for wd in WINDOWS):
+    pts = [r for r in fit_rows if r[0] == case and r[6] == lo]
+    if len(pts) < 3: continue
+    e = np.array([r[4] for r in pts]); b = np.array([r[11] for r in pts])
+    w = 1 / np.array([r[12] for r in pts]) ** 2
+    A = np.vstack([np.ones_like(e), e]).T
+    cov = np.linalg.inv(A.T @ (A * w[:, None]))
+    b0, k = cov @ (A.T @ (w * b))
+    chi2 = (w * (b - b0 - k * e) ** 2).sum()
+    lin_rows.append([case, lo, hi, b0, math.sqrt(cov[0, 0]), k, math.sqrt(cov[1, 1]), chi2, len(pts) - 2])
 
 write("source-local.tsv", ["case", "N", "epsilon", "c", "local", "err_replicas", "replicas",
                            "theory"], loc_rows)
 write("source-exponent.tsv", ["case", "kernel", "d", "N", "epsilon", "epsilon_se", "fit_cmin",
                               "fit_cmax", "exponent", "err_replicas", "theory", "rel_bias",
                               "rel_bias_err", "replicas", "cpu_s"], fit_rows)
+write("source-epsilon-fit.tsv", ["case", "fit_cmin", "fit_cmax", "b0", "b0_err", "k", "k_err", "chi2", "dof"], lin_rows)
