@@ -25,7 +25,7 @@ os.makedirs(R, exist_ok=True)
 WIDTH = 5            # bins per local window (a quarter decade at 20 bins per decade)
 MINCOUNT = 20        # bins with fewer counts are not used
 T_FROM = 100         # start of the steady window (physical time)
-WINDOWS = ((3.0, 12.0), (5.0, 15.0))   # fit windows in c: above the bulk, below V / v0
+WINDOWS = ((3.0, 12.0), (5.0, 15.0), (7.0, 20.0))   # fit windows in c: above the bulk, below V / v0
 V = 50.0             # the scenes' injection speed
 CASES = ("maxwell-2d", "hard-2d", "maxwell-3d", "hard-3d")
 
