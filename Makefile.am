@@ -18,6 +18,10 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/hist.c \
 	libdsmc/run.c \
 	libdsmc/monitor.c \
+	libdsmc/bigalloc.h libdsmc/bigalloc.c \
+	libdsmc/pairsel.h libdsmc/pairsel.c \
+	libdsmc/pairsel-speedclass.h libdsmc/pairsel-speedclass.c libdsmc/collide-speedclass.c \
+	libdsmc/pairsel-cells.h libdsmc/pairsel-cells.c libdsmc/collide-cells.c \
 	$(THEORY_SOURCES)
 THEORY_SOURCES = libdsmc/theory.c libdsmc/theory-lambda.c libdsmc/theory-roots.c \
 	libdsmc/theory-tails.c libdsmc/theory-maxwell.c
@@ -103,12 +107,16 @@ DSMC_TESTS = \
 THEORY_TESTS = tests/test-theory
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
 	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-determinism \
-	tests/test-pipeline tests/test-kernels-nu
+	tests/test-pipeline tests/test-kernels-nu tests/test-pairsel
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting
 check_PROGRAMS = $(DSMC_TESTS)
+# the pair-selection modules are internal: compiled into their test
+PAIRSEL_SOURCES = libdsmc/pairsel.c libdsmc/pairsel-speedclass.c libdsmc/collide-speedclass.c \
+	libdsmc/pairsel-cells.c libdsmc/collide-cells.c libdsmc/bigalloc.c
+tests_test_pairsel_SOURCES = tests/test-pairsel.c $(PAIRSEL_SOURCES)
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
@@ -133,8 +141,9 @@ tests_plugins_counting_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_counting_la_LIBADD = $(PLUGIN_LIBS)
 
 # ---- benchmarks (make bench; not part of check) ----
-EXTRA_PROGRAMS = tests/bench/bench-kernels
+EXTRA_PROGRAMS = tests/bench/bench-kernels tests/bench/bench-pairsel
 tests_bench_bench_kernels_SOURCES = tests/bench/bench-kernels.c
+tests_bench_bench_pairsel_SOURCES = tests/bench/bench-pairsel.c
 bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES = $(EXTRA_PROGRAMS)

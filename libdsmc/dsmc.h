@@ -121,6 +121,8 @@ typedef struct dsmc_work {
   uint64_t moment_evals;  /* <c^s> evaluations (each one pass over N) */
   uint64_t pair_evals;    /* pair-moment estimates */
   uint64_t hist_evals;    /* histogram snapshots */
+  uint64_t over_bound;    /* candidates whose rate exceeded the bound they were drawn
+                           * with (pair selection that follows the kernel): a defect if > 0 */
 } dsmc_work;
 int dsmc_sim_work(const dsmc_sim *sim, dsmc_work *w);
 

@@ -4,6 +4,7 @@
 
 #include "dsmc-plugin.h"
 #include "dsmc.h"
+#include "pairsel.h"
 
 #include <stdarg.h>
 #include <stddef.h>
@@ -125,6 +126,7 @@ struct dsmc_sim {
   void *kernel_state;
   dsmc_kernel_info kinfo;
   gsl_rng *kernel_rng;
+  dsmc_pairsel pairsel; /* the kernel's exact pair selection, kept across batches */
   /* forcings */
   dsmc_loaded_plugin *forcing_lp;
   dsmc_forcing_inst *forcings;

@@ -9,6 +9,8 @@
  * dt at all and collisions run as the exact jump process. */
 #include "internal.h"
 
+#include "bigalloc.h"
+
 #include <gsl/gsl_errno.h>
 #include <stdlib.h>
 #include <string.h>
@@ -51,6 +53,7 @@ static inline __attribute__((always_inline)) double normalise_d(dsmc_sim *sim, c
   }
   sim->log_scale -= log(f);
   sim->u2 = 0.5 * d;
+  dsmc__pairsel_invalidate(&sim->pairsel);
   sim->since_normalise = 0;
   sim->dirty = 0;
   return sqrt(vmax2);
@@ -76,8 +79,15 @@ static int needs_normalise(const dsmc_sim *sim) {
   double low = sim->kinfo.nu > 0 ? 0.8 : sim->kinfo.nu < 0 ? 0.95 : 1e-6;
   /* nu > 0: vmax only grows between passes, and a stale record lowers the
    * acceptance; a pass every 8 batches costs ~2% and keeps it fresh */
-  int every = sim->kinfo.nu > 0 ? 8 : 64;
+  int every = sim->kinfo.nu > 0 && sim->pairsel.kind != DSMC_PAIRSEL_SPEEDCLASS ? 8 : 64;
   return sim->dirty || sim->u2 < low * 0.5 * sim->d || sim->since_normalise >= every;
+}
+
+/* TEMPORARY until the loop lives in the library: the built-in power laws. */
+static int is_powerlaw(const dsmc_sim *sim) {
+  const char *nm = sim->kernel->name;
+  return !strcmp(nm, "hard") || !strcmp(nm, "soft") || !strcmp(nm, "custom") ||
+         !strcmp(nm, "maxwell");
 }
 
 /* One collision batch: at most `max_coll` collisions and `dt_phys` of
@@ -106,7 +116,14 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
                           .vmax = vmax,
                           .v0 = sqrt(2 * sim->u2 / sim->d),
                           .rng = sim->kernel_rng};
-  int st = sim->kernel->collide(sim->kernel_state, &job);
+  int st = 0, handled = 0;
+  if (is_powerlaw(sim)) {
+    const dsmc_powerlaw_kernel *k = sim->kernel_state;
+    st = dsmc__pairsel_collide(&sim->pairsel, &job, k->nu, k->sigma, k->gcut, k->beta_sigma,
+                               &handled);
+    if (st) return dsmc__fail(sim->err, st, "pair selection failed (status %d)", st);
+  }
+  if (!handled) st = sim->kernel->collide(sim->kernel_state, &job);
   sim->work.batches++;
   if (st)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC, "kernel '%s' failed (status %d)",
@@ -331,7 +348,7 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   if ((st = dsmc__scene_plan(sc, &sim->plan, sim->err))) return st;
   sim->dt = sim->plan.dt;
   sim->dt_collisions = sim->plan.dt_collisions;
-  sim->v = malloc(sim->n * (size_t)sim->d * sizeof *sim->v);
+  sim->v = dsmc__bigalloc(sim->n * (size_t)sim->d * sizeof *sim->v);
   if (!sim->v)
     return dsmc__fail(sim->err, DSMC_ENOMEM, "cannot allocate %zu particles in d = %d", sim->n,
                       sim->d);
@@ -405,6 +422,7 @@ void dsmc_sim_free(dsmc_sim *sim) {
     dsmc__plugin_close(&sim->forcing_lp[k]);
   }
   dsmc__plugin_close(&sim->kernel_lp);
+  dsmc__pairsel_free(&sim->pairsel);
   free(sim->forcings);
   free(sim->forcing_lp);
   if (sim->kernel_rng) gsl_rng_free(sim->kernel_rng);
@@ -436,5 +454,6 @@ int dsmc_sim_state(const dsmc_sim *sim, dsmc_state *st) {
 int dsmc_sim_work(const dsmc_sim *sim, dsmc_work *w) {
   if (!sim || !w) return DSMC_EINVAL;
   *w = sim->work;
+  w->over_bound = sim->pairsel.overbound;
   return 0;
 }

@@ -1,0 +1,165 @@
+/* The candidate loop for nu > 0 on speed classes (pairsel-speedclass.h).
+ * The proposal rate is constant until a class outgrows its array, so time
+ * advances in Poisson windows as in the uniform loop, restarted at the
+ * stopping candidate's exact time (k-th order statistic) when it changes.
+ * Proposals (class, slot, j) do not depend on which particle sits in a slot,
+ * so they are drawn RING ahead: the member slot is prefetched when drawn,
+ * the rows of the particles found there half way, and the slot is read
+ * again (it may have changed) when the proposal is used. */
+#include "pairsel.h"
+
+enum { RING = 16, HALF = RING / 2 };
+
+typedef struct proposal {
+  uint32_t slot, k, j, guess; /* guess: the member seen half way (prefetch only) */
+} proposal;
+
+static inline void prefetch_row(const double *row, int d) {
+  __builtin_prefetch(row, 1);
+  __builtin_prefetch(row + d - 1, 1);
+}
+
+/* A fresh proposal; memory is prefetched only for slots that hold a member
+ * now (an empty slot is rejected without touching any row). */
+static inline void draw(const dsmc_speedclass *s, gsl_rng *r, const double *v, int d,
+                        proposal *q) {
+  q->k = (uint32_t)dsmc__sc_alias_pick(s->alias, dsmc_rng_u01(r));
+  const dsmc_sc_class *c = &s->c[q->k];
+  q->slot = (uint32_t)dsmc_rng_index(r, c->cap);
+  q->j = (uint32_t)dsmc_rng_index(r, s->n);
+  if (q->slot < c->count) {
+    __builtin_prefetch(&c->member[q->slot]);
+    prefetch_row(v + (size_t)q->j * d, d);
+  }
+}
+
+static inline double pow_g(double g2, double nu) {
+  if (nu == 1) return sqrt(g2);
+  if (nu == 2) return g2;
+  return pow(g2, 0.5 * nu);
+}
+
+static inline double time_of_kth(gsl_rng *r, uint64_t k, uint64_t K, double w) {
+  if (k > K || K == 0) return w;
+  return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
+}
+
+static inline __attribute__((always_inline)) int
+loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, const double sigma,
+     double beta_sigma, uint64_t *overbound) {
+  gsl_rng *r = job->rng;
+  double *restrict v = job->v;
+  const size_t n = job->n;
+  const double p = job->p, c_nu = s->c_nu;
+  const uint64_t max_coll = job->max_coll;
+  const double tau_max = job->tau_max;
+  double tau = job->tau, gn2_sum = 0;
+  uint64_t ncoll = job->ncoll, ncand = 0, over = 0;
+  int st = 0;
+  proposal ring[RING];
+  unsigned head = 0; /* next proposal to use */
+  for (int k = 0; k < RING; k++) draw(s, r, v, d, &ring[k]);
+  while (tau < tau_max && ncoll < max_coll && !st) {
+    double rate = beta_sigma * c_nu * dsmc__sc_rate(s);
+    double remaining = tau_max - tau;
+    if (!(rate > 0)) { /* all at rest */
+      if (isinf(remaining)) st = DSMC_ENUMERIC;
+      tau = tau_max;
+      break;
+    }
+    double w = 0.5 * (double)n / rate;
+    int last_window = 0;
+    if (w >= remaining) {
+      w = remaining;
+      last_window = 1;
+    }
+    uint64_t K = gsl_ran_poisson(r, rate * w), k = 0;
+    int stop = 0;
+    while (k < K) {
+      k++;
+      proposal q = ring[head];
+      { /* refill this entry; look into the one half way */
+        proposal *h = &ring[(head + HALF) % RING];
+        const dsmc_sc_class *hc = &s->c[h->k];
+        if (h->slot < hc->count) {
+          h->guess = hc->member[h->slot];
+          prefetch_row(v + (size_t)h->guess * d, d);
+        }
+        draw(s, r, v, d, &ring[head]);
+        head = (head + 1) % RING;
+      }
+      dsmc_sc_class *c = &s->c[q.k];
+      if (q.slot >= c->count) continue; /* empty slot */
+      uint32_t i = c->member[q.slot], j = q.j;
+      if (j == i) continue;
+      double *v1 = v + (size_t)i * d, *v2 = v + (size_t)j * d;
+      double g[DSMC_MAX_DIM], g2 = 0, w2 = 0;
+      for (int x = 0; x < d; x++) {
+        g[x] = v1[x] - v2[x];
+        g2 += g[x] * g[x];
+        w2 += v2[x] * v2[x];
+      }
+      /* j's class from its speed: the class it is filed in (same expression) */
+      int kj = dsmc__sc_class_of(s, w2);
+      double B = c_nu * (s->bound[q.k] + s->bound[kj]);
+      double gnu = pow_g(g2, nu);
+      over += gnu > B;
+      if (dsmc_rng_u01(r) * B >= gnu) continue;
+      double dv[DSMC_MAX_DIM];
+      gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
+      dsmc_apply_kick(v1, v2, dv, d);
+      ncoll++;
+      double a2 = 0, b2 = 0;
+      for (int x = 0; x < d; x++) {
+        a2 += v1[x] * v1[x];
+        b2 += v2[x] * v2[x];
+      }
+      int ki = dsmc__sc_class_of(s, a2), kj2 = dsmc__sc_class_of(s, b2);
+      if (ki < 0 || kj2 < 0) { /* faster than the top class: rebuild around the new speeds */
+        dsmc__sc_free(s);
+        st = dsmc__sc_init(s, v, n, d, nu);
+        stop = 1;
+        break;
+      }
+      if (ki != (int)q.k) st = dsmc__sc_move(s, i, (int)q.k, q.slot, ki);
+      if (!st && kj2 != kj) st = dsmc__sc_move(s, j, kj, s->pos[j], kj2);
+      if (st) break;
+      if (s->caps_changed) { /* Z, hence the rate, changed: new window from here */
+        st = dsmc__sc_reweigh(s);
+        stop = 1;
+      }
+      if (ncoll >= max_coll) stop = 1;
+      if (stop) break;
+    }
+    ncand += k;
+    if (stop || st) {
+      tau += time_of_kth(r, k, K, w);
+    } else {
+      tau += w;
+      if (last_window) tau = tau_max;
+    }
+    if (stop) /* the ring was drawn from the old weights */
+      for (int x = 0; x < RING; x++) draw(s, r, v, d, &ring[x]);
+  }
+  job->tau = tau;
+  job->ncoll = ncoll;
+  job->ncand += ncand;
+  job->gn2_sum += gn2_sum;
+  *overbound += over;
+  return st;
+}
+
+/* flatten: the kick and the proposal draws inline into each specialised loop */
+__attribute__((flatten)) int dsmc__collide_speedclass(dsmc_speedclass *s, dsmc_collide_job *job, double nu, double sigma,
+                             double beta_sigma, uint64_t *overbound) {
+#define CASE_(D, NU, SIG) \
+  if (job->dim == D && nu == NU && sigma == SIG) \
+    return loop(s, job, D, NU, SIG, beta_sigma, overbound);
+  CASE_(3, 1.0, 1.0) CASE_(2, 1.0, 1.0) CASE_(1, 1.0, 0.0)
+  CASE_(3, 2.0, 1.0) CASE_(2, 2.0, 1.0)
+#undef CASE_
+  if (job->dim == 1) return loop(s, job, 1, nu, 0.0, beta_sigma, overbound);
+  if (job->dim == 2) return loop(s, job, 2, nu, sigma, beta_sigma, overbound);
+  if (job->dim == 3) return loop(s, job, 3, nu, sigma, beta_sigma, overbound);
+  return loop(s, job, job->dim, nu, sigma, beta_sigma, overbound);
+}

@@ -1,0 +1,121 @@
+/* Speed classes for nu > 0: building, moving a particle, freeing.  The
+ * thinning argument is in pairsel-speedclass.h and doc/design.md. */
+#include "pairsel-speedclass.h"
+
+#include <stdlib.h>
+
+#include "bigalloc.h"
+
+/* Headroom: speeds may grow by 2^4 over the fastest at build time before a
+ * rebuild is needed. */
+enum { HEADROOM_CLASSES = 4 * 8 };
+
+static double key_value(uint64_t key) {
+  uint64_t b = key << 50;
+  double x;
+  memcpy(&x, &b, sizeof x);
+  return x;
+}
+
+/* Slots for a class of `count` members: enough slack that a class's count,
+ * a random walk, rarely reaches it (each time it does, the rate changes). */
+static uint32_t slots_for(uint32_t count) { return count + 2 + count / 16; }
+
+static int grow(dsmc_speedclass *s, dsmc_sc_class *c) {
+  uint32_t cap = slots_for(c->count + 1);
+  if (cap > c->alloc) {
+    uint32_t alloc = cap + cap / 2;
+    uint32_t *m = realloc(c->member, alloc * sizeof *m);
+    if (!m) return DSMC_ENOMEM;
+    c->member = m;
+    c->alloc = alloc;
+  }
+  c->cap = cap;
+  s->caps_changed = 1;
+  return 0;
+}
+
+int dsmc__sc_move(dsmc_speedclass *s, uint32_t i, int from, uint32_t at, int k) {
+  dsmc_sc_class *c = &s->c[k];
+  if (c->count == c->cap && grow(s, c)) return DSMC_ENOMEM;
+  dsmc_sc_class *o = &s->c[from];
+  uint32_t last = o->member[--o->count]; /* swap-remove */
+  o->member[at] = last;
+  s->pos[last] = at;
+  s->pos[i] = c->count;
+  c->member[c->count++] = i;
+  return 0;
+}
+
+int dsmc__sc_reweigh(dsmc_speedclass *s) {
+  double w[DSMC_SC_CLASSES];
+  s->z = 0;
+  for (int k = 0; k < DSMC_SC_CLASSES; k++) {
+    w[k] = (double)s->c[k].cap * s->bound[k];
+    s->z += w[k];
+  }
+  gsl_ran_discrete_free(s->alias);
+  s->alias = gsl_ran_discrete_preproc(DSMC_SC_CLASSES, w);
+  s->caps_changed = 0;
+  return s->alias ? 0 : DSMC_ENOMEM;
+}
+
+int dsmc__sc_init(dsmc_speedclass *s, const double *v, size_t n, int d, double nu) {
+  memset(s, 0, sizeof *s);
+  s->n = n;
+  s->d = d;
+  s->nu = nu;
+  s->c_nu = nu > 1 ? pow(2, nu - 1) : 1;
+  double max2 = 0;
+  for (size_t i = 0; i < n; i++) {
+    double v2 = 0;
+    for (int k = 0; k < d; k++) v2 += v[i * d + k] * v[i * d + k];
+    if (!isfinite(v2)) return DSMC_ERANGE;
+    if (v2 > max2) max2 = v2;
+  }
+  uint64_t top = dsmc__sc_key(max2 > 0 ? max2 : 1) + HEADROOM_CLASSES;
+  s->key_lo = top - (DSMC_SC_CLASSES - 1);
+  for (int k = 0; k < DSMC_SC_CLASSES; k++) {
+    double edge2 = key_value(s->key_lo + (uint64_t)k + 1); /* class k: v^2 < edge2 */
+    s->bound[k] = pow(edge2, 0.5 * nu) * (1 + 1e-12);   /* over pow's rounding */
+  }
+  s->pos = dsmc__bigalloc(n * sizeof *s->pos);
+  if (!s->pos) return DSMC_ENOMEM;
+  /* count, then allocate each class at its power of two, then fill */
+  for (size_t i = 0; i < n; i++) {
+    double v2 = 0;
+    for (int k = 0; k < d; k++) v2 += v[i * d + k] * v[i * d + k];
+    s->c[dsmc__sc_class_of(s, v2)].count++;
+  }
+  for (int k = 0; k < DSMC_SC_CLASSES; k++) {
+    dsmc_sc_class *c = &s->c[k];
+    if (!c->count) continue; /* empty classes weigh nothing until entered */
+    c->cap = slots_for(c->count);
+    c->alloc = c->cap + c->cap / 2;
+    c->member = malloc(c->alloc * sizeof *c->member);
+    if (!c->member) {
+      dsmc__sc_free(s);
+      return DSMC_ENOMEM;
+    }
+    c->count = 0;
+  }
+  for (size_t i = 0; i < n; i++) {
+    double v2 = 0;
+    for (int k = 0; k < d; k++) v2 += v[i * d + k] * v[i * d + k];
+    dsmc_sc_class *c = &s->c[dsmc__sc_class_of(s, v2)];
+    s->pos[i] = c->count;
+    c->member[c->count++] = (uint32_t)i;
+  }
+  if (dsmc__sc_reweigh(s)) {
+    dsmc__sc_free(s);
+    return DSMC_ENOMEM;
+  }
+  return 0;
+}
+
+void dsmc__sc_free(dsmc_speedclass *s) {
+  for (int k = 0; k < DSMC_SC_CLASSES; k++) free(s->c[k].member);
+  free(s->pos);
+  gsl_ran_discrete_free(s->alias);
+  memset(s, 0, sizeof *s);
+}

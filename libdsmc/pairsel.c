@@ -1,0 +1,49 @@
+/* Which exact pair-selection scheme a power-law kernel gets, and its state
+ * across batches (pairsel.h). */
+#include "pairsel.h"
+
+int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut) {
+  if (n < DSMC_PAIRSEL_MIN_N || n >= UINT32_MAX) return DSMC_PAIRSEL_UNIFORM;
+  if (nu > DSMC_PAIRSEL_SPEEDCLASS_NU) return DSMC_PAIRSEL_SPEEDCLASS;
+  if (nu < 0 && gcut > 0 && gcut <= DSMC_PAIRSEL_CELLS_GCUT && d <= DSMC_CELLS_MAX_DIM)
+    return DSMC_PAIRSEL_CELLS;
+  return DSMC_PAIRSEL_UNIFORM;
+}
+
+static void release(dsmc_pairsel *ps) {
+  if (ps->kind == DSMC_PAIRSEL_SPEEDCLASS) dsmc__sc_free(&ps->sc);
+  if (ps->kind == DSMC_PAIRSEL_CELLS) dsmc__cells_free(&ps->cells);
+  ps->valid = 0;
+}
+
+int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, double sigma,
+                          double gcut, double beta_sigma, int *used) {
+  int kind = dsmc__pairsel_choose(job->dim, job->n, nu, gcut);
+  *used = 0;
+  if (kind == DSMC_PAIRSEL_UNIFORM) return 0;
+  /* the deepest cell bound holds down to gcut_lo only (cooling lowers v0) */
+  if (ps->valid && kind == DSMC_PAIRSEL_CELLS && gcut * job->v0 < ps->cells.gcut_lo) ps->valid = 0;
+  if (!ps->valid) {
+    release(ps);
+    ps->kind = kind;
+    int st = kind == DSMC_PAIRSEL_SPEEDCLASS
+                 ? dsmc__sc_init(&ps->sc, job->v, job->n, job->dim, nu)
+                 : dsmc__cells_init(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
+    if (st) {
+      ps->kind = DSMC_PAIRSEL_UNIFORM;
+      return st;
+    }
+    ps->valid = 1;
+  }
+  *used = 1;
+  int st = kind == DSMC_PAIRSEL_SPEEDCLASS
+               ? dsmc__collide_speedclass(&ps->sc, job, nu, sigma, beta_sigma, &ps->overbound)
+               : dsmc__collide_cells(&ps->cells, job, nu, sigma, beta_sigma, &ps->overbound);
+  if (st) release(ps);
+  return st;
+}
+
+void dsmc__pairsel_free(dsmc_pairsel *ps) {
+  release(ps);
+  ps->kind = DSMC_PAIRSEL_UNIFORM;
+}

@@ -1,0 +1,263 @@
+/* Pair selection that follows the kernel: speed classes (nu > 0) and the
+ * velocity-cell hierarchy (nu < 0) are exact thinnings of the pair process.
+ *
+ * 1. Enumeration: d = 1, N = 8 frozen velocities (p = 0: the kick is zero,
+ *    and in d = 1 the loop reports (g.n)^2 = g^2, which names the pair, all
+ *    28 pair distances being distinct).  For nu in {-2, -0.5, 0.5, 1, 2}
+ *    the accepted pairs must follow the exact law g^nu 1{g >= gcut} over all
+ *    pairs: chi-square goodness of fit, failing below p = 1e-3; pairs under
+ *    the cut must never be accepted; and the mean internal time per accepted
+ *    collision must be (N - 1) / sum_pairs g^nu (exponential: its standard
+ *    error is mean / sqrt(count); tolerance 4.5 sigma).
+ * 2. Domination, exhaustively over all pairs of 300 random velocities: the
+ *    bound a pair is drawn with is >= g^nu (speed classes, nu = 0.5 .. 3, d = 3;
+ *    cells, nu = -0.5, -1, -2, d = 2, every g >= gcut), and a pair closer than
+ *    h_l is a neighbour at level l.
+ * 3. Bookkeeping after real collisions: every particle is filed where its
+ *    velocity says (class, cell at every level, slots consistent).
+ * 4. The inlined alias lookup is GSL's: same class from the same uniform.
+ * 5. Through the engine (nu = 2 and nu = -2 at gcut = 0.01, inelastic): the
+ *    over_bound counter of dsmc_work stays 0. */
+#include <dsmc.h>
+#include <gsl/gsl_cdf.h>
+#include <string.h>
+
+#include "pairsel.h"
+#include "tap.h"
+#include "testutil.h"
+
+enum { NP = 8, NPAIRS = NP * (NP - 1) / 2, SAMPLES = 20000 };
+
+/* exact pair law and the loop's empirical one */
+static void enumerate(double nu, const double *v, double gcut) {
+  double gnu[NPAIRS], g2s[NPAIRS], sum = 0;
+  int np = 0;
+  for (int i = 0; i < NP; i++)
+    for (int j = i + 1; j < NP; j++) {
+      double g = fabs(v[i] - v[j]);
+      g2s[np] = g * g;
+      gnu[np] = g >= gcut ? pow(g, nu) : 0;
+      sum += gnu[np++];
+    }
+  dsmc_speedclass sc;
+  dsmc_cells cells;
+  double vv[NP];
+  memcpy(vv, v, sizeof vv);
+  int st = nu > 0 ? dsmc__sc_init(&sc, vv, NP, 1, nu) : dsmc__cells_init(&cells, vv, NP, 1, nu, gcut, 1.0);
+  gsl_rng *r = dsmc_rng_stream(7, 1);
+  long count[NPAIRS] = {0};
+  double tau = 0;
+  uint64_t over = 0;
+  int unknown = 0;
+  for (int s = 0; s < SAMPLES && !st; s++) {
+    dsmc_collide_job job = {.v = vv, .n = NP, .dim = 1, .p = 0, .tau_max = INFINITY,
+                            .max_coll = 1, .vmax = 2, .v0 = 1, .rng = r};
+    st = nu > 0 ? dsmc__collide_speedclass(&sc, &job, nu, 0, 1.0, &over)
+                : dsmc__collide_cells(&cells, &job, nu, 0, 1.0, &over);
+    tau += job.tau;
+    int best = -1;
+    for (int k = 0; k < NPAIRS; k++)
+      if (g2s[k] == job.gn2_sum) best = k;
+    if (best < 0) unknown++;
+    else count[best]++;
+  }
+  double chi2 = 0;
+  int dof = -1, below_cut_hits = 0;
+  for (int k = 0; k < NPAIRS; k++) {
+    if (gnu[k] == 0) {
+      below_cut_hits += count[k] > 0;
+      continue;
+    }
+    double e = SAMPLES * gnu[k] / sum;
+    chi2 += (count[k] - e) * (count[k] - e) / e;
+    dof++;
+  }
+  double pval = gsl_cdf_chisq_Q(chi2, dof);
+  tap_ok(!st && !unknown && pval > 1e-3,
+         "%s nu=%g: accepted pairs follow g^nu (chi2 = %.1f, %d dof, p = %.3g; status %d, "
+         "unnamed %d)",
+         nu > 0 ? "speed classes" : "cells", nu, chi2, dof, pval, st, unknown);
+  if (nu < 0)
+    tap_ok(below_cut_hits == 0, "cells nu=%g: no pair with g < gcut = %g accepted", nu, gcut);
+  double want = (NP - 1) / sum, got = tau / SAMPLES, se = want / sqrt(SAMPLES);
+  tap_ok(fabs(got - want) < 4.5 * se,
+         "%s nu=%g: mean time per collision %.6g, exact (N-1)/sum g^nu = %.6g (+- %.2g)",
+         nu > 0 ? "speed classes" : "cells", nu, got, want, se);
+  tap_ok(over == 0, "%s nu=%g: no candidate above its bound (%llu)",
+         nu > 0 ? "speed classes" : "cells", nu, (unsigned long long)over);
+  if (nu > 0) dsmc__sc_free(&sc);
+  else dsmc__cells_free(&cells);
+  gsl_rng_free(r);
+}
+
+static void random_velocities(gsl_rng *r, double *v, size_t n, int d) {
+  for (size_t i = 0; i < n * d; i++) v[i] = gsl_ran_gaussian(r, 0.7);
+}
+
+static double dist2(const double *a, const double *b, int d) {
+  double s = 0;
+  for (int k = 0; k < d; k++) s += (a[k] - b[k]) * (a[k] - b[k]);
+  return s;
+}
+
+static void dominate_speedclass(double nu) {
+  enum { N = 300, D = 3 };
+  static double v[N * D];
+  gsl_rng *r = dsmc_rng_stream(11, 0);
+  random_velocities(r, v, N, D);
+  dsmc_speedclass s;
+  int st = dsmc__sc_init(&s, v, N, D, nu);
+  long bad = 0;
+  double worst = 0;
+  for (int i = 0; i < N && !st; i++)
+    for (int j = i + 1; j < N; j++) {
+      double a2 = dist2(v + i * D, (double[3]){0, 0, 0}, D), b2 = dist2(v + j * D, (double[3]){0, 0, 0}, D);
+      double B = s.c_nu * (s.bound[dsmc__sc_class_of(&s, a2)] + s.bound[dsmc__sc_class_of(&s, b2)]);
+      double gnu = pow(dist2(v + i * D, v + j * D, D), 0.5 * nu);
+      bad += gnu > B;
+      if (gnu / B > worst) worst = gnu / B;
+    }
+  tap_ok(!st && bad == 0, "speed classes nu=%g: c_nu (A_i + A_j) >= g^nu for all %d pairs "
+         "(largest ratio %.3f)", nu, N * (N - 1) / 2, worst);
+  if (!st) dsmc__sc_free(&s);
+  gsl_rng_free(r);
+}
+
+static void dominate_cells(double nu) {
+  enum { N = 300, D = 2 };
+  static double v[N * D];
+  const double gcut = 0.01;
+  gsl_rng *r = dsmc_rng_stream(13, 0);
+  random_velocities(r, v, N, D);
+  /* a few close pairs, so that every level has neighbours */
+  for (int k = 0; k < 40; k++)
+    for (int x = 0; x < D; x++) v[(2 * k + 1) * D + x] = v[2 * k * D + x] + ldexp(0.7, -k % 9) * 0.1 * (x + 1);
+  dsmc_cells c;
+  int st = dsmc__cells_init(&c, v, N, D, nu, gcut, 1.0);
+  long bad = 0, miss = 0, pairs = 0;
+  for (int i = 0; i < N && !st; i++)
+    for (int j = i + 1; j < N; j++) {
+      double g2 = dist2(v + i * D, v + j * D, D);
+      int m = dsmc__cells_depth(&c, v + i * D, v + j * D);
+      for (int l = 0; l < c.levels; l++)
+        if (g2 < 1 / (c.lv[l].inv_h * c.lv[l].inv_h) && m < l) miss++;
+      if (g2 < gcut * gcut) continue;
+      pairs++;
+      bad += pow(g2, 0.5 * nu) > c.prefix[m + 1];
+    }
+  tap_ok(!st && bad == 0 && miss == 0,
+         "cells nu=%g: W(depth) >= g^nu for all %ld pairs with g >= gcut, g < h_l => "
+         "neighbours at level l (%ld violations, %ld misses, %d levels)",
+         nu, pairs, bad, miss, c.levels);
+  if (!st) dsmc__cells_free(&c);
+  gsl_rng_free(r);
+}
+
+/* after real collisions: the structure matches the velocities */
+static void bookkeeping(int cells) {
+  enum { N = 500 };
+  const int d = cells ? 2 : 3;
+  static double v[N * 3];
+  gsl_rng *r = dsmc_rng_stream(17, 0);
+  random_velocities(r, v, N, d);
+  dsmc_speedclass s;
+  dsmc_cells c;
+  double nu = cells ? -2 : 2;
+  int st = cells ? dsmc__cells_init(&c, v, N, d, nu, 0.01, 1.0) : dsmc__sc_init(&s, v, N, d, nu);
+  uint64_t over = 0, coll = 0;
+  for (int b = 0; b < 20 && !st; b++) {
+    dsmc_collide_job job = {.v = v, .n = N, .dim = d, .p = 0.9, .tau_max = INFINITY,
+                            .max_coll = N / 2, .vmax = 10, .v0 = 1, .rng = r};
+    st = cells ? dsmc__collide_cells(&c, &job, nu, 1, 1.0, &over)
+               : dsmc__collide_speedclass(&s, &job, nu, 1, 1.0, &over);
+    coll += job.ncoll;
+  }
+  long wrong = 0;
+  if (!st && !cells) {
+    size_t filed = 0;
+    for (int k = 0; k < DSMC_SC_CLASSES; k++) {
+      const dsmc_sc_class *cl = &s.c[k];
+      filed += cl->count;
+      if (cl->count > cl->cap) wrong++;
+      for (uint32_t m = 0; m < cl->count; m++) {
+        uint32_t i = cl->member[m];
+        double v2 = 0;
+        for (int x = 0; x < d; x++) v2 += v[i * d + x] * v[i * d + x];
+        wrong += dsmc__sc_class_of(&s, v2) != k || s.pos[i] != m;
+      }
+    }
+    wrong += filed != N;
+    dsmc__sc_free(&s);
+  } else if (!st) {
+    for (int l = 0; l < c.levels; l++)
+      for (uint32_t i = 0; i < N; i++) {
+        uint64_t key = 0;
+        wrong += dsmc__cells_key(&c, l, v + i * d, &key) != 0;
+        const dsmc_cell *cl = &c.lv[l].cell[c.lv[l].where[i]];
+        wrong += cl->key != key || cl->member[c.lv[l].pos[i]] != i || cl->count > c.lv[l].cmax;
+      }
+    dsmc__cells_free(&c);
+  }
+  tap_ok(!st && wrong == 0 && over == 0 && coll == 20 * (N / 2),
+         "%s: after %llu collisions every particle is filed where its velocity says (%ld wrong, "
+         "status %d, over bound %llu)",
+         cells ? "cells d=2 nu=-2" : "speed classes d=3 nu=2", (unsigned long long)coll, wrong,
+         st, (unsigned long long)over);
+  gsl_rng_free(r);
+}
+
+static void alias_matches_gsl(void) {
+  double w[DSMC_SC_CLASSES];
+  gsl_rng *r = dsmc_rng_stream(19, 0);
+  for (int k = 0; k < DSMC_SC_CLASSES; k++) w[k] = k % 7 == 0 ? 0 : gsl_rng_uniform(r) * k;
+  gsl_ran_discrete_t *g = gsl_ran_discrete_preproc(DSMC_SC_CLASSES, w);
+  long differ = 0;
+  for (int t = 0; t < 100000; t++) {
+    gsl_rng *a = gsl_rng_clone(r);
+    size_t want = gsl_ran_discrete(r, g);
+    size_t got = dsmc__sc_alias_pick(g, gsl_rng_uniform(a));
+    differ += want != got;
+    gsl_rng_free(a);
+  }
+  tap_ok(differ == 0, "inlined alias lookup = gsl_ran_discrete on 1e5 uniforms (%ld differ)",
+         differ);
+  gsl_ran_discrete_free(g);
+  gsl_rng_free(r);
+}
+
+static void engine_over_bound(const char *kernel, const char *label, int d) {
+  char sc[512];
+  snprintf(sc, sizeof sc,
+           "[system]\ndim = %d\nparticles = 3000\nseed = 5\n[kernel custom]\n%s\nalpha = 0.8\n"
+           "[run]\ncollisions = 1\n",
+           d, kernel);
+  dsmc_sim *sim = test_sim(sc);
+  int st = sim ? dsmc_sim_step_collisions(sim, 30) : -1;
+  dsmc_work w = {0};
+  dsmc_state s = {0};
+  if (sim) {
+    dsmc_sim_work(sim, &w);
+    dsmc_sim_state(sim, &s);
+  }
+  tap_ok(st == 0 && w.over_bound == 0 && s.collisions >= 30,
+         "engine, custom %s d=%d alpha=0.8, 30 collisions per particle: over_bound = %llu, "
+         "acceptance %.3f",
+         label, d, (unsigned long long)w.over_bound, s.accepted / s.candidates);
+  dsmc_sim_free(sim);
+}
+
+int main(void) {
+  const double v[NP] = {-1.7, -1.1, -0.62, -0.55, 0.07, 0.10, 0.41, 0.52};
+  const double nus[] = {-2, -0.5, 0.5, 1, 2};
+  for (size_t k = 0; k < sizeof nus / sizeof *nus; k++) enumerate(nus[k], v, 0.05);
+  const double pos[] = {0.5, 1, 1.5, 2, 3};
+  for (size_t k = 0; k < sizeof pos / sizeof *pos; k++) dominate_speedclass(pos[k]);
+  const double neg[] = {-0.5, -1, -2};
+  for (size_t k = 0; k < sizeof neg / sizeof *neg; k++) dominate_cells(neg[k]);
+  bookkeeping(0);
+  bookkeeping(1);
+  alias_matches_gsl();
+  engine_over_bound("nu = 2", "nu=2", 3);
+  engine_over_bound("nu = -2\ngcut = 0.01", "nu=-2 gcut=0.01", 2);
+  return tap_done();
+}
