@@ -26,7 +26,7 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
   const uint64_t max_coll = job->max_coll;
   const double tau_max = job->tau_max;
   const int three_d = d == 1 ? 3 : d == 2 ? 9 : 27;
-  double tau = job->tau, gn2_sum = 0;
+  double tau = job->tau, gn2_sum = 0, vmax = job->vmax;
   uint64_t ncoll = job->ncoll, ncand = 0, over = 0;
   int st = 0;
   while (tau < tau_max && ncoll < max_coll && !st) {
@@ -77,6 +77,12 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
       gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
       dsmc_apply_kick(v1, v2, dv, d);
       ncoll++;
+      double a2 = 0, b2 = 0;
+      for (int x = 0; x < d; x++) {
+        a2 += v1[x] * v1[x];
+        b2 += v2[x] * v2[x];
+      }
+      if (a2 > vmax * vmax || b2 > vmax * vmax) vmax = sqrt(a2 > b2 ? a2 : b2);
       st = dsmc__cells_moved(c, (uint32_t)i, v1);
       if (!st) st = dsmc__cells_moved(c, (uint32_t)j, v2);
       if (st == DSMC_ERANGE) { /* a speed beyond the cell keys: rebuild */
@@ -105,6 +111,7 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
   job->ncoll = ncoll;
   job->ncand += ncand;
   job->gn2_sum += gn2_sum;
+  job->vmax = vmax;
   *overbound += over;
   return st;
 }

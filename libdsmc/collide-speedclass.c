@@ -53,7 +53,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
   const double p = job->p, c_nu = s->c_nu;
   const uint64_t max_coll = job->max_coll;
   const double tau_max = job->tau_max;
-  double tau = job->tau, gn2_sum = 0;
+  double tau = job->tau, gn2_sum = 0, vmax = job->vmax;
   uint64_t ncoll = job->ncoll, ncand = 0, over = 0;
   int st = 0;
   proposal ring[RING];
@@ -114,6 +114,8 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
         a2 += v1[x] * v1[x];
         b2 += v2[x] * v2[x];
       }
+      double m2 = a2 > b2 ? a2 : b2;
+      if (m2 > vmax * vmax) vmax = sqrt(m2); /* kept for the engine; the classes need none */
       int ki = dsmc__sc_class_of(s, a2), kj2 = dsmc__sc_class_of(s, b2);
       if (ki < 0 || kj2 < 0) { /* faster than the top class: rebuild around the new speeds */
         dsmc__sc_free(s);
@@ -145,6 +147,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
   job->ncoll = ncoll;
   job->ncand += ncand;
   job->gn2_sum += gn2_sum;
+  job->vmax = vmax;
   *overbound += over;
   return st;
 }

@@ -27,7 +27,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "dsmc-plugin.h"
+#include "dsmc-sdk.h"
 
 #define DSMC_CELLS_MAX_LEVELS 24
 #define DSMC_CELLS_MAX_DIM 3

@@ -30,7 +30,7 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "dsmc-plugin.h"
+#include "dsmc-sdk.h"
 
 /* 64 binades of v^2 (a factor 2^32 in speed), four classes each. */
 #define DSMC_SC_CLASSES 256

@@ -6,9 +6,10 @@
  *   otherwise, and N < 64:   the uniform candidate loop (nu = 0 accepts every
  *                            candidate already; for 0 < nu <= 1 and for
  *                            gcut > 0.03 it measured faster, doc/results/pairsel.tsv).
- * The state describes the velocities as the last batch left them: whoever
- * changes them otherwise (renormalisation, a forcing, the host) calls
- * dsmc__pairsel_invalidate, and the next batch rebuilds it (O(N)). */
+ * The state describes the velocities as the last batch left them: when they
+ * change otherwise (renormalisation, which also follows every change by a
+ * forcing or the host) the sim calls dsmc__pairsel_invalidate and the next
+ * batch rebuilds it (O(N)). */
 #ifndef DSMC_PAIRSEL_H
 #define DSMC_PAIRSEL_H
 
@@ -28,6 +29,7 @@ typedef struct dsmc_pairsel {
   dsmc_speedclass sc;
   dsmc_cells cells;
   uint64_t overbound; /* candidates whose rate exceeded their bound: stays 0 */
+  uint64_t epoch;     /* the store's normalisation count the state was built at */
 } dsmc_pairsel;
 
 /* The scheme for a kernel and N. */
