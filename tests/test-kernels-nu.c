@@ -151,7 +151,7 @@ int main(void) {
   }
   snprintf(sc, sizeof sc, fmt, 2, N, 21, -2.0, 1.0, 0.05, 0.9);
   check("custom d=2 nu=-2 sigma=1 alpha=0.9 gcut=0.05", measure(sc, 2, -2, 1, 0.9, 0.05, 0, N));
-  /* below gcut = 0.03 the engine selects pairs through velocity cells */
+  /* at gcut <= 0.02 the engine selects pairs through velocity cells */
   snprintf(sc, sizeof sc, fmt, 2, N, 22, -2.0, 1.0, 0.01, 0.9);
   check("custom d=2 nu=-2 sigma=1 alpha=0.9 gcut=0.01 (cell hierarchy)",
         measure(sc, 2, -2, 1, 0.9, 0.01, 0, N));
