@@ -47,6 +47,11 @@ extern "C" {
  * building blocks themselves): the generator type, and stream k of a seed. */
 const gsl_rng_type *dsmc_rng_type(void);
 gsl_rng *dsmc_rng_stream(uint64_t seed, unsigned stream);
+/* Stream k of replica block `replica` (system.stream): block b starts b long
+ * jumps (2^192 steps each) after the seed's state, stream k a further k jumps
+ * (2^128 each), so no two (replica, stream) sequences overlap.  Replica 0 is
+ * dsmc_rng_stream(); reaching block b costs b long jumps (about 1 us each). */
+gsl_rng *dsmc_rng_replica_stream(uint64_t seed, uint64_t replica, unsigned stream);
 
 /* ---- random numbers ---------------------------------------------------------
  * Every gsl_rng handed to a plugin is of dsmc's xoshiro256++ type; these
