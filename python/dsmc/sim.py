@@ -67,6 +67,7 @@ class Work:
     moment_evals: int
     pair_evals: int
     hist_evals: int
+    over_bound: int  # candidates whose rate exceeded their bound: 0 unless there is a defect
 
 
 @dataclasses.dataclass(frozen=True)
