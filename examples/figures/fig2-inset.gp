@@ -1,9 +1,11 @@
 # The seed's Fig. 2 inset: tail exponent a(alpha) at the WN threshold
 # (d = 2, nu = -2, sigma = 1), TE roots against DSMC fits.
 # usage (source tree top): gnuplot examples/figures/fig2-inset.gp
-#   optional: -e "res='doc/results'; out='doc/figures'"
-if (!exists("res")) res = "doc/results"
-if (!exists("out")) out = "doc/figures"
+#   reads out/figures/results (fig2-inset.sh, analyze.py), PNG into out/figures.
+#   The tracked one:
+#   gnuplot -e "res='doc/results'; out='doc/figures'" examples/figures/fig2-inset.gp
+if (!exists("res")) res = "out/figures/results"
+if (!exists("out")) out = "out/figures"
 set terminal pngcairo size 700,500 font ",12"
 set output out."/fig2-inset.png"
 set datafile separator "\t"
