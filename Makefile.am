@@ -14,6 +14,10 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/store.h \
 	libdsmc/store.c \
 	libdsmc/collide.c \
+	libdsmc/bigalloc.h libdsmc/bigalloc.c \
+	libdsmc/pairsel.h libdsmc/pairsel.c \
+	libdsmc/pairsel-speedclass.h libdsmc/pairsel-speedclass.c libdsmc/collide-speedclass.c \
+	libdsmc/pairsel-cells.h libdsmc/pairsel-cells.c libdsmc/collide-cells.c \
 	libdsmc/errors.c \
 	libdsmc/rng.c \
 	libdsmc/loader.c \
@@ -139,7 +143,8 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-elastic-relaxation tests/test-loader tests/test-loader-paths tests/test-scene \
 	tests/test-scene-format tests/test-step-collisions tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
-	tests/test-host-api tests/test-threads tests/test-snapshot
+	tests/test-host-api tests/test-threads tests/test-snapshot \
+	tests/test-pairsel
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
@@ -149,6 +154,10 @@ check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
 tests_test_threads_LDADD = $(LDADD) -lpthread
 tests_test_snapshot_CFLAGS = $(AM_CFLAGS) $(ZLIB_CFLAGS)
 tests_test_snapshot_LDADD = $(LDADD) $(ZLIB_LIBS)
+# the pair-selection modules are internal: compiled into their test
+PAIRSEL_SOURCES = libdsmc/pairsel.c libdsmc/pairsel-speedclass.c libdsmc/collide-speedclass.c \
+	libdsmc/pairsel-cells.c libdsmc/collide-cells.c libdsmc/bigalloc.c
+tests_test_pairsel_SOURCES = tests/test-pairsel.c $(PAIRSEL_SOURCES)
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
 	tests/test-fuzz-scene.sh
@@ -218,8 +227,9 @@ endif
 .PHONY: fuzz
 
 # ---- benchmarks (make bench; not part of check) ----
-EXTRA_PROGRAMS = tests/bench/bench-kernels
+EXTRA_PROGRAMS = tests/bench/bench-kernels tests/bench/bench-pairsel
 tests_bench_bench_kernels_SOURCES = tests/bench/bench-kernels.c
+tests_bench_bench_pairsel_SOURCES = tests/bench/bench-pairsel.c
 bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES += $(EXTRA_PROGRAMS) python/dsmc/_config.py

@@ -4,6 +4,7 @@
 
 #include "dsmc-sdk.h"
 #include "dsmc.h"
+#include "pairsel.h"
 #include "store.h"
 
 #include <signal.h>
@@ -127,6 +128,7 @@ struct dsmc_sim {
   dsmc_kernel_info kinfo;
   double beta_sigma;  /* <|g_hat.n|^sigma> over the sphere, for the library's loop */
   gsl_rng *kernel_rng;
+  dsmc_pairsel pairsel; /* the library loop's exact pair selection, kept across batches */
   /* forcings */
   dsmc_loaded_plugin *forcing_lp;
   dsmc_forcing_inst *forcings;

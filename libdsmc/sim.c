@@ -25,9 +25,10 @@ double dsmc__log_add(double a, double b) {
  * remove the rounding drift of the total momentum. */
 static int needs_normalise(const dsmc_sim *sim) {
   double low = sim->kinfo.nu > 0 ? 0.8 : sim->kinfo.nu < 0 ? 0.95 : 1e-6;
-  /* nu > 0: vmax only grows between passes, and a stale record lowers the
-   * acceptance; a pass every 8 batches costs ~2% and keeps it fresh */
-  int every = sim->kinfo.nu > 0 ? 8 : 64;
+  /* nu > 0, uniform loop: vmax only grows between passes, and a stale record
+   * lowers the acceptance; a pass every 8 batches costs ~2% and keeps it
+   * fresh.  Speed classes need no vmax (and each pass costs a rebuild). */
+  int every = sim->kinfo.nu > 0 && sim->pairsel.kind != DSMC_PAIRSEL_SPEEDCLASS ? 8 : 64;
   const dsmc_store *st = &sim->store;
   return st->dirty || st->u2 < low * 0.5 * sim->d || st->since_normalise >= every;
 }
@@ -61,8 +62,21 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
                           .v0 = sqrt(2 * store->u2 / sim->d),
                           .rng = sim->kernel_rng,
                           .log_scale = store->log_scale};
-  int st = sim->kernel->collide ? sim->kernel->collide(sim->kernel_state, &job)
-                                : dsmc__collide_powerlaw(&job, &sim->kinfo, sim->beta_sigma);
+  int st = 0;
+  if (sim->kernel->collide)
+    st = sim->kernel->collide(sim->kernel_state, &job);
+  else {
+    /* the library's loop: the fastest exact pair selection for the kernel;
+     * its state is stale once the store renormalised the velocities */
+    int handled = 0;
+    if (sim->pairsel.epoch != store->epoch) {
+      dsmc__pairsel_invalidate(&sim->pairsel);
+      sim->pairsel.epoch = store->epoch;
+    }
+    st = dsmc__pairsel_collide(&sim->pairsel, &job, sim->kinfo.nu, sim->kinfo.sigma,
+                               sim->kinfo.gcut, sim->beta_sigma, &handled);
+    if (!st && !handled) st = dsmc__collide_powerlaw(&job, &sim->kinfo, sim->beta_sigma);
+  }
   sim->work.batches++;
   if (st)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC, "kernel '%s' failed (status %d)",
@@ -458,6 +472,7 @@ void dsmc_sim_free(dsmc_sim *sim) {
   dsmc__plan_free(&sim->plan);
   free(sim->scene_text);
   dsmc__store_free(&sim->store);
+  dsmc__pairsel_free(&sim->pairsel);
   free(sim);
 }
 
@@ -489,5 +504,7 @@ int dsmc_sim_state_sized(const dsmc_sim *sim, dsmc_state *out, size_t size) {
 
 int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *out, size_t size) {
   if (!sim) return DSMC_EINVAL;
-  return dsmc__copy_out(out, size, &sim->work, sizeof sim->work);
+  dsmc_work w = sim->work;
+  w.over_bound = sim->pairsel.overbound;
+  return dsmc__copy_out(out, size, &w, sizeof w);
 }

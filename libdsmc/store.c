@@ -5,9 +5,11 @@
 
 #include <stdlib.h>
 
+#include "bigalloc.h"
+
 int dsmc__store_init(dsmc_store *s, int d, size_t n) {
   *s = (dsmc_store){.d = d, .n = n};
-  s->v = malloc(n * (size_t)d * sizeof *s->v);
+  s->v = dsmc__bigalloc(n * (size_t)d * sizeof *s->v);
   return s->v ? 0 : DSMC_ENOMEM;
 }
 
@@ -48,6 +50,7 @@ static inline __attribute__((always_inline)) double normalise_d(dsmc_store *s, c
   s->log_scale -= log(f);
   s->u2 = 0.5 * d;
   s->since_normalise = 0;
+  s->epoch++;
   s->dirty = 0;
   return sqrt(vmax2);
 }

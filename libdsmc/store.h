@@ -6,6 +6,7 @@
 #define DSMC_STORE_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 typedef struct dsmc_store {
   int d;
@@ -16,6 +17,7 @@ typedef struct dsmc_store {
   double vmax;         /* upper bound of internal max |v_i| */
   int since_normalise; /* collision batches since the last full pass */
   int dirty;           /* a forcing or the host changed v: normalise before colliding */
+  uint64_t epoch;      /* counts normalisations: state kept about v is stale when it moves */
 } dsmc_store;
 
 /* Allocates n x d velocities (uninitialised); returns 0 or DSMC_ENOMEM. */

@@ -151,6 +151,10 @@ int main(void) {
   }
   snprintf(sc, sizeof sc, fmt, 2, N, 21, -2.0, 1.0, 0.05, 0.9);
   check("custom d=2 nu=-2 sigma=1 alpha=0.9 gcut=0.05", measure(sc, 2, -2, 1, 0.9, 0.05, 0, N));
+  /* at gcut <= 0.02 the engine selects pairs through velocity cells */
+  snprintf(sc, sizeof sc, fmt, 2, N, 22, -2.0, 1.0, 0.01, 0.9);
+  check("custom d=2 nu=-2 sigma=1 alpha=0.9 gcut=0.01 (cell hierarchy)",
+        measure(sc, 2, -2, 1, 0.9, 0.01, 0, N));
   snprintf(sc, sizeof sc,
            "[system]\ndim = 3\nparticles = %zu\nseed = 31\n[kernel soft]\na = 6\nalpha = 0.9\n"
            "[run]\ncollisions = 1\n",
@@ -159,8 +163,11 @@ int main(void) {
   {
     /* nu = 2 weights the loss by g^4: a few fast particles carry it and persist
      * over many blocks, so block means underestimate the error (by ~3.5x,
-     * measured over 12 seeds).  Use independent replicas instead. */
-    enum { REPL = 6 };
+     * measured over 12 seeds).  Use independent replicas instead: 12, since a
+     * standard error from 6 (5 degrees of freedom) is itself uncertain enough
+     * that 4.5 of them is crossed by chance (speed classes, seeds 41-46:
+     * 0.983 +- 0.0035; seeds 141-164: 1.0003 +- 0.0027). */
+    enum { REPL = 12 };
     double sr = 0, sr2 = 0, sl = 0, sl2 = 0;
     int finite = 1;
     for (int k = 0; k < REPL; k++) {
@@ -175,7 +182,7 @@ int main(void) {
     meas m = {.finite = finite, .rate_ratio = sr / REPL, .loss_ratio = sl / REPL};
     m.rate_se = sqrt((sr2 / REPL - m.rate_ratio * m.rate_ratio) / (REPL - 1));
     m.loss_se = sqrt((sl2 / REPL - m.loss_ratio * m.loss_ratio) / (REPL - 1));
-    check("custom d=3 nu=2 sigma=1 alpha=0.9 (6 replicas)", m);
+    check("custom d=3 nu=2 sigma=1 alpha=0.9 (12 replicas)", m);
   }
 
   /* very hard nu = 2 over a long run: stable, finite, moderate a2 */
