@@ -41,6 +41,11 @@ static const struct {
      "[system]\ndim = 2\nparticles = 300\nseed = 6\n[kernel custom]\nalpha = 0.6\nnu = 0.5\n"
      "[forcing nf]\ngamma = 0.5\ntheta = 1.2\n[forcing source]\nrate = 0.05\nV = 10\n"
      "[run]\ndt = 0.05\n"},
+    {"nu = 2 (speed-class pair selection)",
+     "[system]\ndim = 3\nparticles = 300\nseed = 8\n[kernel custom]\nalpha = 0.7\nnu = 2\n"},
+    {"nu = -2, gcut = 0.01 (velocity-cell pair selection)",
+     "[system]\ndim = 2\nparticles = 300\nseed = 9\n[kernel custom]\nalpha = 0.7\nnu = -2\n"
+     "gcut = 0.01\n"},
     {"a kernel with its own collide (test plugin damped)",
      "[system]\ndim = 3\nparticles = 300\nseed = 7\n[kernel damped]\nalpha = 0.9\ng1 = 0.5\n"},
 };
