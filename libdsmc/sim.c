@@ -393,7 +393,7 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   sim->log_time = -INFINITY;
   if ((st = dsmc__scene_plan(sc, &sim->plan, sim->err))) return st;
   if ((st = dsmc_scene_format(sc, &sim->scene_text)))
-    return dsmc__fail(sim->err, st, "cannot keep the scene's text for snapshots");
+    return dsmc__fail(sim->err, st, "cannot keep the scene's text for snapshots and run records");
   sim->dt = sim->plan.dt;
   sim->dt_collisions = sim->plan.dt_collisions;
   if (dsmc__store_init(&sim->store, sim->d, sim->n))
@@ -436,8 +436,6 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
     }
   }
   sim->advance = sim->nforcings ? strang_for : collide_for;
-  if ((st = dsmc_scene_format(sc, &sim->scene_text)))
-    return dsmc__fail(sim->err, st, "cannot format the effective scene");
   return 0;
 }
 
