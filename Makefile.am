@@ -17,6 +17,9 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/loader.c \
 	libdsmc/scene.c \
 	libdsmc/sim.c \
+	libdsmc/flows.c \
+	libdsmc/lazy-forcing.h \
+	libdsmc/lazy-forcing.c \
 	libdsmc/observe.c \
 	libdsmc/hist.c \
 	libdsmc/run.c \

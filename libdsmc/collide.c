@@ -3,6 +3,7 @@
  * specialised at compile time for the common (d, nu, sigma), with no
  * indirect call per collision.  Kernels only state nu, sigma, gcut. */
 #include "internal.h"
+#include "lazy-forcing.h"
 
 /* g^nu from g^2, with the cheap cases spelled out for constant nu. */
 static inline double pow_g(double g2, double nu) {
@@ -51,10 +52,17 @@ static inline void prefetch_row(const double *row, int d) {
  * collision raised vmax and so the majorant), the stopping candidate's time
  * is drawn from its conditional law and the process restarts from there
  * (strong Markov property), so no exponential deviate is needed per
- * candidate.  nu, sigma are meant to be compile-time constants. */
+ * candidate.  nu, sigma are meant to be compile-time constants.
+ *
+ * `lazy` (a compile-time constant) adds the hook of the lazy Brownian
+ * forcing (lazy-forcing.h): each candidate then needs its own time, so the
+ * window's candidates come one exponential gap after the other instead of
+ * as a Poisson count, and both rows are brought up to that time before they
+ * are read.  For nu > 0 the majorant covers vmax + margin, the drift an
+ * untouched particle may have had since the last flush. */
 static inline __attribute__((always_inline)) int
-collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
-                      const double sigma, const double gcut, const double beta_sigma) {
+collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const double sigma,
+                 const double gcut, const double beta_sigma, dsmc_lazy *lz, const int lazy) {
   gsl_rng *r = job->rng;
   double *restrict v = job->v;
   const size_t n = job->n;
@@ -85,7 +93,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
   }
   unsigned slot = 0;
   while (tau < tau_max && ncoll < max_coll) {
-    double M = majorant(nu, vmax, gcut_v);
+    double M = majorant(nu, lazy && nu > 0 ? vmax + lz->margin : vmax, gcut_v);
     double rate = 0.5 * (double)n * beta_sigma * M; /* candidates per unit tau */
     double remaining = tau_max - tau;
     if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
@@ -100,10 +108,16 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
       w = remaining;
       last_window = 1;
     }
-    uint64_t K = gsl_ran_poisson(r, rate * w);
+    uint64_t K = lazy ? UINT64_MAX : gsl_ran_poisson(r, rate * w);
     uint64_t k = 0;
     int stop = 0;
+    double tw = 0; /* lazy: time of the current candidate in the window */
     while (k < K) {
+      if (lazy) {
+        if (stop) break; /* a touch raised vmax on a rejected candidate */
+        tw += -log(dsmc_rng_u01_pos(r)) / rate;
+        if (tw >= w) break;
+      }
       k++;
       size_t i = ring_i[slot], j = ring_j[slot];
       {
@@ -116,6 +130,23 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
         slot = (slot + 1) % DSMC_PREFETCH;
       }
       double *v1 = v + i * (size_t)d, *v2 = v + j * (size_t)d;
+      if (lazy) {
+        double now = lz->now + tau + tw;
+        dsmc__lazy_touch(lz, v1, i, d, now);
+        dsmc__lazy_touch(lz, v2, j, d, now);
+        if (nu > 0) { /* vmax stays a bound of the up-to-date speeds */
+          double a2 = 0, b2 = 0;
+          for (int c = 0; c < d; c++) {
+            a2 += v1[c] * v1[c];
+            b2 += v2[c] * v2[c];
+          }
+          double m2 = a2 > b2 ? a2 : b2;
+          if (m2 > vmax * vmax) {
+            vmax = sqrt(m2);
+            stop = 1; /* this candidate was drawn with the old majorant: still valid */
+          }
+        }
+      }
       double g[DSMC_MAX_DIM], g2 = 0;
       for (int c = 0; c < d; c++) {
         g[c] = v1[c] - v2[c];
@@ -131,6 +162,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
         double acc = pow_g(g2, nu) / M;
         if (dsmc_rng_u01(r) >= acc) continue;
       }
+      if (lazy && nu > 0 && pow_g(g2, nu) > M) lz->over_bound++;
       double dv[DSMC_MAX_DIM];
       gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
       dsmc_apply_kick(v1, v2, dv, d);
@@ -152,7 +184,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
     }
     ncand += k;
     if (stop) { /* also for k == K: see time_of_kth (clock bias otherwise) */
-      tau += time_of_kth(r, k, K, w);
+      tau += lazy ? tw : time_of_kth(r, k, K, w);
     } else {
       tau += w;
       if (last_window) tau = tau_max; /* exact end, no rounding drift */
@@ -166,18 +198,29 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu,
   return 0;
 }
 
-int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma) {
+int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma,
+                           dsmc_lazy *lz) {
   const double nu = k->nu, sigma = k->sigma, gcut = k->gcut;
+  if (lz && lz->active) {
+#define DSMC_LAZY_(D, NU, SIG) \
+  if (job->dim == D && nu == NU && sigma == SIG) \
+    return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma, lz, 1);
+    DSMC_LAZY_(3, 0.0, 0.0) DSMC_LAZY_(2, 0.0, 0.0) DSMC_LAZY_(1, 0.0, 0.0)
+    DSMC_LAZY_(3, 1.0, 1.0) DSMC_LAZY_(2, 1.0, 1.0)
+#undef DSMC_LAZY_
+    if (job->dim == 1) return collide_powerlaw(job, 1, nu, 0.0, gcut, beta_sigma, lz, 1);
+    return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma, lz, 1);
+  }
 #define DSMC_CASE_(D, NU, SIG) \
   if (job->dim == D && nu == NU && sigma == SIG) \
-    return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma);
+    return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma, NULL, 0);
   DSMC_CASE_(3, 1.0, 1.0) DSMC_CASE_(2, 1.0, 1.0) DSMC_CASE_(1, 1.0, 1.0)
   DSMC_CASE_(3, 0.0, 0.0) DSMC_CASE_(2, 0.0, 0.0) DSMC_CASE_(1, 0.0, 0.0)
   DSMC_CASE_(3, 0.0, 1.0) DSMC_CASE_(2, 0.0, 1.0)
 #undef DSMC_CASE_
-  if (job->dim == 1) return collide_powerlaw(job, 1, nu, 0.0, gcut, beta_sigma);
-  if (job->dim == 2) return collide_powerlaw(job, 2, nu, sigma, gcut, beta_sigma);
-  if (job->dim == 3) return collide_powerlaw(job, 3, nu, sigma, gcut, beta_sigma);
-  return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma);
+  if (job->dim == 1) return collide_powerlaw(job, 1, nu, 0.0, gcut, beta_sigma, NULL, 0);
+  if (job->dim == 2) return collide_powerlaw(job, 2, nu, sigma, gcut, beta_sigma, NULL, 0);
+  if (job->dim == 3) return collide_powerlaw(job, 3, nu, sigma, gcut, beta_sigma, NULL, 0);
+  return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma, NULL, 0);
 }
 

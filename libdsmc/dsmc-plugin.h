@@ -119,7 +119,33 @@ typedef struct dsmc_forcing_job {
   double dv2;        /* out: change of physical <v^2> this sub-step */
   char *err;         /* on failure: a message for the user (may stay empty) */
   size_t errlen;
+  /* ---- appended ---- */
+  int changed;       /* out: the library sets 1; a forcing that left v as it
+                      * was (e.g. no event this sub-step) may set 0, which
+                      * spares the pass that re-normalises after it */
 } dsmc_forcing_job;
+
+/* ---- closed-form flows ---------------------------------------------------
+ * A forcing whose flow between collisions is known in closed form states it
+ * (descriptor field `flow`); the library then applies it exactly and only
+ * where needed, with no sub-steps and no splitting error: the Brownian
+ * increment to a particle when it is touched (a collision candidate, an
+ * observation, a renormalisation), the scale flows to log_scale alone.
+ * `advance` must still implement the same flow: it is used when the scene
+ * asks for splitting (run.flows = split) or the flows cannot be combined. */
+typedef enum {
+  DSMC_FLOW_NONE = 0,       /* no closed form: Strang splitting through advance */
+  DSMC_FLOW_BROWNIAN = 1,   /* dv = sqrt(2 a) dW per component (a = D > 0) */
+  DSMC_FLOW_SCALE = 2,      /* dv/dt = a v, a pure rescaling (a = gamma, any sign) */
+  DSMC_FLOW_THERMOSTAT = 3  /* energy held at <v^2> = (d/2) exp(2 a); a = NAN: the
+                             * energy at the first step */
+} dsmc_flow_kind;
+
+typedef struct dsmc_flow_info {
+  uint32_t struct_size; /* sizeof as the library compiled it */
+  int kind;             /* dsmc_flow_kind */
+  double a;             /* the flow's parameter (see the kinds) */
+} dsmc_flow_info;
 
 /* A plugin may read a field of a ctx or job only if the library's struct has
  * it: DSMC_HAS_FIELD(job, dsmc_collide_job, log_scale). */
@@ -147,6 +173,9 @@ typedef struct dsmc_plugin {
   /* 0: the plugin does not use dsmc-sdk.h; else the DSMC_SDK_VERSION it
    * was built with (the loader refuses another one). */
   uint32_t sdk_version;
+  /* forcings, optional (appended): states the closed-form flow, called once
+   * after init; NULL or kind DSMC_FLOW_NONE: splitting through advance. */
+  int (*flow)(void *state, dsmc_flow_info *out);
 } dsmc_plugin;
 
 /* Frozen: the smallest descriptor the loader accepts (fields up to max_dt). */

@@ -48,20 +48,16 @@ void dsmc_hist_free(dsmc_hist *h) {
   free(h);
 }
 
+void dsmc__hist_add(dsmc_hist *h, double c) { gsl_histogram_increment(h->h, c); } /* out of range: ignored */
+
+void dsmc__hist_snapshot(dsmc_hist *h, double n) {
+  h->snapshots += 1;
+  h->samples += n;
+}
+
 int dsmc_hist_accumulate(dsmc_hist *h, dsmc_sim *sim) {
   if (!h || !sim || sim->d != h->dim) return DSMC_EINVAL;
-  const int d = sim->d;
-  const double *v = sim->store.v;
-  double v0 = dsmc__store_v0(&sim->store), inv_v0_2 = 1 / (v0 * v0);
-  for (size_t i = 0; i < sim->n; i++) {
-    double c2 = 0;
-    for (int k = 0; k < d; k++) c2 += v[i * d + k] * v[i * d + k];
-    gsl_histogram_increment(h->h, sqrt(c2 * inv_v0_2)); /* out of range: ignored */
-  }
-  h->snapshots += 1;
-  h->samples += (double)sim->n;
-  sim->work.hist_evals++;
-  return 0;
+  return dsmc__observe_pass(sim, NULL, 0, NULL, h);
 }
 
 size_t dsmc_hist_bins(const dsmc_hist *h) { return h ? gsl_histogram_bins(h->h) : 0; }

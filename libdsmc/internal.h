@@ -4,6 +4,7 @@
 
 #include "dsmc-sdk.h"
 #include "dsmc.h"
+#include "lazy-forcing.h"
 #include "store.h"
 
 #include <stdarg.h>
@@ -94,6 +95,7 @@ typedef struct dsmc_plan {
   double hist_from, hist_min, hist_max;
   int hist_bins;
   double dt, dt_collisions; /* splitting step: physical, or in mean free times */
+  int split_flows;          /* run.flows = split: no exact flows, always splitting */
 } dsmc_plan;
 /* Reads and checks [run] and [observe]; the defaults live only here. */
 int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err);
@@ -127,6 +129,10 @@ struct dsmc_sim {
   dsmc_loaded_plugin *forcing_lp;
   dsmc_forcing_inst *forcings;
   size_t nforcings;
+  /* closed-form flows (flows.c), instead of splitting: */
+  dsmc_lazy lazy;     /* a Brownian flow applied lazily (lazy.active) */
+  int scale_kind;     /* DSMC_FLOW_SCALE or DSMC_FLOW_THERMOSTAT on log_scale, or 0 */
+  double scale_a;     /* gamma, or the thermostat's ln v0 (NAN until the first step) */
   double dt;          /* splitting step (physical), forcings only */
   double dt_collisions; /* or the step in mean free times (0: use dt) */
   /* the step, chosen once at create: pure collisions or Strang splitting */
@@ -145,8 +151,28 @@ double dsmc__log_add(double a, double b);
 /* Public out-structs: writes min(size, full_size) bytes of full to out. */
 int dsmc__copy_out(void *out, size_t size, const void *full, size_t full_size);
 
+/* ---- closed-form flows (flows.c) ---- */
+/* Chooses exact flows when every forcing states one that can be applied so
+ * (one Brownian, or one scale flow) and the scene does not ask for
+ * splitting; sets up sim->lazy / scale_kind.  Returns 1 if chosen. */
+int dsmc__flows_choose(dsmc_sim *sim, const dsmc_scene *sc);
+/* Brings every particle up to date and books the energy (lazy flow). */
+void dsmc__flows_sync(dsmc_sim *sim);
+/* Books the energy the lazy increments added (u2 and energy_injected). */
+void dsmc__flows_book(dsmc_sim *sim);
+
+/* ---- observation in one pass (observe.c, hist.c) ---- */
+/* Moments <c^s[k]> into out (ns may be 0) and, if h, a histogram snapshot,
+ * in one pass over the particles. */
+int dsmc__observe_pass(dsmc_sim *sim, const double *s, size_t ns, double *out, dsmc_hist *h);
+void dsmc__hist_add(dsmc_hist *h, double c);
+void dsmc__hist_snapshot(dsmc_hist *h, double n);
+
 /* ---- the library's collision loop (collide.c) ---- */
-/* One batch of the power law k (nu, sigma, gcut checked) on job. */
-int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma);
+/* One batch of the power law k (nu, sigma, gcut checked) on job; lz: the
+ * lazy Brownian forcing to apply to the rows it reads (NULL: none). */
+struct dsmc_lazy;
+int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma,
+                           struct dsmc_lazy *lz);
 
 #endif

@@ -8,10 +8,10 @@
 /* Internal velocities have <v^2> = d/2 after normalisation, but a step may
  * end between normalisations: each observer scales by the store's actual v0. */
 
-int dsmc_sim_moments(dsmc_sim *sim, const double *s, size_t n, double *out) {
-  if (!sim || (n && (!s || !out))) return DSMC_EINVAL;
-  for (size_t k = 0; k < n; k++)
-    if (!(s[k] > -sim->d)) return DSMC_ERANGE;
+/* The one pass of an observation: each moment is summed in its own
+ * accumulator (same order as always, so values do not depend on what else
+ * is observed), and the histogram gets c from the same c^2. */
+int dsmc__observe_pass(dsmc_sim *sim, const double *s, size_t n, double *out, dsmc_hist *h) {
   const double *v = sim->store.v;
   double v0 = dsmc__store_v0(&sim->store), inv_v0_2 = 1 / (v0 * v0);
   const int d = sim->d;
@@ -21,10 +21,22 @@ int dsmc_sim_moments(dsmc_sim *sim, const double *s, size_t n, double *out) {
     for (int j = 0; j < d; j++) c2 += v[i * d + j] * v[i * d + j];
     c2 *= inv_v0_2;
     for (size_t k = 0; k < n; k++) out[k] += s[k] == 2 ? c2 : s[k] == 4 ? c2 * c2 : pow(c2, 0.5 * s[k]);
+    if (h) dsmc__hist_add(h, sqrt(c2));
   }
   for (size_t k = 0; k < n; k++) out[k] /= (double)sim->n;
-  sim->work.moment_evals++;
+  if (n) sim->work.moment_evals++;
+  if (h) {
+    dsmc__hist_snapshot(h, (double)sim->n);
+    sim->work.hist_evals++;
+  }
   return 0;
+}
+
+int dsmc_sim_moments(dsmc_sim *sim, const double *s, size_t n, double *out) {
+  if (!sim || (n && (!s || !out))) return DSMC_EINVAL;
+  for (size_t k = 0; k < n; k++)
+    if (!(s[k] > -sim->d)) return DSMC_ERANGE;
+  return dsmc__observe_pass(sim, s, n, out, NULL);
 }
 
 int dsmc_sim_a2(dsmc_sim *sim, double *a2) {

@@ -74,23 +74,24 @@ static void header(const dsmc_sim *sim, FILE *fp) {
   fputc('\n', fp);
 }
 
-static int observe_row(dsmc_sim *sim, FILE *fp, double *scratch) {
+/* One row; a2, the moments and (hist non-NULL) the histogram snapshot come
+ * from one pass over the particles. */
+static int observe_row(dsmc_sim *sim, FILE *fp, double *scratch, dsmc_hist *hist) {
   const dsmc_plan *pl = &sim->plan;
   dsmc_state st;
   dsmc_sim_state(sim, &st);
+  size_t na = pl->a2 ? 2 : 0, ns = na + pl->nmoments;
+  double *s = scratch, *m = scratch + ns;
+  s[0] = 2, s[1] = 4;
+  for (size_t k = 0; k < pl->nmoments; k++) s[na + k] = pl->moments[k];
+  if (ns || hist) dsmc__observe_pass(sim, s, ns, m, hist);
+  scratch = m + ns;
   print_log_value(fp, "", st.log_time); /* exp(-inf) = 0 at t = 0 */
   fprintf(fp, "\t%.9g", st.collisions);
   print_log_value(fp, "\t", 2 * st.log_v0 - M_LN2);
   fprintf(fp, "\t%.9g\t%.9g\t%.9g", st.log_v0, st.energy_lost, st.energy_injected);
-  if (pl->a2) {
-    double a2;
-    dsmc_sim_a2(sim, &a2);
-    fprintf(fp, "\t%.9g", a2);
-  }
-  if (pl->nmoments) {
-    dsmc_sim_moments(sim, pl->moments, pl->nmoments, scratch);
-    for (size_t k = 0; k < pl->nmoments; k++) fprintf(fp, "\t%.9g", scratch[k]);
-  }
+  if (pl->a2) fprintf(fp, "\t%.9g", sim->d / (sim->d + 2.0) * m[1] / (m[0] * m[0]) - 1);
+  for (size_t k = 0; k < pl->nmoments; k++) fprintf(fp, "\t%.9g", m[na + k]);
   if (pl->npair_moments) {
     double *err = scratch + pl->npair_moments;
     int s = dsmc_sim_pair_moments(sim, pl->pair_moments, pl->npair_moments, pl->pairs, scratch, err);
@@ -118,7 +119,7 @@ int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, v
   if (st) return st;
   out_file ts = {0}, hf = {0};
   dsmc_hist *hist = NULL;
-  size_t nscratch = 2 * (pl->nmoments + pl->npair_moments) + 1;
+  size_t nscratch = 2 * (pl->nmoments + 2) + 2 * pl->npair_moments + 1;
   double *scratch = malloc(nscratch * sizeof *scratch);
   if (!scratch) return DSMC_ENOMEM;
   if (pl->histogram &&
@@ -128,7 +129,7 @@ int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, v
   }
   if ((st = out_open(&ts, outdir, "timeseries.tsv", sim->err))) goto done;
   header(sim, ts.fp);
-  if ((st = observe_row(sim, ts.fp, scratch))) goto done;
+  if ((st = observe_row(sim, ts.fp, scratch, NULL))) goto done;
   long nobs = (long)ceil(pl->length / pl->every - 1e-9);
   dsmc_state s0;
   dsmc_sim_state(sim, &s0);
@@ -139,8 +140,8 @@ int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, v
     if (pl->by_collisions) st = dsmc_sim_step_collisions(sim, s0.collisions + target - now.collisions);
     else st = dsmc_sim_step(sim, target - (now.time - s0.time));
     if (st) goto done;
-    if ((st = observe_row(sim, ts.fp, scratch))) goto done;
-    if (hist && target >= pl->hist_from) dsmc_hist_accumulate(hist, sim);
+    if ((st = observe_row(sim, ts.fp, scratch, hist && target >= pl->hist_from ? hist : NULL)))
+      goto done;
     if (progress) {
       dsmc_sim_state(sim, &now);
       progress((double)k / nobs, &now, user_data);

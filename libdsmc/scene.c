@@ -31,6 +31,9 @@ static const key_spec ENGINE_KEYS[] = {
     {"run", "dt", "splitting time step (physical) when forcings are present"},
     {"run", "dt_collisions",
      "splitting time step in mean free times (adapts as v0 changes); instead of dt"},
+    {"run", "flows",
+     "exact (default: forcings with a closed-form flow are applied exactly) or split (always "
+     "Strang splitting)"},
     {"observe", "every", "observation interval, in the run's unit (default: run length / 100)"},
     {"observe", "moments", "list of s for <c^s> (scaled moments)"},
     {"observe", "pair_moments", "list of s for <<g^s>> (scaled pair moments)"},
@@ -599,6 +602,13 @@ int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
     st = dsmc__scene_double(sc, "run", "dt_collisions", NAN, 1e-12, 1e6, &pl->dt_collisions, err);
   else if (!st && dsmc__scene_find(sc, "run", "dt"))
     st = dsmc__scene_double(sc, "run", "dt", NAN, 1e-300, 1e300, &pl->dt, err);
+  const dsmc_scene_entry *ef = dsmc__scene_find(sc, "run", "flows");
+  if (!st && ef) {
+    if (!strcmp(ef->value, "split")) pl->split_flows = 1;
+    else if (strcmp(ef->value, "exact"))
+      st = dsmc__fail(err, DSMC_ESCENE, "%s: run.flows = '%s': expected exact or split",
+                      ef->where, ef->value);
+  }
   if (!st) st = parse_moment_list(sc, "moments", sc->dim, &pl->moments, &pl->nmoments, err);
   if (!st)
     st = parse_moment_list(sc, "pair_moments", sc->dim, &pl->pair_moments, &pl->npair_moments, err);

@@ -35,9 +35,70 @@ static int needs_normalise(const dsmc_sim *sim) {
 
 /* One collision batch: at most `max_coll` collisions and `dt_phys` of
  * physical time (either may be infinite).  Returns the physical time used. */
+static int strang_for(dsmc_sim *sim, double duration, double until_cpp);
+
+static double normalise(dsmc_sim *sim) {
+  dsmc_store *store = &sim->store;
+  dsmc_lazy *lz = &sim->lazy;
+  if (!lz->active) return dsmc__store_normalise(store);
+  /* everybody up to date first; the centre-of-mass energy the noise gave
+   * (a random walk of variance 2 D t / N) is removed here, and booked */
+  dsmc__flows_sync(sim);
+  double before = store->u2 * exp(2 * store->log_scale);
+  double vmax = dsmc__store_normalise(store);
+  sim->energy_injected += store->u2 * exp(2 * store->log_scale) - before;
+  dsmc__lazy_set_scale(lz, sim->d, sim->kinfo.nu, store->log_scale, vmax);
+  return vmax;
+}
+
+/* Scale flows: the physical time of a batch of internal time tau, and the
+ * new scale.  dv/dt = gamma v: ln s = ls0 + gamma t and, with internal time
+ * running at s^nu, tau = s0^nu (e^(nu gamma t) - 1) / (nu gamma), inverted
+ * exactly.  Thermostat: ln s follows the internal energy so that the
+ * physical one stays fixed; for nu != 0 its clock takes the mid-batch scale
+ * (batches are short for it: second order in the change of ln s). */
+static int scale_flow_time(dsmc_sim *sim, double tau, double ls0, double *t, double *ls1) {
+  const double nu = sim->kinfo.nu;
+  if (sim->scale_kind == DSMC_FLOW_SCALE) {
+    double g = sim->scale_a, x = nu * g;
+    if (x == 0) *t = tau * exp(-nu * ls0);
+    else {
+      double y = x * tau * exp(-nu * ls0);
+      if (!(y > -1))
+        return dsmc__fail(sim->err, DSMC_EUNSTABLE,
+                          "the friction cools the gas so fast (gamma = %g, nu = %g) that its "
+                          "collisions stop in finite time",
+                          g, nu);
+      *t = log1p(y) / x;
+    }
+    *ls1 = ls0 + g * *t;
+  } else {
+    *ls1 = sim->scale_a - 0.5 * log(2 * sim->store.u2 / sim->d);
+    *t = tau * exp(-0.5 * nu * (ls0 + *ls1));
+  }
+  return 0;
+}
+
+/* The internal-time budget of a physical duration under a scale flow. */
+static double scale_flow_budget(const dsmc_sim *sim, double dt_phys, double ls0) {
+  const double nu = sim->kinfo.nu;
+  if (!isfinite(dt_phys)) return INFINITY;
+  if (sim->scale_kind == DSMC_FLOW_SCALE && nu * sim->scale_a != 0) {
+    double x = nu * sim->scale_a;
+    return exp(nu * ls0) * expm1(x * dt_phys) / x;
+  }
+  return exp(log(dt_phys) + nu * ls0);
+}
+
 static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, double *used) {
   dsmc_store *store = &sim->store;
-  double vmax = needs_normalise(sim) ? dsmc__store_normalise(store) : store->vmax;
+  dsmc_lazy *lz = &sim->lazy;
+  if (lz->active && lz->now >= lz->lag_max) dsmc__flows_sync(sim); /* nu > 0: the margin's lag */
+  if (sim->scale_kind == DSMC_FLOW_THERMOSTAT) {
+    double lv0 = store->log_scale + 0.5 * log(2 * store->u2 / sim->d);
+    if (isnan(sim->scale_a)) sim->scale_a = lv0;
+  }
+  double vmax = needs_normalise(sim) ? normalise(sim) : store->vmax;
   if (!isfinite(vmax))
     return dsmc__fail(sim->err, DSMC_ENUMERIC,
                       "non-finite velocities after %.6g collisions per particle (kernel '%s')",
@@ -50,32 +111,61 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   /* internal time runs faster by s^nu: a pair's physical rate is s^nu times
    * its internal rate */
   const double log_rate_factor = sim->kinfo.nu * store->log_scale;
+  const double ls0 = store->log_scale;
+  double tau_max = sim->scale_kind ? scale_flow_budget(sim, dt_phys, ls0)
+                   : isfinite(dt_phys) ? exp(log(dt_phys) + log_rate_factor)
+                                       : INFINITY;
+  int capped = 0; /* the lazy flow's lag limit, not dt_phys, ends this batch */
+  if (lz->active && lz->lag_max - lz->now < tau_max) {
+    tau_max = lz->lag_max - lz->now;
+    capped = 1;
+  }
   dsmc_collide_job job = {.struct_size = sizeof job,
                           .v = store->v,
                           .n = sim->n,
                           .dim = sim->d,
                           .p = sim->p,
-                          .tau_max = isfinite(dt_phys) ? exp(log(dt_phys) + log_rate_factor)
-                                                       : INFINITY,
+                          .tau_max = tau_max,
                           .max_coll = max_coll,
                           .vmax = vmax,
                           .v0 = sqrt(2 * store->u2 / sim->d),
                           .rng = sim->kernel_rng,
                           .log_scale = store->log_scale};
   int st = sim->kernel->collide ? sim->kernel->collide(sim->kernel_state, &job)
-                                : dsmc__collide_powerlaw(&job, &sim->kinfo, sim->beta_sigma);
+                                : dsmc__collide_powerlaw(&job, &sim->kinfo, sim->beta_sigma,
+                                                         lz->active ? lz : NULL);
   sim->work.batches++;
   if (st)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC, "kernel '%s' failed (status %d)",
                       sim->kernel->name, st);
   store->vmax = job.vmax;
   store->since_normalise++;
-  store->u2 -= 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
+  double du2 = 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
+  store->u2 -= du2;
   sim->ncoll += (double)job.ncoll;
   sim->ncand += (double)job.ncand;
+  if (lz->active) {
+    lz->now += job.tau;
+    dsmc__flows_book(sim);
+  }
+  if (sim->scale_kind) {
+    /* energies: the collisions' loss at the mean scale of the batch (second
+     * order); what the flow injected closes the balance of the batch */
+    double t = 0, ls1 = ls0, e0 = exp(2 * ls0) * (store->u2 + du2);
+    int st2 = scale_flow_time(sim, job.tau >= job.tau_max ? tau_max : job.tau, ls0, &t, &ls1);
+    if (st2) return st2;
+    double lost = du2 * 0.5 * (exp(2 * ls0) + exp(2 * ls1));
+    store->log_scale = ls1;
+    sim->energy_lost += lost;
+    sim->energy_injected += exp(2 * ls1) * store->u2 - e0 + lost;
+    *used = job.tau >= job.tau_max && isfinite(dt_phys) ? dt_phys : t;
+    sim->log_time = dsmc__log_add(sim->log_time, log(*used));
+    if (store->u2 > 0) dsmc__monitor_record(sim, ls1 + 0.5 * log(2 * store->u2 / sim->d));
+    return 0;
+  }
   double s2 = exp(2 * store->log_scale);
-  sim->energy_lost += 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n * s2;
-  if (job.tau >= job.tau_max) { /* the whole budget: exact, whatever the scale */
+  sim->energy_lost += du2 * s2;
+  if (job.tau >= job.tau_max && !capped) { /* the whole budget: exact, whatever the scale */
     *used = dt_phys;
     sim->log_time = dsmc__log_add(sim->log_time, log(dt_phys));
   } else {
@@ -85,7 +175,7 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   }
   /* free cooling: one monitor sample per batch; the internal <v^2> is
    * tracked exactly through sum (g.n)^2, no extra pass over v */
-  if (!sim->nforcings && store->u2 > 0)
+  if (sim->advance != strang_for && store->u2 > 0)
     dsmc__monitor_record(sim, store->log_scale + 0.5 * log(2 * store->u2 / sim->d));
   return 0;
 }
@@ -93,8 +183,12 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
 /* Collisions only: the exact jump process for a physical duration or up to
  * a collision count (collisions per particle, absolute). */
 static int collide_for(dsmc_sim *sim, double duration, double until_cpp) {
-  /* batches of about one collision per particle keep the majorant fresh */
+  /* batches of about one collision per particle keep the majorant fresh;
+   * the thermostat's clock for nu != 0 wants short ones (see
+   * scale_flow_time) */
   uint64_t batch = sim->n / 2 > 0 ? sim->n / 2 : 1;
+  if (sim->scale_kind == DSMC_FLOW_THERMOSTAT && sim->kinfo.nu != 0)
+    batch = sim->n / 32 > 0 ? sim->n / 32 : 1;
   for (;;) {
     double todo_coll = isfinite(until_cpp) ? until_cpp * sim->n / 2 - sim->ncoll : INFINITY;
     if (todo_coll < 0.5 || !(duration > 0)) return 0;
@@ -110,6 +204,14 @@ static int collide_for(dsmc_sim *sim, double duration, double until_cpp) {
   }
 }
 
+/* Forcings with closed-form flows: the exact jump process with the flows
+ * folded into the batches; a step ends with everybody up to date. */
+static int exact_for(dsmc_sim *sim, double duration, double until_cpp) {
+  int st = collide_for(sim, duration, until_cpp);
+  dsmc__flows_sync(sim);
+  return st;
+}
+
 static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
   dsmc_store *store = &sim->store;
   dsmc_forcing_job job = {.struct_size = sizeof job,
@@ -118,13 +220,14 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
                           .dim = sim->d,
                           .log_scale = store->log_scale,
                           .dt = dt,
-                          .rng = f->rng};
+                          .rng = f->rng,
+                          .changed = 1};
   char perr[DSMC_ERRLEN] = "";
   job.err = perr;
   job.errlen = sizeof perr;
   int st = f->desc->advance(f->state, &job);
   sim->work.forcing_calls++;
-  store->dirty = 1;
+  if (job.changed) store->dirty = 1;
   if (st)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC,
                       "forcing '%s' failed at t = %.6g, %.6g collisions per particle: %s", f->name,
@@ -134,7 +237,11 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
     return dsmc__fail(sim->err, DSMC_ENUMERIC,
                       "forcing '%s' produced a non-finite state at t = %g (dt = %g)", f->name,
                       exp(sim->log_time), dt);
+  /* the tracked energy follows the reported change (checked by a pass at
+   * the end of the step, see strang_for) */
+  double s_old2 = exp(2 * store->log_scale);
   store->log_scale = job.log_scale;
+  store->u2 = (store->u2 * s_old2 + job.dv2) * exp(-2 * store->log_scale);
   sim->energy_injected += job.dv2;
   return 0;
 }
@@ -222,6 +329,9 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
     dsmc__monitor_record(sim, log_v0);
   }
   if (pending > 0) st = forcing_substep(sim, &sim->forcings[0], pending);
+  /* one pass per step, not per sub-step: observers then read the tracked
+   * energy even if a plugin's dv2 was only approximate */
+  if (!st && sim->store.dirty) sim->store.u2 = dsmc_mean_v2(sim->store.v, sim->n, sim->d);
   return st;
 }
 
@@ -358,7 +468,9 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
       if (!f->rng) return DSMC_ENOMEM;
     }
   }
-  sim->advance = sim->nforcings ? strang_for : collide_for;
+  int exact = sim->nforcings ? dsmc__flows_choose(sim, sc) : 0;
+  if (exact < 0) return DSMC_ENOMEM;
+  sim->advance = !sim->nforcings ? collide_for : exact ? exact_for : strang_for;
   return 0;
 }
 
@@ -397,6 +509,7 @@ void dsmc_sim_free(dsmc_sim *sim) {
   if (sim->obs_rng) gsl_rng_free(sim->obs_rng);
   dsmc__plan_free(&sim->plan);
   dsmc__store_free(&sim->store);
+  dsmc__lazy_free(&sim->lazy);
   free(sim);
 }
 

@@ -64,6 +64,7 @@ double dsmc__store_normalise(dsmc_store *s) {
   return vmax;
 }
 
-double dsmc__store_v0(const dsmc_store *s) { return sqrt(2 * dsmc_mean_v2(s->v, s->n, s->d) / s->d); }
+/* From the tracked energy: no pass. */
+double dsmc__store_v0(const dsmc_store *s) { return sqrt(2 * s->u2 / s->d); }
 
 double dsmc__store_log_v0(const dsmc_store *s) { return s->log_scale + log(dsmc__store_v0(s)); }

@@ -12,7 +12,8 @@ typedef struct dsmc_store {
   size_t n;
   double *v;           /* internal velocities, n x d, row-major */
   double log_scale;    /* physical v = exp(log_scale) v */
-  double u2;           /* internal <v^2>, tracked exactly between normalisations */
+  double u2;           /* internal <v^2>, tracked exactly: collisions lower it by
+                        * 2pq (g.n)^2 / N, forcings report their change */
   double vmax;         /* upper bound of internal max |v_i| */
   int since_normalise; /* collision batches since the last full pass */
   int dirty;           /* a forcing or the host changed v: normalise before colliding */
@@ -27,11 +28,11 @@ void dsmc__store_free(dsmc_store *s);
  * NaN for non-finite velocities). */
 double dsmc__store_normalise(dsmc_store *s);
 
-/* The internal thermal speed sqrt(2 <v^2> / d) as the velocities are now
- * (one pass: a step may end between normalisations). */
+/* The internal thermal speed sqrt(2 <v^2> / d) as the velocities are now,
+ * from the tracked u2 (O(1): whoever changes v keeps u2 up to date). */
 double dsmc__store_v0(const dsmc_store *s);
 
-/* ln of the physical thermal speed, from the same pass. */
+/* ln of the physical thermal speed, likewise. */
 double dsmc__store_log_v0(const dsmc_store *s);
 
 #endif

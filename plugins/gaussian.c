@@ -41,6 +41,14 @@ static int gaussian_advance(void *state, dsmc_forcing_job *job) {
   /* physical <v^2> before: exp(2 ls) u2; after: (d/2) exp(2 target) */
   job->dv2 = exp(2 * job->log_scale) * u2 * expm1(2 * shift);
   job->log_scale += shift;
+  if (DSMC_HAS_FIELD(job, dsmc_forcing_job, changed)) job->changed = 0; /* only the scale */
+  return 0;
+}
+
+/* The library holds the energy itself, from its exactly tracked <v^2>. */
+static int gaussian_flow(void *state, dsmc_flow_info *out) {
+  out->kind = DSMC_FLOW_THERMOSTAT;
+  out->a = ((const gaussian_state *)state)->log_v0;
   return 0;
 }
 
@@ -51,4 +59,5 @@ DSMC_PLUGIN(gaussian) = {DSMC_PLUGIN_HEADER,
                          .params = params,
                          .init = gaussian_init,
                          .destroy = free,
-                         .advance = gaussian_advance};
+                         .advance = gaussian_advance,
+                         .flow = gaussian_flow};

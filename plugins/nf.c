@@ -70,6 +70,7 @@ static int nf_advance(void *state, dsmc_forcing_job *job) {
   if (th == 1) { /* exact rescaling, momentum stays zero */
     job->log_scale += s->gamma * job->dt;
     job->dv2 = exp(2 * ls) * before * expm1(2 * s->gamma * job->dt);
+    if (DSMC_HAS_FIELD(job, dsmc_forcing_job, changed)) job->changed = 0; /* only the scale */
     goto guard;
   }
   /* log of (|1-theta| gamma dt) */
@@ -114,6 +115,15 @@ guard:;
   return 0;
 }
 
+/* theta = 1 is a pure rescaling, which the library applies to the scale
+ * exactly; other theta keep the sub-steps (theta > 1 needs max_dt). */
+static int nf_flow(void *state, dsmc_flow_info *out) {
+  const nf_state *s = state;
+  out->kind = s->theta == 1 ? DSMC_FLOW_SCALE : DSMC_FLOW_NONE;
+  out->a = s->gamma;
+  return 0;
+}
+
 static double nf_max_dt(void *state, const dsmc_forcing_job *job) {
   const nf_state *s = state;
   if (s->theta <= 1) return INFINITY;
@@ -132,4 +142,5 @@ DSMC_PLUGIN(nf) = {DSMC_PLUGIN_HEADER,
                    .init = nf_init,
                    .destroy = free,
                    .advance = nf_advance,
-                   .max_dt = nf_max_dt};
+                   .max_dt = nf_max_dt,
+                   .flow = nf_flow};

@@ -62,6 +62,12 @@ static int source_advance(void *state, dsmc_forcing_job *job) {
   const int d = job->dim;
   const size_t n = job->n;
   double *v = job->v;
+  unsigned int K = gsl_ran_poisson(job->rng, s->rate * (double)n * job->dt);
+  if (K == 0) { /* most sub-steps: no event, no pass over v */
+    job->dv2 = 0;
+    if (DSMC_HAS_FIELD(job, dsmc_forcing_job, changed)) job->changed = 0;
+    return 0;
+  }
   double before = dsmc_mean_v2(v, n, d);
   /* internal thermal speed and V in internal units */
   double u0 = sqrt(2 * before / d);
@@ -73,17 +79,12 @@ static int source_advance(void *state, dsmc_forcing_job *job) {
              u0 * exp(job->log_scale), Vi * exp(job->log_scale));
     return DSMC_EINVAL;
   }
-  unsigned int K = gsl_ran_poisson(job->rng, s->rate * (double)n * job->dt);
   for (unsigned int e = 0; e < K; e++) {
     size_t i = dsmc_rng_index(job->rng, n);
     double dir[DSMC_MAX_DIM];
     if (d == 1) dir[0] = (dsmc_rng_u64(job->rng) >> 63) ? 1.0 : -1.0;
     else dsmc_unit(job->rng, d, dir);
     for (int k = 0; k < d; k++) v[i * d + k] = Vi * dir[k];
-  }
-  if (K == 0) {
-    job->dv2 = 0;
-    return 0;
   }
   double after = dsmc_remove_momentum(v, n, d);
   job->dv2 = (after - before) * exp(2 * job->log_scale);

@@ -4,7 +4,10 @@
  * velocity that finite N creates (a random walk of variance 2 D t / N) is
  * removed.  In internal units (v = exp(log_scale) u) the kick on u is
  * sqrt(2 D dt) exp(-log_scale) N(0,1).  On average <v^2> grows by
- * 2 d D (1 - 1/N) dt; dv2 reports the realised change. */
+ * 2 d D (1 - 1/N) dt; dv2 reports the realised change.
+ * The flow is stated in closed form (wn_flow), so by default the library
+ * applies the increments itself, to each particle only when it is touched,
+ * and advance serves only scenes that ask for splitting. */
 #include <dsmc-sdk.h>
 
 static const dsmc_param_spec params[] = {
@@ -28,17 +31,39 @@ static int wn_init(const dsmc_plugin_ctx *ctx, void **state) {
   return 0;
 }
 
+/* Used when the scene asks for splitting: two passes, the kicks (with the
+ * sums the momentum removal needs) and the shift; Gaussians drawn inline. */
 static int wn_advance(void *state, dsmc_forcing_job *job) {
   const wn_state *s = state;
   const int d = job->dim;
   const size_t n = job->n;
   double *v = job->v;
   double amp = sqrt(2 * s->D * job->dt) * exp(-job->log_scale);
-  double before = dsmc_mean_v2(v, n, d);
-  for (size_t i = 0; i < n * (size_t)d; i++) v[i] += amp * gsl_ran_gaussian_ziggurat(job->rng, 1.0);
-  double after = dsmc_remove_momentum(v, n, d);
-  job->dv2 = (after - before) * exp(2 * job->log_scale);
+  double before = 0, after = 0, mean[DSMC_MAX_DIM] = {0};
+  for (size_t i = 0; i < n; i++)
+    for (int k = 0; k < d; k++) {
+      double x = v[i * (size_t)d + k], y = x + amp * dsmc_rng_gaussian(job->rng);
+      before += x * x;
+      after += y * y;
+      mean[k] += y;
+      v[i * (size_t)d + k] = y;
+    }
+  double m2 = 0;
+  for (int k = 0; k < d; k++) {
+    mean[k] /= (double)n;
+    m2 += mean[k] * mean[k];
+  }
+  for (size_t i = 0; i < n; i++)
+    for (int k = 0; k < d; k++) v[i * (size_t)d + k] -= mean[k];
+  job->dv2 = ((after - before) / (double)n - m2) * exp(2 * job->log_scale);
   return isfinite(job->dv2) ? 0 : DSMC_ENUMERIC;
+}
+
+/* The exact flow between collisions: Brownian motion with D. */
+static int wn_flow(void *state, dsmc_flow_info *out) {
+  out->kind = DSMC_FLOW_BROWNIAN;
+  out->a = ((const wn_state *)state)->D;
+  return 0;
 }
 
 DSMC_PLUGIN(wn) = {DSMC_PLUGIN_HEADER,
@@ -48,4 +73,5 @@ DSMC_PLUGIN(wn) = {DSMC_PLUGIN_HEADER,
                    .params = params,
                    .init = wn_init,
                    .destroy = free,
-                   .advance = wn_advance};
+                   .advance = wn_advance,
+                   .flow = wn_flow};
