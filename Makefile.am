@@ -114,7 +114,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
-	tests/test-forcing-splitting
+	tests/test-forcing-splitting tests/test-forcing-exact-flows
 check_PROGRAMS = $(DSMC_TESTS)
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh

@@ -129,6 +129,10 @@ typedef struct dsmc_work {
   uint64_t moment_evals;  /* <c^s> evaluations (each one pass over N) */
   uint64_t pair_evals;    /* pair-moment estimates */
   uint64_t hist_evals;    /* histogram snapshots */
+  uint64_t over_bound;    /* candidates whose rate exceeded the bound they were drawn
+                           * with (pair selection that follows the kernel): a defect if > 0 */
+  uint64_t flow_touches;  /* exact Brownian flow: rows brought up to date by the loop */
+  uint64_t flow_flushes;  /* exact Brownian flow: passes that brought everyone up to date */
 } dsmc_work;
 int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *w, size_t size);
 #define dsmc_sim_work(sim, w) dsmc_sim_work_sized((sim), (w), sizeof *(w))

@@ -541,5 +541,9 @@ int dsmc_sim_state_sized(const dsmc_sim *sim, dsmc_state *out, size_t size) {
 
 int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *out, size_t size) {
   if (!sim) return DSMC_EINVAL;
-  return dsmc__copy_out(out, size, &sim->work, sizeof sim->work);
+  dsmc_work w = sim->work;
+  w.over_bound += sim->lazy.over_bound; /* the lazy flow's margin (flows.c) */
+  w.flow_touches = sim->lazy.touches;
+  w.flow_flushes = sim->lazy.flushes;
+  return dsmc__copy_out(out, size, &w, sizeof w);
 }

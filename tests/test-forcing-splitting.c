@@ -59,7 +59,7 @@ int main(void) {
     char scene[512];
     snprintf(scene, sizeof scene,
              "[system]\ndim = 1\nparticles = 10000\nseed = 21\n[kernel maxwell]\nalpha = %g\n"
-             "[forcing wn]\nD = %.12g\n[run]\nduration = 1\ndt = %g\n",
+             "[forcing wn]\nD = %.12g\n[run]\nduration = 1\ndt = %g\nflows = split\n",
              ALPHA, D, dts[k]);
     dsmc_sim *sim = test_sim(scene);
     int st = dsmc_sim_step(sim, 10);

@@ -69,11 +69,11 @@ int main(void) {
     int st = dsmc_sim_run(sim, dir, NULL, NULL);
     dsmc_work w;
     dsmc_sim_work(sim, &w);
-    /* 11 rows (t = 0 and 10 observations); per row one a2 and one moments
-     * evaluation, one pair-moment estimate for all s; histogram snapshots at
-     * collisions 5..10 */
-    tap_ok(st == 0 && w.moment_evals == 22 && w.pair_evals == 11 && w.hist_evals == 6,
-           "observables asked for: moment_evals %llu (want 22), pair_evals %llu (want 11), "
+    /* 11 rows (t = 0 and 10 observations); per row one pass for a2 and the
+     * moments together (the histogram snapshot rides on it), one
+     * pair-moment estimate for all s; histogram snapshots at collisions 5..10 */
+    tap_ok(st == 0 && w.moment_evals == 11 && w.pair_evals == 11 && w.hist_evals == 6,
+           "observables asked for: moment_evals %llu (want 11), pair_evals %llu (want 11), "
            "hist_evals %llu (want 6)",
            (unsigned long long)w.moment_evals, (unsigned long long)w.pair_evals,
            (unsigned long long)w.hist_evals);
