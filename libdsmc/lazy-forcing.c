@@ -3,10 +3,11 @@
 
 #include <stdlib.h>
 
-/* The margin as a fraction of the speed bound: a larger one lowers the
+/* The margin as a fraction of the speed bound (0.5: wn-hard-2d took 1.99 s
+ * CPU, 1.0: 2.06 s, 0.25: 3.05 s, flush-bound): a larger one lowers the
  * acceptance (by 1 / (1 + f) for nu = 1), a smaller one flushes more often
  * (lag_max ~ f^2). */
-#define DSMC_LAZY_MARGIN 0.25
+#define DSMC_LAZY_MARGIN 0.5
 
 int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng) {
   *lz = (dsmc_lazy){.active = 1, .D = D, .rng = rng, .lag_max = INFINITY};

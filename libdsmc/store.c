@@ -64,7 +64,8 @@ double dsmc__store_normalise(dsmc_store *s) {
   return vmax;
 }
 
-/* From the tracked energy: no pass. */
-double dsmc__store_v0(const dsmc_store *s) { return sqrt(2 * s->u2 / s->d); }
+/* From the tracked energy: no pass.  A gas brought to rest (N = 2, d = 1,
+ * alpha = 0) can track a rounding-small negative u2: that is v0 = 0. */
+double dsmc__store_v0(const dsmc_store *s) { return s->u2 > 0 ? sqrt(2 * s->u2 / s->d) : 0; }
 
 double dsmc__store_log_v0(const dsmc_store *s) { return s->log_scale + log(dsmc__store_v0(s)); }

@@ -6,7 +6,12 @@
  * P(|c| < x) = (2/pi) (atan x + x / (1 + x^2)).  Goodness of fit: each ratio
  * within 4 batch-mean standard errors (10 blocks) and a chi-square over the
  * three ratios (treated as independent; p > 1e-3); the Gaussian's ratios
- * (2.1168, 2.4387) must be rejected by far, to show the test has power. */
+ * (2.1168, 2.4387) must be rejected by far, to show the test has power.
+ * It runs the thermostat by splitting (run.flows = split), the path it was
+ * written for; the exact scale flow is checked against R_HCS in
+ * test-forcing-exact-flows.  (At N = 2e4 every run, either path, finds
+ * q75/q50 and q90/q50 0.5-2 standard errors low: a finite-N effect this
+ * chi-square sits close to; see doc/forcings.md.) */
 #include "tap.h"
 #include "test-forcing-util.h"
 #include "testutil.h"
@@ -35,7 +40,7 @@ int main(void) {
   const size_t N = 20000;
   dsmc_sim *sim = test_sim("[system]\ndim = 1\nparticles = 20000\nseed = 3\n"
                            "[kernel maxwell]\nalpha = 0.5\n[forcing gaussian]\n"
-                           "[run]\nduration = 1\ndt = 0.5\n");
+                           "[run]\nduration = 1\ndt = 0.5\nflows = split\n");
   int st = dsmc_sim_step(sim, 100); /* the c^-4 tail builds up from the Maxwellian */
   double *c = malloc(N * sizeof *c);
   tf_series r[3] = {{0}};

@@ -46,7 +46,8 @@ static void gaussian_check(void) {
 /* Maxwell d = 3, alpha = 0.5, sigma = 0: A, B, lambda_2 of the exact moments. */
 static const double A_ = 0.3859375, B_ = 0.2734375, L2_ = 0.125;
 
-static void maxwell_R(const char *forcing, double step, double *R, double *se, int seed) {
+static void maxwell_R(const char *name, const char *forcing, double step, double *R, double *se,
+                      int seed) {
   char scene[512];
   snprintf(scene, sizeof scene,
            "[system]\ndim = 3\nparticles = 10000\nseed = %d\n[kernel maxwell]\nalpha = 0.5\n"
@@ -67,7 +68,7 @@ static void maxwell_R(const char *forcing, double step, double *R, double *se, i
   }
   dsmc_work w;
   dsmc_sim_work(sim, &w);
-  tap_ok(st == 0 && w.forcing_calls == 0, "%sstep %g: ran with no forcing sub-step (%s)", forcing,
+  tap_ok(st == 0 && w.forcing_calls == 0, "%s, step %g: ran with no forcing sub-step (%s)", name,
          step, st ? dsmc_sim_errmsg(sim) : "ok");
   *R = tf_mean(&m), *se = tf_batch_err(&m, 10);
   tf_free(&m);
@@ -127,8 +128,8 @@ int main(void) {
   tap_near(Rhcs, 2.01149, 1e-5, "R_HCS (exact) = 2.01149");
   double R1, e1, R2, e2;
   const char *wn = "[forcing wn]\nD = 0.03125\n";
-  maxwell_R(wn, 0.02, &R1, &e1, 11);
-  maxwell_R(wn, 2.0, &R2, &e2, 12);
+  maxwell_R("wn", wn, 0.02, &R1, &e1, 11);
+  maxwell_R("wn", wn, 2.0, &R2, &e2, 12);
   tap_diag("WN Maxwell: R(step 0.02) = %.5f +- %.5f, R(step 2) = %.5f +- %.5f, exact %.5f", R1,
            e1, R2, e2, Rwn);
   tap_near(R1, Rwn, 4 * e1, "WN Maxwell, step 0.02: R = exact R_WN (no dt term)");
@@ -136,8 +137,8 @@ int main(void) {
   tap_near(R1, R2, 4 * hypot(e1, e2), "WN Maxwell: R independent of the step");
 
   double Rn, en, Rg, eg;
-  maxwell_R("[forcing nf]\ngamma = 0.2\ntheta = 1\n", 0.5, &Rn, &en, 13);
-  maxwell_R("[forcing gaussian]\n", 0.5, &Rg, &eg, 14);
+  maxwell_R("nf theta = 1", "[forcing nf]\ngamma = 0.2\ntheta = 1\n", 0.5, &Rn, &en, 13);
+  maxwell_R("gaussian", "[forcing gaussian]\n", 0.5, &Rg, &eg, 14);
   tap_diag("HCS: nf theta=1 R = %.5f +- %.5f, thermostat R = %.5f +- %.5f, exact %.5f", Rn, en, Rg,
            eg, Rhcs);
   tap_near(Rn, Rhcs, 4 * en, "nf theta = 1 (exact scale flow): R = R_HCS");
