@@ -38,8 +38,10 @@ static inline double time_of_kth(gsl_rng *r, uint64_t k, uint64_t K, double w) {
   return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
 }
 
-/* A row of d doubles may straddle two cache lines: fetch both ends. */
-static inline void prefetch_row(const double *row, int d) {
+/* A row of d doubles may straddle two cache lines: fetch both ends.  Always
+ * inline: out of line (GCC did so once the loop had its lazy instances too)
+ * the prefetches were dropped and hard spheres at N = 2e5 ran 2x slower. */
+static inline __attribute__((always_inline)) void prefetch_row(const double *row, int d) {
   __builtin_prefetch(row, 1);
   __builtin_prefetch(row + d - 1, 1);
 }
@@ -198,19 +200,24 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
   return 0;
 }
 
-int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma,
-                           dsmc_lazy *lz) {
+/* The loop with the lazy hook, one instance per common (d, nu, sigma). */
+static __attribute__((noinline)) int collide_lazy(dsmc_collide_job *job, const dsmc_kernel_info *k,
+                                                  double beta_sigma, dsmc_lazy *lz) {
   const double nu = k->nu, sigma = k->sigma, gcut = k->gcut;
-  if (lz && lz->active) {
 #define DSMC_LAZY_(D, NU, SIG) \
   if (job->dim == D && nu == NU && sigma == SIG) \
     return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma, lz, 1);
-    DSMC_LAZY_(3, 0.0, 0.0) DSMC_LAZY_(2, 0.0, 0.0) DSMC_LAZY_(1, 0.0, 0.0)
-    DSMC_LAZY_(3, 1.0, 1.0) DSMC_LAZY_(2, 1.0, 1.0)
+  DSMC_LAZY_(3, 0.0, 0.0) DSMC_LAZY_(2, 0.0, 0.0) DSMC_LAZY_(1, 0.0, 0.0)
+  DSMC_LAZY_(3, 1.0, 1.0) DSMC_LAZY_(2, 1.0, 1.0)
 #undef DSMC_LAZY_
-    if (job->dim == 1) return collide_powerlaw(job, 1, nu, 0.0, gcut, beta_sigma, lz, 1);
-    return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma, lz, 1);
-  }
+  if (job->dim == 1) return collide_powerlaw(job, 1, nu, 0.0, gcut, beta_sigma, lz, 1);
+  return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma, lz, 1);
+}
+
+int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma,
+                           dsmc_lazy *lz) {
+  const double nu = k->nu, sigma = k->sigma, gcut = k->gcut;
+  if (lz && lz->active) return collide_lazy(job, k, beta_sigma, lz);
 #define DSMC_CASE_(D, NU, SIG) \
   if (job->dim == D && nu == NU && sigma == SIG) \
     return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma, NULL, 0);

@@ -57,7 +57,7 @@ typedef struct dsmc_xoshiro_state { uint64_t s[4]; } dsmc_xoshiro_state;
 
 static inline uint64_t dsmc_rotl64_(uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
-static inline uint64_t dsmc_rng_u64(gsl_rng *r) {
+static inline DSMC_ALWAYS_INLINE_ uint64_t dsmc_rng_u64(gsl_rng *r) {
   uint64_t *s = ((dsmc_xoshiro_state *)r->state)->s;
   uint64_t result = dsmc_rotl64_(s[0] + s[3], 23) + s[0];
   uint64_t t = s[1] << 17;

@@ -47,7 +47,6 @@ static double normalise(dsmc_sim *sim) {
   double before = store->u2 * exp(2 * store->log_scale);
   double vmax = dsmc__store_normalise(store);
   sim->energy_injected += store->u2 * exp(2 * store->log_scale) - before;
-  dsmc__lazy_set_scale(lz, sim->d, sim->kinfo.nu, store->log_scale, vmax);
   return vmax;
 }
 
@@ -99,6 +98,10 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
     if (isnan(sim->scale_a)) sim->scale_a = lv0;
   }
   double vmax = needs_normalise(sim) ? normalise(sim) : store->vmax;
+  /* a new epoch (after a flush: every step starts with one) takes the
+   * scale as it is now, also after the host set the velocities */
+  if (lz->active && lz->now == 0)
+    dsmc__lazy_set_scale(lz, sim->d, sim->kinfo.nu, store->log_scale, vmax);
   if (!isfinite(vmax))
     return dsmc__fail(sim->err, DSMC_ENUMERIC,
                       "non-finite velocities after %.6g collisions per particle (kernel '%s')",
