@@ -26,7 +26,7 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/monitor.c \
 	$(THEORY_SOURCES)
 THEORY_SOURCES = libdsmc/theory.c libdsmc/theory-lambda.c libdsmc/theory-roots.c \
-	libdsmc/theory-tails.c libdsmc/theory-maxwell.c
+	libdsmc/theory-tails.c libdsmc/theory-maxwell.c libdsmc/theory-sonine.c
 libdsmc_libdsmc_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS)
 libdsmc_libdsmc_la_LIBADD = $(GSL_LIBS) $(INIH_LIBS) $(LTDL_LIBS) -lm
 # -version-info current:revision:age (libtool rules); only dsmc_* is exported
@@ -68,8 +68,14 @@ plugins_source_la_LIBADD = $(PLUGIN_LIBS)
 
 # ---- the driver (built-in plugins preloaded) ----
 bin_PROGRAMS = examples/dsmc
-examples_dsmc_SOURCES = examples/dsmc.c examples/dsmc-theory.c examples/dsmc-theory-cmd.h
-examples_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) -lm
+examples_dsmc_SOURCES = examples/dsmc.c examples/dsmc-theory.c examples/dsmc-theory-cmd.h \
+	$(ENSEMBLE_SOURCES)
+# dsmc ensemble (on MPI when configure found it)
+ENSEMBLE_SOURCES = examples/dsmc-ensemble.c examples/dsmc-ensemble-cmd.h examples/ensemble.h \
+	examples/ensemble-files.c examples/ensemble-merge.c examples/ensemble-schedule.c \
+	examples/ensemble-sweep.c examples/ensemble-tsv.c
+examples_dsmc_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
+examples_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) $(MPI_LIBS) -lm
 examples_dsmc_LDFLAGS = $(AM_LDFLAGS) -dlpreopen plugins/hard.la -dlpreopen plugins/maxwell.la \
 	-dlpreopen plugins/soft.la -dlpreopen plugins/custom.la \
 	-dlpreopen plugins/wn.la -dlpreopen plugins/nf.la -dlpreopen plugins/gaussian.la \
@@ -90,7 +96,7 @@ scenes_DATA = examples/scenes/demo-hcs-disks.ini examples/scenes/gaussian-maxwel
 	examples/scenes/wn-hard-2d.ini examples/scenes/wn-maxwell-3d.ini
 
 EXTRA_DIST = quickstart README.md doc examples/scenes examples/plot-demo.gp examples/figures \
-	examples/accuracy-cost \
+	examples/accuracy-cost examples/campaigns \
 	examples/plugin-template
 
 # ---- tests (TAP) ----
@@ -99,7 +105,8 @@ AM_TESTS_ENVIRONMENT = \
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins:$(abs_top_builddir)/tests/plugins'; \
 	export DSMC_PLUGIN_PATH; \
 	DSMC_SCENES='$(abs_top_srcdir)/examples/scenes'; export DSMC_SCENES; \
-	CC='$(CC)'; CXX='$(CXX)'; GSL_CFLAGS='$(GSL_CFLAGS)'; export CC CXX GSL_CFLAGS;
+	CC='$(CC)'; CXX='$(CXX)'; GSL_CFLAGS='$(GSL_CFLAGS)'; export CC CXX GSL_CFLAGS; \
+	MPIRUN='$(MPIRUN)'; export MPIRUN;
 # every test and benchmark program links the library
 LDADD = libdsmc/libdsmc.la $(GSL_LIBS) -lm
 DSMC_TESTS = \
@@ -107,7 +114,7 @@ DSMC_TESTS = \
 	$(CORE_TESTS) \
 	$(FORCING_TESTS) \
 	$(THEORY_TESTS)
-THEORY_TESTS = tests/test-theory
+THEORY_TESTS = tests/test-theory tests/test-theory-chi tests/test-theory-sonine
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
 	tests/test-elastic-relaxation tests/test-loader tests/test-scene tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi
@@ -115,9 +122,12 @@ FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting tests/test-forcing-exact-flows
-check_PROGRAMS = $(DSMC_TESTS)
-TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh
-dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh
+# tests/test-ensemble.sh runs the campaign checker tests/ensemble-coverage
+check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
+TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
+	tests/test-ensemble.sh
+dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
+	tests/test-ensemble.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.
@@ -156,3 +166,11 @@ bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES = $(EXTRA_PROGRAMS)
 .PHONY: bench
+
+# ---- every number and plot of doc/results.md (make figures; ~10 CPU minutes) ----
+# Into $(FIGURES_DIR) (default: figures/ in the build folder); the tracked
+# doc/results and doc/figures are rewritten only with FIGURES_DIR=$(abs_top_srcdir)/doc.
+FIGURES_DIR = $(abs_top_builddir)/figures
+figures: all
+	sh $(srcdir)/examples/figures/regenerate.sh $(abs_top_builddir) $(FIGURES_DIR) $(FIGURES_STAGES)
+.PHONY: figures
