@@ -20,7 +20,8 @@ int dsmc__observe_pass(dsmc_sim *sim, const double *s, size_t n, double *out, ds
     double c2 = 0;
     for (int j = 0; j < d; j++) c2 += v[i * d + j] * v[i * d + j];
     c2 *= inv_v0_2;
-    for (size_t k = 0; k < n; k++) out[k] += s[k] == 2 ? c2 : s[k] == 4 ? c2 * c2 : pow(c2, 0.5 * s[k]);
+    for (size_t k = 0; k < n; k++)
+      out[k] += s[k] == 2 ? c2 : s[k] == 4 ? c2 * c2 : s[k] == 6 ? c2 * c2 * c2 : pow(c2, 0.5 * s[k]);
     if (h) dsmc__hist_add(h, sqrt(c2));
   }
   for (size_t k = 0; k < n; k++) out[k] /= (double)sim->n;
