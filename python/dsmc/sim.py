@@ -67,6 +67,9 @@ class Work:
     moment_evals: int
     pair_evals: int
     hist_evals: int
+    over_bound: int    # candidates whose rate exceeded their bound (0 unless a defect)
+    flow_touches: int  # exact Brownian flow: rows brought up to date by the loop
+    flow_flushes: int  # exact Brownian flow: passes that brought everyone up to date
 
 
 @dataclasses.dataclass(frozen=True)
