@@ -7,6 +7,7 @@
 #include "lazy-forcing.h"
 #include "store.h"
 
+#include <signal.h>
 #include <stdarg.h>
 #include <stddef.h>
 #include <stdint.h>
@@ -97,6 +98,7 @@ typedef struct dsmc_plan {
   int hist_bins;
   double dt, dt_collisions; /* splitting step: physical, or in mean free times */
   int split_flows;          /* run.flows = split: no exact flows, always splitting */
+  int force;                /* run.force: run even over the cost limits */
 } dsmc_plan;
 /* Reads and checks [run] and [observe]; the defaults live only here. */
 int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err);
@@ -145,10 +147,14 @@ struct dsmc_sim {
   dsmc_work work;
   dsmc_plan plan;
   dsmc_monitor mon;   /* stability monitor history */
+  const volatile sig_atomic_t *stop; /* host's stop flag, during dsmc_sim_run */
+  char *scene_text;   /* the effective scene (dsmc_scene_format), for provenance */
   char err[DSMC_ERRLEN];
 };
 
 double dsmc__log_add(double a, double b);
+/* Collisions per particle per unit time at ln v0 (Maxwellian estimate). */
+double dsmc__collision_rate(const dsmc_sim *sim, double log_v0);
 /* Public out-structs: writes min(size, full_size) bytes of full to out. */
 int dsmc__copy_out(void *out, size_t size, const void *full, size_t full_size);
 
