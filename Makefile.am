@@ -24,6 +24,9 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/scene.c \
 	libdsmc/scene-format.c \
 	libdsmc/sim.c \
+	libdsmc/flows.c \
+	libdsmc/lazy-forcing.h \
+	libdsmc/lazy-forcing.c \
 	libdsmc/observe.c \
 	libdsmc/velocities.c \
 	libdsmc/model.c \
@@ -148,7 +151,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
-	tests/test-forcing-splitting
+	tests/test-forcing-splitting tests/test-forcing-exact-flows
 # tests/test-ensemble.sh runs the campaign checker tests/ensemble-coverage
 check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
 tests_test_threads_LDADD = $(LDADD) -lpthread

@@ -131,23 +131,24 @@ static void header(const dsmc_sim *sim, FILE *fp) {
   fputc('\n', fp);
 }
 
-static int observe_row(dsmc_sim *sim, FILE *fp, double *scratch) {
+/* One row; a2, the moments and (hist non-NULL) the histogram snapshot come
+ * from one pass over the particles. */
+static int observe_row(dsmc_sim *sim, FILE *fp, double *scratch, dsmc_hist *hist) {
   const dsmc_plan *pl = &sim->plan;
   dsmc_state st;
   dsmc_sim_state(sim, &st);
+  size_t na = pl->a2 ? 2 : 0, ns = na + pl->nmoments;
+  double *s = scratch, *m = scratch + ns;
+  s[0] = 2, s[1] = 4;
+  for (size_t k = 0; k < pl->nmoments; k++) s[na + k] = pl->moments[k];
+  if (ns || hist) dsmc__observe_pass(sim, s, ns, m, hist);
+  scratch = m + ns;
   print_log_value(fp, "", st.log_time); /* exp(-inf) = 0 at t = 0 */
   fprintf(fp, "\t%.9g", st.collisions);
   print_log_value(fp, "\t", 2 * st.log_v0 - M_LN2);
   fprintf(fp, "\t%.9g\t%.9g\t%.9g", st.log_v0, st.energy_lost, st.energy_injected);
-  if (pl->a2) {
-    double a2;
-    dsmc_sim_a2(sim, &a2);
-    fprintf(fp, "\t%.9g", a2);
-  }
-  if (pl->nmoments) {
-    dsmc_sim_moments(sim, pl->moments, pl->nmoments, scratch);
-    for (size_t k = 0; k < pl->nmoments; k++) fprintf(fp, "\t%.9g", scratch[k]);
-  }
+  if (pl->a2) fprintf(fp, "\t%.9g", sim->d / (sim->d + 2.0) * m[1] / (m[0] * m[0]) - 1);
+  for (size_t k = 0; k < pl->nmoments; k++) fprintf(fp, "\t%.9g", m[na + k]);
   if (pl->npair_moments) {
     double *err = scratch + pl->npair_moments;
     int s = dsmc_sim_pair_moments(sim, pl->pair_moments, pl->npair_moments, pl->pairs, scratch, err);
@@ -255,7 +256,7 @@ static int check_cost(dsmc_sim *sim, int force, dsmc_run_cost *cost) {
 static int observe_all(dsmc_sim *sim, FILE *ts, dsmc_hist *hist, double *scratch,
                        const dsmc_run_options *opt) {
   const dsmc_plan *pl = &sim->plan;
-  int st = observe_row(sim, ts, scratch);
+  int st = observe_row(sim, ts, scratch, NULL);
   if (st) return st;
   uint64_t nobs = (uint64_t)ceil(pl->length / pl->every - 1e-9);
   if (nobs < 1) nobs = 1;
@@ -271,8 +272,8 @@ static int observe_all(dsmc_sim *sim, FILE *ts, dsmc_hist *hist, double *scratch
       st = dsmc_sim_step_collisions(sim, fmax(0, s0.collisions + target - now.collisions));
     else st = dsmc_sim_step(sim, fmax(0, target - (now.time - s0.time)));
     if (st) return st;
-    if ((st = observe_row(sim, ts, scratch))) return st;
-    if (hist && target >= pl->hist_from) dsmc_hist_accumulate(hist, sim);
+    if ((st = observe_row(sim, ts, scratch, hist && target >= pl->hist_from ? hist : NULL)))
+      return st;
     if (opt->progress) {
       dsmc_sim_state(sim, &now);
       opt->progress((double)k / (double)nobs, &now, opt->user_data);
@@ -303,7 +304,7 @@ int dsmc_sim_run_with(dsmc_sim *sim, const char *outdir, const dsmc_run_options 
   out_file of[NFILES];
   memset(of, 0, sizeof of);
   dsmc_hist *hist = NULL;
-  size_t nscratch = 2 * (pl->nmoments + pl->npair_moments) + 1;
+  size_t nscratch = 2 * (pl->nmoments + 2) + 2 * pl->npair_moments + 1;
   double *scratch = malloc(nscratch * sizeof *scratch);
   if (!scratch) return DSMC_ENOMEM;
   if (pl->histogram &&
