@@ -66,7 +66,11 @@ int main(void) {
   const unsigned char *raw = (const unsigned char *)&part;
   int untouched = 1;
   for (size_t k = cut; k < sizeof part; k++) untouched &= raw[k] == 0xab;
-  tap_ok(memcmp(&part, &full, cut) == 0 && untouched,
+  /* field by field: the padding after dim is not part of the contract (its
+   * bytes differ between the library's copy and ours, e.g. under ASan) */
+  int same = part.dim == full.dim && part.particles == full.particles &&
+             part.time == full.time && part.log_time == full.log_time;
+  tap_ok(same && untouched,
          "state: the first %zu bytes written, the %zu after them untouched", cut,
          sizeof part - cut);
   dsmc_work w, wfull;
