@@ -85,8 +85,24 @@ interrupted() { # signal, outdir, extra args
   sig=$1
   out=$2
   shift 2
-  timeout --preserve-status -s "$sig" 3 $dsmc run "$base" -o "$out" run.collisions=1e15 "$@" >"$tmp/out" 2>&1
+  $dsmc run "$base" -o "$out" run.collisions=1e15 "$@" >"$tmp/out" 2>&1 &
+  pid=$!
+  # signal only once the run has opened its temporaries in OUT: the handler
+  # is installed before that, so a slow start (sanitizers, a loaded machine)
+  # cannot make the signal arrive first; then give it a moment to write rows
+  i=0
+  while [ $i -lt 1200 ] && [ -z "$(hidden "$out")" ] && kill -0 $pid 2>/dev/null; do
+    sleep 0.1
+    i=$((i + 1))
+  done
+  sleep 1
+  kill -s "$sig" $pid
+  # a run that ignores the signal must not hang the suite
+  (sleep 120 && kill -s KILL $pid) >/dev/null 2>&1 &
+  watchdog=$!
+  wait $pid
   rc=$?
+  kill $watchdog 2>/dev/null
   show "$tmp/out"
   echo "# rc $rc"
 }
