@@ -13,7 +13,7 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/internal.h \
 	libdsmc/store.h \
 	libdsmc/store.c \
-	libdsmc/collide.c \
+	libdsmc/collide-candidate.h libdsmc/collide.c \
 	libdsmc/bigalloc.h libdsmc/bigalloc.c \
 	libdsmc/pairsel.h libdsmc/pairsel.c \
 	libdsmc/pairsel-speedclass.h libdsmc/pairsel-speedclass.c libdsmc/collide-speedclass.c \

@@ -2,12 +2,8 @@
  * a level with probability R_l / R, a pair from it, accepted with
  * g^nu / W(depth).  The rates change only when a cell outgrows its level's
  * Cmax, so time advances in Poisson windows as in the uniform loop. */
+#include "collide-candidate.h"
 #include "pairsel.h"
-
-static inline double time_of_kth(gsl_rng *r, uint64_t k, uint64_t K, double w) {
-  if (k > K || K == 0) return w;
-  return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
-}
 
 static inline double pow_g(double g2, double nu) {
   if (nu == -1) return 1 / sqrt(g2);
@@ -26,10 +22,11 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
   const uint64_t max_coll = job->max_coll;
   const double tau_max = job->tau_max;
   const int three_d = d == 1 ? 3 : d == 2 ? 9 : 27;
-  double tau = job->tau, gn2_sum = 0, vmax = job->vmax;
-  uint64_t ncoll = job->ncoll, ncand = 0, over = 0;
+  double tau = job->tau;
+  dsmc_cand_tally t = {.ncoll = job->ncoll, .gn2_sum = 0, .vmax = job->vmax};
+  uint64_t ncand = 0, over = 0;
   int st = 0;
-  while (tau < tau_max && ncoll < max_coll && !st) {
+  while (tau < tau_max && t.ncoll < max_coll && !st) {
     const double rate = beta_sigma * c->total;
     const double remaining = tau_max - tau;
     double w = 0.5 * (double)n / rate;
@@ -70,19 +67,9 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
       }
       if (g2 < gcut2) continue; /* below the cut-off: rate 0 */
       double W = c->prefix[dsmc__cells_depth(c, v1, v2) + 1];
-      double gnu = pow_g(g2, nu);
-      over += gnu > W;
-      if (dsmc_rng_u01(r) * W >= gnu) continue;
-      double dv[DSMC_MAX_DIM];
-      gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
-      dsmc_apply_kick(v1, v2, dv, d);
-      ncoll++;
-      double a2 = 0, b2 = 0;
-      for (int x = 0; x < d; x++) {
-        a2 += v1[x] * v1[x];
-        b2 += v2[x] * v2[x];
-      }
-      if (a2 > vmax * vmax || b2 > vmax * vmax) vmax = sqrt(a2 > b2 ? a2 : b2);
+      if (!dsmc__cand_accept(dsmc_rng_u01(r), pow_g(g2, nu), W, &over)) continue;
+      double a2, b2;
+      dsmc__cand_collide(r, d, sigma, p, g, g2, v1, v2, &t, 1, &a2, &b2);
       st = dsmc__cells_moved(c, (uint32_t)i, v1);
       if (!st) st = dsmc__cells_moved(c, (uint32_t)j, v2);
       if (st == DSMC_ERANGE) { /* a speed beyond the cell keys: rebuild */
@@ -96,22 +83,22 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
         dsmc__cells_rates(c);
         stop = 1;
       }
-      if (ncoll >= max_coll) stop = 1;
+      if (t.ncoll >= max_coll) stop = 1;
       if (stop) break;
     }
     ncand += k;
     if (stop || st) {
-      tau += time_of_kth(r, k, K, w);
+      tau += dsmc__time_of_kth(r, k, K, w);
     } else {
       tau += w;
       if (last_window) tau = tau_max;
     }
   }
   job->tau = tau;
-  job->ncoll = ncoll;
+  job->ncoll = t.ncoll;
   job->ncand += ncand;
-  job->gn2_sum += gn2_sum;
-  job->vmax = vmax;
+  job->gn2_sum += t.gn2_sum;
+  job->vmax = t.vmax;
   *overbound += over;
   return st;
 }

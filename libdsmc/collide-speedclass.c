@@ -6,6 +6,7 @@
  * so they are drawn RING ahead: the member slot is prefetched when drawn,
  * the rows of the particles found there half way, and the slot is read
  * again (it may have changed) when the proposal is used. */
+#include "collide-candidate.h"
 #include "pairsel.h"
 
 enum { RING = 16, HALF = RING / 2 };
@@ -13,11 +14,6 @@ enum { RING = 16, HALF = RING / 2 };
 typedef struct proposal {
   uint32_t slot, k, j, guess; /* guess: the member seen half way (prefetch only) */
 } proposal;
-
-static inline void prefetch_row(const double *row, int d) {
-  __builtin_prefetch(row, 1);
-  __builtin_prefetch(row + d - 1, 1);
-}
 
 /* A fresh proposal; memory is prefetched only for slots that hold a member
  * now (an empty slot is rejected without touching any row). */
@@ -29,7 +25,7 @@ static inline void draw(const dsmc_speedclass *s, gsl_rng *r, const double *v, i
   q->j = (uint32_t)dsmc_rng_index(r, s->n);
   if (q->slot < c->count) {
     __builtin_prefetch(&c->member[q->slot]);
-    prefetch_row(v + (size_t)q->j * d, d);
+    dsmc__prefetch_row(v + (size_t)q->j * d, d);
   }
 }
 
@@ -37,11 +33,6 @@ static inline double pow_g(double g2, double nu) {
   if (nu == 1) return sqrt(g2);
   if (nu == 2) return g2;
   return pow(g2, 0.5 * nu);
-}
-
-static inline double time_of_kth(gsl_rng *r, uint64_t k, uint64_t K, double w) {
-  if (k > K || K == 0) return w;
-  return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
 }
 
 static inline __attribute__((always_inline)) int
@@ -53,13 +44,14 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
   const double p = job->p, c_nu = s->c_nu;
   const uint64_t max_coll = job->max_coll;
   const double tau_max = job->tau_max;
-  double tau = job->tau, gn2_sum = 0, vmax = job->vmax;
-  uint64_t ncoll = job->ncoll, ncand = 0, over = 0;
+  double tau = job->tau;
+  dsmc_cand_tally t = {.ncoll = job->ncoll, .gn2_sum = 0, .vmax = job->vmax};
+  uint64_t ncand = 0, over = 0;
   int st = 0;
   proposal ring[RING];
   unsigned head = 0; /* next proposal to use */
   for (int k = 0; k < RING; k++) draw(s, r, v, d, &ring[k]);
-  while (tau < tau_max && ncoll < max_coll && !st) {
+  while (tau < tau_max && t.ncoll < max_coll && !st) {
     double rate = beta_sigma * c_nu * dsmc__sc_rate(s);
     double remaining = tau_max - tau;
     if (!(rate > 0)) { /* all at rest */
@@ -83,7 +75,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
         const dsmc_sc_class *hc = &s->c[h->k];
         if (h->slot < hc->count) {
           h->guess = hc->member[h->slot];
-          prefetch_row(v + (size_t)h->guess * d, d);
+          dsmc__prefetch_row(v + (size_t)h->guess * d, d);
         }
         draw(s, r, v, d, &ring[head]);
         head = (head + 1) % RING;
@@ -102,20 +94,9 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
       /* j's class from its speed: the class it is filed in (same expression) */
       int kj = dsmc__sc_class_of(s, w2);
       double B = c_nu * (s->bound[q.k] + s->bound[kj]);
-      double gnu = pow_g(g2, nu);
-      over += gnu > B;
-      if (dsmc_rng_u01(r) * B >= gnu) continue;
-      double dv[DSMC_MAX_DIM];
-      gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
-      dsmc_apply_kick(v1, v2, dv, d);
-      ncoll++;
-      double a2 = 0, b2 = 0;
-      for (int x = 0; x < d; x++) {
-        a2 += v1[x] * v1[x];
-        b2 += v2[x] * v2[x];
-      }
-      double m2 = a2 > b2 ? a2 : b2;
-      if (m2 > vmax * vmax) vmax = sqrt(m2); /* kept for the engine; the classes need none */
+      if (!dsmc__cand_accept(dsmc_rng_u01(r), pow_g(g2, nu), B, &over)) continue;
+      double a2, b2; /* vmax is kept for the engine; the classes need none */
+      dsmc__cand_collide(r, d, sigma, p, g, g2, v1, v2, &t, 1, &a2, &b2);
       int ki = dsmc__sc_class_of(s, a2), kj2 = dsmc__sc_class_of(s, b2);
       if (ki < 0 || kj2 < 0) { /* faster than the top class: rebuild around the new speeds */
         dsmc__sc_free(s);
@@ -130,12 +111,12 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
         st = dsmc__sc_reweigh(s);
         stop = 1;
       }
-      if (ncoll >= max_coll) stop = 1;
+      if (t.ncoll >= max_coll) stop = 1;
       if (stop) break;
     }
     ncand += k;
     if (stop || st) {
-      tau += time_of_kth(r, k, K, w);
+      tau += dsmc__time_of_kth(r, k, K, w);
     } else {
       tau += w;
       if (last_window) tau = tau_max;
@@ -144,10 +125,10 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
       for (int x = 0; x < RING; x++) draw(s, r, v, d, &ring[x]);
   }
   job->tau = tau;
-  job->ncoll = ncoll;
+  job->ncoll = t.ncoll;
   job->ncand += ncand;
-  job->gn2_sum += gn2_sum;
-  job->vmax = vmax;
+  job->gn2_sum += t.gn2_sum;
+  job->vmax = t.vmax;
   *overbound += over;
   return st;
 }

@@ -2,6 +2,7 @@
  * direction ~ |g_hat.n|^sigma): the candidate loop, its clock and majorant,
  * specialised at compile time for the common (d, nu, sigma), with no
  * indirect call per collision.  Kernels only state nu, sigma, gcut. */
+#include "collide-candidate.h"
 #include "internal.h"
 #include "lazy-forcing.h"
 
@@ -23,27 +24,6 @@ static inline double majorant(double nu, double vmax, double gcut) {
   if (nu == 0) return 1;
   if (nu > 0) return pow(2 * vmax, nu);
   return pow(gcut, nu);
-}
-
-/* Draws the number of candidates of a Poisson process of rate `rate` over a
- * window `w`, and when the loop stops at candidate k of K (k <= K), the exact
- * time of that candidate (k-th order statistic of K uniforms).  This must be
- * drawn also for k == K: restarting from the stopping candidate's time is
- * exact only if the rest of the window is always discarded; jumping to the
- * window's end when k == K would keep the knowledge "no further candidate
- * in this window" only in that case and bias the clock (time runs ~1% slow
- * per stop at batches of N/2 collisions, measured by test-maxwell-cooling). */
-static inline double time_of_kth(gsl_rng *r, uint64_t k, uint64_t K, double w) {
-  if (k > K || K == 0) return w;
-  return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
-}
-
-/* A row of d doubles may straddle two cache lines: fetch both ends.  Always
- * inline: out of line (GCC did so once the loop had its lazy instances too)
- * the prefetches were dropped and hard spheres at N = 2e5 ran 2x slower. */
-static inline __attribute__((always_inline)) void prefetch_row(const double *row, int d) {
-  __builtin_prefetch(row, 1);
-  __builtin_prefetch(row + d - 1, 1);
 }
 
 /* The candidate loop of the Kac/Bird process, exact in continuous time.
@@ -69,12 +49,12 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
   double *restrict v = job->v;
   const size_t n = job->n;
   const double p = job->p;
-  double vmax = job->vmax;
   const double gcut_v = gcut * job->v0; /* gcut is in units of the current v0 */
   const double gcut2 = gcut_v * gcut_v;
   /* counters in locals: stores through job would alias v */
-  double tau = job->tau, gn2_sum = 0;
-  uint64_t ncoll = job->ncoll, ncand = 0;
+  double tau = job->tau;
+  dsmc_cand_tally t = {.ncoll = job->ncoll, .gn2_sum = 0, .vmax = job->vmax};
+  uint64_t ncand = 0, over = 0;
   const uint64_t max_coll = job->max_coll;
   const double tau_max = job->tau_max;
   /* candidate pairs are drawn DSMC_PREFETCH ahead and their rows prefetched,
@@ -90,12 +70,12 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     size_t i = dsmc_rng_index(r, n), j = dsmc_rng_index(r, n - 1);
     ring_i[k] = i;
     ring_j[k] = j + (j >= i);
-    prefetch_row(v + ring_i[k] * (size_t)d, d);
-    prefetch_row(v + ring_j[k] * (size_t)d, d);
+    dsmc__prefetch_row(v + ring_i[k] * (size_t)d, d);
+    dsmc__prefetch_row(v + ring_j[k] * (size_t)d, d);
   }
   unsigned slot = 0;
-  while (tau < tau_max && ncoll < max_coll) {
-    double M = majorant(nu, lazy && nu > 0 ? vmax + lz->margin : vmax, gcut_v);
+  while (tau < tau_max && t.ncoll < max_coll) {
+    double M = majorant(nu, lazy && nu > 0 ? t.vmax + lz->margin : t.vmax, gcut_v);
     double rate = 0.5 * (double)n * beta_sigma * M; /* candidates per unit tau */
     double remaining = tau_max - tau;
     if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
@@ -127,8 +107,8 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
         nj += (nj >= ni);
         ring_i[slot] = ni;
         ring_j[slot] = nj;
-        prefetch_row(v + ni * (size_t)d, d);
-        prefetch_row(v + nj * (size_t)d, d);
+        dsmc__prefetch_row(v + ni * (size_t)d, d);
+        dsmc__prefetch_row(v + nj * (size_t)d, d);
         slot = (slot + 1) % DSMC_PREFETCH;
       }
       double *v1 = v + i * (size_t)d, *v2 = v + j * (size_t)d;
@@ -143,8 +123,8 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
             b2 += v2[c] * v2[c];
           }
           double m2 = a2 > b2 ? a2 : b2;
-          if (m2 > vmax * vmax) {
-            vmax = sqrt(m2);
+          if (m2 > t.vmax * t.vmax) {
+            t.vmax = sqrt(m2);
             stop = 1; /* this candidate was drawn with the old majorant: still valid */
           }
         }
@@ -157,46 +137,34 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       if (nu == 1) { /* accept if u M < g, i.e. (u M)^2 < g^2: no sqrt on rejection */
         double uM = dsmc_rng_u01(r) * M;
         if (uM * uM >= g2) continue;
+        if (lazy) over += g2 > M * M; /* the margin may not cover the drift */
       } else if (nu == 2) {
         if (dsmc_rng_u01(r) * M >= g2) continue;
+        if (lazy) over += g2 > M;
       } else if (nu != 0) {
         if (nu < 0 && g2 < gcut2) continue;
-        double acc = pow_g(g2, nu) / M;
-        if (dsmc_rng_u01(r) >= acc) continue;
+        if (!dsmc__cand_accept(dsmc_rng_u01(r), pow_g(g2, nu), M, &over)) continue;
       }
-      if (lazy && nu > 0 && pow_g(g2, nu) > M) lz->over_bound++;
-      double dv[DSMC_MAX_DIM];
-      gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
-      dsmc_apply_kick(v1, v2, dv, d);
-      ncoll++;
-      if (nu > 0) {
-        double a2 = 0, b2 = 0;
-        for (int c = 0; c < d; c++) {
-          a2 += v1[c] * v1[c];
-          b2 += v2[c] * v2[c];
-        }
-        double m2 = a2 > b2 ? a2 : b2;
-        if (m2 > vmax * vmax) {
-          vmax = sqrt(m2);
-          stop = 1; /* majorant must grow: restart the window */
-        }
-      }
-      if (ncoll >= max_coll) stop = 1;
+      double a2, b2;
+      /* a grown vmax means a grown majorant: restart the window */
+      if (dsmc__cand_collide(r, d, sigma, p, g, g2, v1, v2, &t, nu > 0, &a2, &b2)) stop = 1;
+      if (t.ncoll >= max_coll) stop = 1;
       if (stop) break;
     }
     ncand += k;
-    if (stop) { /* also for k == K: see time_of_kth (clock bias otherwise) */
-      tau += lazy ? tw : time_of_kth(r, k, K, w);
+    if (stop) { /* also for k == K: see dsmc__time_of_kth (clock bias otherwise) */
+      tau += lazy ? tw : dsmc__time_of_kth(r, k, K, w);
     } else {
       tau += w;
       if (last_window) tau = tau_max; /* exact end, no rounding drift */
     }
   }
   job->tau = tau;
-  job->ncoll = ncoll;
+  job->ncoll = t.ncoll;
   job->ncand += ncand;
-  job->gn2_sum += gn2_sum;
-  job->vmax = vmax;
+  job->gn2_sum += t.gn2_sum;
+  job->vmax = t.vmax;
+  if (lazy) lz->over_bound += over;
   return 0;
 }
 
