@@ -31,7 +31,9 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/velocities.c \
 	libdsmc/model.c \
 	libdsmc/hist.c \
-	libdsmc/run.c \
+	libdsmc/binio.h \
+	libdsmc/run.h libdsmc/run.c \
+	libdsmc/run-checkpoint.c \
 	libdsmc/snapshot.c \
 	libdsmc/run-cost.c \
 	libdsmc/monitor.c \

@@ -1,5 +1,6 @@
 /* dsmc: the command-line driver.
  *   dsmc run SCENE [-o OUTDIR] [--force] [SECTION.KEY=VALUE ...]
+ *   dsmc resume OUTDIR [--force]               continue a run from its checkpoint
  *   dsmc check SCENE [SECTION.KEY=VALUE ...]   parse and validate only
  *   dsmc theory SCENE [SECTION.KEY=VALUE ...]  the seed's predictions for it
  *   dsmc ensemble SCENE -o DIR [...]           replicas and sweeps (dsmc-ensemble.c)
@@ -26,6 +27,7 @@
 static void usage(FILE *out) {
   fprintf(out,
           "Usage: dsmc run SCENE [-o OUTDIR] [--force] [SECTION.KEY=VALUE ...]\n"
+          "       dsmc resume OUTDIR [--force]\n"
           "       dsmc check SCENE [SECTION.KEY=VALUE ...]\n"
           "       dsmc theory SCENE [SECTION.KEY=VALUE ...]\n"
           "       dsmc ensemble SCENE -o DIR [--replicas R] [--sweep KEY=LIST ...]\n"
@@ -34,7 +36,9 @@ static void usage(FILE *out) {
           "       dsmc --help | --version\n"
           "\n"
           "  run      simulate the scene; write timeseries.tsv, histogram.tsv, scene.ini\n"
-          "           and run.tsv into OUTDIR (default dsmc-out)\n"
+          "           and run.tsv into OUTDIR (default dsmc-out); with\n"
+          "           run.checkpoint_every=K also a checkpoint every K observations\n"
+          "  resume   continue the run in OUTDIR from its checkpoint to the same files\n"
           "  check    parse and validate the scene, print its cost estimate\n"
           "  theory   the predictions for the scene's kernel and forcings\n"
           "  ensemble replicas and parameter sweeps of the scene (dsmc ensemble --help)\n"
@@ -177,6 +181,35 @@ static char *command_line(int argc, char **argv) {
   return s;
 }
 
+/* The run's last words and rc; frees sim. */
+static int report(const char *what, const char *outdir, dsmc_sim *sim, int st, const char *msg,
+                  const char *predicted) {
+  dsmc_state s;
+  dsmc_sim_state(sim, &s);
+  char tb[48], Tb[48];
+  dsmc_log_format(s.log_time, tb, sizeof tb);
+  dsmc_log_format(2 * s.log_v0 - M_LN2, Tb, sizeof Tb);
+  if (isatty(2) && st && s.accepted > 0) fputc('\n', stderr);
+  if (st == DSMC_EINTERRUPTED)
+    fprintf(stderr, "dsmc: %s: %s; output in %s/\n", what, msg, outdir);
+  else if (st) fprintf(stderr, "dsmc: %s: %s\n", what, msg);
+  else
+    printf("%s: %.6g collisions per particle, t = %s, T = %s, %.3g accepted of %.3g "
+           "candidates; output in %s/\n",
+           what, s.collisions, tb, Tb, s.accepted, s.candidates, outdir);
+  /* the monitor keeps its history after a failed step: report it whenever
+   * the run got going */
+  dsmc_stability sb;
+  char sbuf[256];
+  FILE *out = st ? stderr : stdout;
+  if (s.candidates > 0 && !dsmc_sim_stability(sim, &sb))
+    fprintf(out, "stability: %s\n", dsmc_stability_format(&sb, sbuf, sizeof sbuf));
+  if (s.candidates > 0 && predicted[0]) fprintf(out, "predicted: %s\n", predicted);
+  dsmc_sim_free(sim);
+  if (st == DSMC_EINTERRUPTED) return 128 + (int)stop_signal;
+  return st ? 1 : 0;
+}
+
 static int cmd_run(const char *path, int argc, char **argv, int full_argc, char **full_argv) {
   catch_signals(); /* from the start: a signal during setup stops the run at once */
   run_args ra = {.outdir = "dsmc-out"};
@@ -203,30 +236,36 @@ static int cmd_run(const char *path, int argc, char **argv, int full_argc, char 
                           .command = cmd};
   st = dsmc_sim_run_with(sim, ra.outdir, &opt);
   free(cmd);
-  dsmc_state s;
-  dsmc_sim_state(sim, &s);
-  char tb[48], Tb[48];
-  dsmc_log_format(s.log_time, tb, sizeof tb);
-  dsmc_log_format(2 * s.log_v0 - M_LN2, Tb, sizeof Tb);
-  if (pc.tty && st && s.accepted > 0) fputc('\n', stderr);
-  if (st == DSMC_EINTERRUPTED)
-    fprintf(stderr, "dsmc: %s: %s; output in %s/\n", path, dsmc_sim_errmsg(sim), ra.outdir);
-  else if (st) fprintf(stderr, "dsmc: %s: %s\n", path, dsmc_sim_errmsg(sim));
-  else
-    printf("%s: %.6g collisions per particle, t = %s, T = %s, %.3g accepted of %.3g "
-           "candidates; output in %s/\n",
-           path, s.collisions, tb, Tb, s.accepted, s.candidates, ra.outdir);
-  /* the monitor keeps its history after a failed step: report it whenever
-   * the run got going */
-  dsmc_stability sb;
-  char sbuf[256];
-  FILE *report = st ? stderr : stdout;
-  if (s.candidates > 0 && !dsmc_sim_stability(sim, &sb))
-    fprintf(report, "stability: %s\n", dsmc_stability_format(&sb, sbuf, sizeof sbuf));
-  if (s.candidates > 0 && predicted[0]) fprintf(report, "predicted: %s\n", predicted);
-  dsmc_sim_free(sim);
-  if (st == DSMC_EINTERRUPTED) return 128 + (int)stop_signal;
-  return st ? 1 : 0;
+  return report(path, ra.outdir, sim, st, dsmc_sim_errmsg(sim), predicted);
+}
+
+/* dsmc resume OUTDIR [--force] */
+static int cmd_resume(const char *outdir, int argc, char **argv, int full_argc, char **full_argv) {
+  catch_signals();
+  int force = 0;
+  for (int k = 0; k < argc; k++) {
+    if (!strcmp(argv[k], "--force")) force = 1;
+    else return usage_error("resume: unexpected argument '%s' (the scene is the checkpoint's)",
+                            argv[k]);
+  }
+  double t0 = monotonic();
+  progress_ctx pc = {.tty = isatty(2), .start = t0, .last_time = t0, .last_print = t0};
+  char *cmd = command_line(full_argc, full_argv);
+  dsmc_run_options opt = {.struct_size = sizeof opt,
+                          .progress = progress,
+                          .user_data = &pc,
+                          .stop = &stop_signal,
+                          .force = force,
+                          .command = cmd};
+  dsmc_sim *sim = NULL;
+  char err[1024];
+  int st = dsmc_run_resume(outdir, &opt, &sim, err, sizeof err);
+  free(cmd);
+  if (!sim) {
+    fprintf(stderr, "dsmc: %s\n", err);
+    return 1;
+  }
+  return report(outdir, outdir, sim, st, err, "");
 }
 
 static int cmd_check(const char *path, int argc, char **argv, int theory) {
@@ -289,6 +328,10 @@ int main(int argc, char **argv) {
       return 1;
     }
     return 0;
+  }
+  if (!strcmp(cmd, "resume")) {
+    if (argc < 3 || argv[2][0] == '-') return usage_error("resume: no output folder given%s", "");
+    return cmd_resume(argv[2], argc - 3, argv + 3, argc, argv);
   }
   int known = !strcmp(cmd, "run") || !strcmp(cmd, "check") || !strcmp(cmd, "theory");
   if (!known) return usage_error("unknown command '%s'", cmd);

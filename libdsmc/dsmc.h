@@ -302,8 +302,37 @@ int dsmc_sim_run_with(dsmc_sim *sim, const char *outdir, const dsmc_run_options 
 /* The same with only a progress callback. */
 int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, void *user_data);
 
-/* The estimate, from the sim as created: free cooling by duration follows
- * the Maxwellian cooling law, forced runs the initial collision rate; the
+/* Checkpoints.  With run.checkpoint_every = K > 0 the run also writes
+ * outdir/checkpoint.dsmc after every K-th observation (not after the last):
+ * a snapshot of the sim (dsmc_sim_snapshot), the observation reached, the
+ * origin the observation schedule is measured from, the histogram's
+ * accumulators and the run record so far.  The rows written so far stay in
+ * their temporary beside it, synced first; the checkpoint is renamed into
+ * place, so a crash (even SIGKILL or a power cut of the process) leaves the
+ * previous checkpoint or the new one, each with its rows.  A finished run
+ * removes its checkpoint; a stopped one (options.stop) keeps its last, whose
+ * rows now begin timeseries.tsv; a failed one removes the checkpoints it
+ * wrote.
+ *
+ * dsmc_run_resume continues the run of outdir's checkpoint to the scene's
+ * end: timeseries.tsv and histogram.tsv are byte for byte those of the run
+ * unbroken, scene.ini is its scene, and run.tsv records the start, the
+ * CPU time of all the parts (up to their checkpoints) and the resume.  The
+ * cost estimate and the limits apply to what is left (options.force, or a
+ * run started with force, runs past them).  options are as for
+ * dsmc_sim_run_with (its command is recorded as the resume's).  A folder
+ * without a checkpoint, a finished run, a checkpoint that is truncated,
+ * corrupt, of another version or whose rows are gone, and a scene.ini
+ * changed since the checkpoint are refused with a message in err that names
+ * the file and the problem, and outdir is left as it was.  *sim gets the
+ * resumed sim whenever it could be rebuilt (even if the run then failed):
+ * the caller frees it. */
+int dsmc_run_resume(const char *outdir, const dsmc_run_options *options, dsmc_sim **sim,
+                    char *err, size_t errlen);
+
+/* The estimate, from the sim's present state (as created, for a new sim):
+ * free cooling by duration follows the Maxwellian cooling law from the
+ * present v0, forced runs the present collision rate; the
  * candidates come from the kernel's majorant over the Maxwellian <<g^nu>>.
  * An order of magnitude, not a promise (a forcing plugin's own cost per
  * sub-step is not known to it). */

@@ -56,6 +56,14 @@ void dsmc__hist_snapshot(dsmc_hist *h, double n) {
   h->samples += n;
 }
 
+double *dsmc__hist_accumulators(dsmc_hist *h, size_t *bins, double **snapshots,
+                                double **samples) {
+  *bins = gsl_histogram_bins(h->h);
+  *snapshots = &h->snapshots;
+  *samples = &h->samples;
+  return h->h->bin;
+}
+
 int dsmc_hist_accumulate(dsmc_hist *h, dsmc_sim *sim) {
   if (!h || !sim || sim->d != h->dim) return DSMC_EINVAL;
   return dsmc__observe_pass(sim, NULL, 0, NULL, h);

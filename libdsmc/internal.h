@@ -101,6 +101,7 @@ typedef struct dsmc_plan {
   double dt, dt_collisions; /* splitting step: physical, or in mean free times */
   int split_flows;          /* run.flows = split: no exact flows, always splitting */
   int force;                /* run.force: run even over the cost limits */
+  uint64_t checkpoint_every; /* run.checkpoint_every: observations between checkpoints (0: none) */
 } dsmc_plan;
 /* Reads and checks [run] and [observe]; the defaults live only here. */
 int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err);
@@ -161,6 +162,21 @@ double dsmc__collision_rate(const dsmc_sim *sim, double log_v0);
 /* Public out-structs: writes min(size, full_size) bytes of full to out. */
 int dsmc__copy_out(void *out, size_t size, const void *full, size_t full_size);
 
+/* ---- snapshots in memory (snapshot.c), for the run's checkpoints ---- */
+/* The whole snapshot file into *buf (malloc'd). */
+int dsmc__snapshot_encode(const dsmc_sim *sim, char **buf, size_t *len);
+/* A new sim from a snapshot file's bytes; path names it in messages. */
+int dsmc__snapshot_decode(const unsigned char *buf, size_t len, const char *path,
+                          dsmc_sim **out, char *err);
+/* Writes buf to a mkstemp temporary beside path, syncs, renames over path:
+ * path holds the old bytes or the new ones, never a mix. */
+int dsmc__write_atomically(const char *path, const char *buf, size_t len, char *err);
+/* A regular file's bytes into *buf (malloc'd, one spare byte). */
+int dsmc__read_whole_file(const char *path, unsigned char **buf, size_t *len, char *err);
+/* What a run of `length` more (the run's unit) and `rows` more rows costs
+ * from the sim's present state (run-cost.c). */
+int dsmc__run_cost_left(const dsmc_sim *sim, double length, double rows, dsmc_run_cost *c);
+
 /* ---- closed-form flows (flows.c) ---- */
 /* Chooses exact flows when every forcing states one that can be applied so
  * (one Brownian, or one scale flow) and the scene does not ask for
@@ -177,6 +193,10 @@ void dsmc__flows_book(dsmc_sim *sim);
 int dsmc__observe_pass(dsmc_sim *sim, const double *s, size_t ns, double *out, dsmc_hist *h);
 void dsmc__hist_add(dsmc_hist *h, double c);
 void dsmc__hist_snapshot(dsmc_hist *h, double n);
+/* The accumulated counts (*bins of them), snapshots and samples, to read or
+ * put back (the run's checkpoints). */
+double *dsmc__hist_accumulators(dsmc_hist *h, size_t *bins, double **snapshots,
+                                double **samples);
 
 /* ---- the library's collision loop (collide.c) ---- */
 /* One batch of the power law k (nu, sigma, gcut checked) on job; lz: the

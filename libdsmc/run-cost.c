@@ -14,15 +14,18 @@
 #define COST_PAIR 3e-8          /* one pair of a pair-moment estimate */
 #define BYTES_PER_NUMBER 16.0   /* a %.9g value and its tab */
 
-/* Collisions per particle a run of physical `duration` makes from v0 = 1.
+/* Collisions per particle a run of physical `duration` makes from the
+ * present v0 (1 for a new sim).
  * Free cooling: d ln v0 / d(collisions per particle) = -kappa with
  * kappa = (1 - alpha^2)(d + nu) / (4 d^2) (Maxwellian average of the loss
  * per collision), and the rate is f0 v0^nu, so
  * c(t) = ln(1 + nu kappa f0 t) / (nu kappa), infinite when nu kappa f0 t
- * <= -1 (nu < 0: the collision rate diverges at a finite time).  With
- * forcings v0 is not known in advance: the initial rate stands in. */
+ * <= -1 (nu < 0: the collision rate diverges at a finite time); the law
+ * does not depend on where it starts, so a resumed run uses its present
+ * rate.  With forcings v0 is not known in advance: the present rate stands
+ * in. */
 static double collisions_in(const dsmc_sim *sim, double duration) {
-  double f0 = dsmc__collision_rate(sim, 0);
+  double f0 = dsmc__collision_rate(sim, dsmc__store_log_v0(&sim->store));
   const double d = sim->d, nu = sim->kinfo.nu;
   double kappa = (1 - sim->alpha * sim->alpha) * (d + nu) / (4 * d * d);
   double x = nu * kappa;
@@ -34,9 +37,14 @@ static double collisions_in(const dsmc_sim *sim, double duration) {
 int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
   if (!sim || !c) return DSMC_EINVAL;
   const dsmc_plan *pl = &sim->plan;
+  return dsmc__run_cost_left(sim, pl->length, floor(pl->length / pl->every) + 2, c);
+}
+
+int dsmc__run_cost_left(const dsmc_sim *sim, double length, double rows, dsmc_run_cost *c) {
+  const dsmc_plan *pl = &sim->plan;
   const double n = (double)sim->n, d = sim->d;
   memset(c, 0, sizeof *c);
-  double cpp = pl->by_collisions ? pl->length : collisions_in(sim, pl->length);
+  double cpp = pl->by_collisions ? length : collisions_in(sim, length);
   c->collisions = cpp * n / 2;
   /* candidates per collision: the majorant over <<g^nu>> (internal v0 = 1) */
   /* the loop's majorant of g^nu: (2 vmax)^nu, 1, or gcut^nu for nu < 0 */
@@ -45,9 +53,9 @@ int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
   /* the Maxwellian <<g^nu>> at v0 = 1 is the collision rate over beta_sigma */
   double g_nu = dsmc__collision_rate(sim, 0) / dsmc_beta_s(sim->d, sim->kinfo.sigma);
   c->candidates = c->collisions * exp(log_major) / g_nu;
-  c->rows = floor(pl->length / pl->every) + 2;
+  c->rows = rows;
   if (sim->nforcings) {
-    double rate = dsmc__collision_rate(sim, 0);
+    double rate = dsmc__collision_rate(sim, dsmc__store_log_v0(&sim->store));
     double steps;
     if (pl->dt_collisions > 0) steps = cpp / pl->dt_collisions;
     else {
@@ -60,7 +68,7 @@ int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
         double m = f->desc->max_dt(f->state, &job);
         if (m > 0 && m < dt) dt = m;
       }
-      steps = (pl->by_collisions ? cpp / rate : pl->length) / dt;
+      steps = (pl->by_collisions ? cpp / rate : length) / dt;
     }
     c->forcing_substeps = (steps + c->rows) * 2 * (double)sim->nforcings;
   }

@@ -8,11 +8,16 @@
  * does not write (histogram.tsv) are then removed.  A failed run removes
  * its temporaries and leaves the previous files as they were; a stopped one
  * (the host's stop flag: SIGINT/SIGTERM in the driver) keeps the rows
- * complete so far and says so in run.tsv. */
-#include "internal.h"
+ * complete so far and says so in run.tsv.
+ *
+ * With run.checkpoint_every = K the run also writes checkpoint.dsmc every K
+ * observations (run-checkpoint.c), and dsmc_run_resume continues it from
+ * there to the same files as the unbroken run. */
+#include "run.h"
 
 #include <errno.h>
 #include <fcntl.h>
+#include <inttypes.h>
 #include <ltdl.h>
 #include <stdlib.h>
 #include <string.h>
@@ -21,12 +26,7 @@
 #include <unistd.h>
 
 /* ---- temporary files in the output folder ---- */
-typedef struct out_file {
-  char path[4096], tmp[4096];
-  FILE *fp;
-} out_file;
-
-static int out_open(out_file *o, const char *dir, const char *name, char *err) {
+int dsmc__out_open(out_file *o, const char *dir, const char *name, char *err) {
   snprintf(o->path, sizeof o->path, "%s/%s", dir, name);
   snprintf(o->tmp, sizeof o->tmp, "%s/.%s.XXXXXX", dir, name);
   int fd = mkstemp(o->tmp); /* O_CREAT | O_EXCL: a planted symlink is not followed */
@@ -168,6 +168,11 @@ static void write_histogram(const dsmc_hist *h, FILE *fp) {
   }
 }
 
+void dsmc__put_scene_ini(const dsmc_sim *sim, FILE *fp) {
+  fprintf(fp, "# the effective scene of this run (libdsmc %s)\n%s", dsmc_version_string(),
+          sim->scene_text ? sim->scene_text : "");
+}
+
 /* ---- the run record ---- */
 static double cpu_seconds(void) {
   struct timespec ts;
@@ -196,13 +201,6 @@ static void put_plugin(FILE *fp, const char *role, const dsmc_loaded_plugin *lp)
   put_field(fp, role, line);
 }
 
-typedef struct run_record {
-  const char *command;
-  time_t start;
-  double cpu_start;
-  dsmc_run_cost cost;
-} run_record;
-
 static void write_record(const dsmc_sim *sim, const run_record *r, const char *status, FILE *fp) {
   char b[256], host[256] = "unknown";
   fprintf(fp, "key\tvalue\n");
@@ -219,10 +217,18 @@ static void write_record(const dsmc_sim *sim, const run_record *r, const char *s
   put_field(fp, "start", b);
   utc_stamp(time(NULL), b, sizeof b);
   put_field(fp, "end", b);
-  snprintf(b, sizeof b, "%.3f", cpu_seconds() - r->cpu_start);
+  snprintf(b, sizeof b, "%.3f", r->cpu_before + cpu_seconds() - r->cpu_start);
   put_field(fp, "cpu_seconds", b);
-  snprintf(b, sizeof b, "%.3g", r->cost.cpu_seconds);
+  snprintf(b, sizeof b, "%.3g", r->estimate);
   put_field(fp, "estimated_cpu_seconds", b);
+  if (r->resumes) {
+    char line[4400];
+    snprintf(line, sizeof line, "%u time%s; last from observation %" PRIu64
+             " (estimated %.3g CPU seconds left) by %s",
+             (unsigned)r->resumes, r->resumes > 1 ? "s" : "", r->resumed_at, r->estimate_left,
+             r->resumed_by ? r->resumed_by : "(library call)");
+    put_field(fp, "resumed", line);
+  }
   dsmc_state st;
   dsmc_sim_state(sim, &st);
   snprintf(b, sizeof b, "%.9g", st.collisions);
@@ -231,9 +237,8 @@ static void write_record(const dsmc_sim *sim, const run_record *r, const char *s
 }
 
 /* ---- the run ---- */
-static int check_cost(dsmc_sim *sim, int force, dsmc_run_cost *cost) {
-  int st = dsmc_sim_run_cost(sim, cost);
-  if (st) return st;
+/* Refuses a run over the limits (the rest of one, when resumed). */
+static int check_cost(dsmc_sim *sim, int force, const dsmc_run_cost *cost) {
   if (!(cost->rows <= DSMC_RUN_MAX_ROWS))
     return dsmc__fail(sim->err, DSMC_ERANGE,
                       "observe.every = %g over a run of %g gives %.3g observations, more than "
@@ -251,94 +256,90 @@ static int check_cost(dsmc_sim *sim, int force, dsmc_run_cost *cost) {
   return 0;
 }
 
-/* Steps to each observation; returns 0, DSMC_EINTERRUPTED (rows so far are
+/* Steps from row k to each later observation, with a checkpoint every
+ * run.checkpoint_every rows; returns 0, DSMC_EINTERRUPTED (rows so far are
  * complete) or an error. */
-static int observe_all(dsmc_sim *sim, FILE *ts, dsmc_hist *hist, double *scratch,
-                       const dsmc_run_options *opt) {
+static int observe_rest(run_ctx *c, double *scratch) {
+  dsmc_sim *sim = c->sim;
   const dsmc_plan *pl = &sim->plan;
-  int st = observe_row(sim, ts, scratch, NULL);
-  if (st) return st;
-  uint64_t nobs = (uint64_t)ceil(pl->length / pl->every - 1e-9);
-  if (nobs < 1) nobs = 1;
-  dsmc_state s0;
-  dsmc_sim_state(sim, &s0);
-  for (uint64_t k = 1; k <= nobs; k++) {
-    double target = k == nobs ? pl->length : (double)k * pl->every;
+  const dsmc_run_options *opt = &c->opt;
+  int st = 0;
+  while (c->k < c->nobs) {
+    uint64_t k = c->k + 1;
+    double target = k == c->nobs ? pl->length : (double)k * pl->every;
     dsmc_state now;
     dsmc_sim_state(sim, &now);
     /* a step that reached past this observation (a forcing's step, at
      * most one) leaves nothing to do: never a negative increment */
     if (pl->by_collisions)
-      st = dsmc_sim_step_collisions(sim, fmax(0, s0.collisions + target - now.collisions));
-    else st = dsmc_sim_step(sim, fmax(0, target - (now.time - s0.time)));
+      st = dsmc_sim_step_collisions(sim, fmax(0, c->s0_coll + target - now.collisions));
+    else st = dsmc_sim_step(sim, fmax(0, target - (now.time - c->s0_time)));
     if (st) return st;
-    if ((st = observe_row(sim, ts, scratch, hist && target >= pl->hist_from ? hist : NULL)))
+    dsmc_hist *h = c->hist && target >= pl->hist_from ? c->hist : NULL;
+    if ((st = observe_row(sim, c->ts.fp, scratch, h))) return st;
+    c->k = k;
+    if (pl->checkpoint_every && k % pl->checkpoint_every == 0 && k < c->nobs &&
+        (st = dsmc__checkpoint_write(c, c->rec.cpu_before + cpu_seconds() - c->rec.cpu_start)))
       return st;
     if (opt->progress) {
       dsmc_sim_state(sim, &now);
-      opt->progress((double)k / (double)nobs, &now, opt->user_data);
+      opt->progress((double)k / (double)c->nobs, &now, opt->user_data);
     }
-    if (opt->stop && *opt->stop && k < nobs)
+    if (opt->stop && *opt->stop && k < c->nobs) {
+      dsmc_sim_state(sim, &now);
       return dsmc__fail(sim->err, DSMC_EINTERRUPTED,
                         "interrupted after %.6g collisions per particle", now.collisions);
+    }
   }
   return 0;
 }
 
-int dsmc_sim_run_with(dsmc_sim *sim, const char *outdir, const dsmc_run_options *opt_in) {
-  if (!sim || !outdir) return DSMC_EINVAL;
-  dsmc_run_options opt = {0};
-  if (opt_in) memcpy(&opt, opt_in, opt_in->struct_size < sizeof opt ? opt_in->struct_size : sizeof opt);
+/* Runs c from row c->k to the end and writes the folder's files. */
+static int run_to_end(run_ctx *c) {
+  dsmc_sim *sim = c->sim;
   const dsmc_plan *pl = &sim->plan;
-  if (!pl->has_length)
-    return dsmc__fail(sim->err, DSMC_ESCENE,
-                      "dsmc_sim_run: the scene has no run length: set [run] collisions (per "
-                      "particle) or duration (physical time); a sim stepped by hand needs neither");
-  run_record rec = {.command = opt.command, .start = time(NULL), .cpu_start = cpu_seconds()};
-  int st = check_cost(sim, opt.force, &rec.cost);
-  if (st) return st;
-  if ((st = make_dir(outdir, sim->err))) return st;
-  enum { TS, HIST, SCENE, RECORD, NFILES };
-  static const char *const names[NFILES] = {"timeseries.tsv", "histogram.tsv", "scene.ini",
-                                             "run.tsv"};
+  const char *outdir = c->outdir;
+  enum { HIST, SCENE, RECORD, NFILES };
+  static const char *const names[NFILES] = {"histogram.tsv", "scene.ini", "run.tsv"};
   out_file of[NFILES];
   memset(of, 0, sizeof of);
-  dsmc_hist *hist = NULL;
+  int st = 0;
   size_t nscratch = 2 * (pl->nmoments + 2) + 2 * pl->npair_moments + 1;
   double *scratch = malloc(nscratch * sizeof *scratch);
-  if (!scratch) return DSMC_ENOMEM;
-  if (pl->histogram &&
-      (st = dsmc_hist_new(sim->d, pl->hist_min, pl->hist_max, pl->hist_bins, &hist))) {
-    dsmc__fail(sim->err, st, "histogram: bad range [%g, %g]", pl->hist_min, pl->hist_max);
+  if (!scratch) {
+    st = dsmc__fail(sim->err, DSMC_ENOMEM, "out of memory");
     goto done;
   }
-  if ((st = out_open(&of[TS], outdir, names[TS], sim->err))) goto done;
-  header(sim, of[TS].fp);
-  sim->stop = opt.stop;
-  int run_st = observe_all(sim, of[TS].fp, hist, scratch, &opt);
+  /* a new run starts with row 0; a resumed one has its rows up to k */
+  if (!c->rows_len && (st = observe_row(sim, c->ts.fp, scratch, NULL))) goto done;
+  sim->stop = c->opt.stop;
+  int run_st = observe_rest(c, scratch);
   sim->stop = NULL;
-  char status[DSMC_ERRLEN + 32] = "complete";
+  char status[DSMC_ERRLEN + 128] = "complete";
   if (run_st == DSMC_EINTERRUPTED) {
     snprintf(status, sizeof status, "%s; the rows so far are complete", sim->err);
+    if (pl->checkpoint_every && c->rows_len) /* a checkpoint of this run is there */
+      snprintf(status + strlen(status), sizeof status - strlen(status),
+               "; it can be resumed from its checkpoint at observation %" PRIu64, c->rows_k);
   } else if (run_st) {
     st = run_st;
     goto done;
   }
-  if ((st = out_close(&of[TS], sim->err))) goto done;
-  if (hist) {
-    if ((st = out_open(&of[HIST], outdir, names[HIST], sim->err))) goto done;
-    write_histogram(hist, of[HIST].fp);
+  if ((st = out_close(&c->ts, sim->err))) goto done;
+  if (c->hist) {
+    if ((st = dsmc__out_open(&of[HIST], outdir, names[HIST], sim->err))) goto done;
+    write_histogram(c->hist, of[HIST].fp);
     if ((st = out_close(&of[HIST], sim->err))) goto done;
   }
-  if ((st = out_open(&of[SCENE], outdir, names[SCENE], sim->err))) goto done;
-  fprintf(of[SCENE].fp, "# the effective scene of this run (libdsmc %s)\n%s",
-          dsmc_version_string(), sim->scene_text ? sim->scene_text : "");
+  if ((st = dsmc__out_open(&of[SCENE], outdir, names[SCENE], sim->err))) goto done;
+  dsmc__put_scene_ini(sim, of[SCENE].fp);
   if ((st = out_close(&of[SCENE], sim->err))) goto done;
-  if ((st = out_open(&of[RECORD], outdir, names[RECORD], sim->err))) goto done;
-  write_record(sim, &rec, status, of[RECORD].fp);
+  if ((st = dsmc__out_open(&of[RECORD], outdir, names[RECORD], sim->err))) goto done;
+  write_record(sim, &c->rec, status, of[RECORD].fp);
   if ((st = out_close(&of[RECORD], sim->err))) goto done;
   /* all complete: rename them over the old ones (run.tsv last), then drop
    * what the previous run wrote and this one does not */
+  if ((st = out_commit(&c->ts, sim->err))) goto done;
   for (int k = 0; k < NFILES && !st; k++)
     if (of[k].tmp[0]) st = out_commit(&of[k], sim->err);
   if (st) goto done;
@@ -348,15 +349,128 @@ int dsmc_sim_run_with(dsmc_sim *sim, const char *outdir, const dsmc_run_options 
       snprintf(stale, sizeof stale, "%s/%s", outdir, names[k]);
       unlink(stale);
     }
+  /* a finished run needs no checkpoint; a stopped one keeps its last (its
+   * rows are now the start of timeseries.tsv) */
+  if (run_st != DSMC_EINTERRUPTED || !c->rows_len) dsmc__checkpoint_remove(outdir);
   if (run_st == DSMC_EINTERRUPTED) {
     st = run_st;
     dsmc__fail(sim->err, st, "%s", status);
   }
 done:
+  /* a failed run is over: its rows, and a checkpoint that needs them, go */
+  if (st && st != DSMC_EINTERRUPTED && c->rows_len) dsmc__checkpoint_remove(outdir);
+  if (c->old_rows[0]) unlink(c->old_rows);
+  c->old_rows[0] = 0;
   sim->stop = NULL;
+  out_discard(&c->ts);
   for (int k = 0; k < NFILES; k++) out_discard(&of[k]);
-  dsmc_hist_free(hist);
   free(scratch);
+  return st;
+}
+
+static void ctx_free(run_ctx *c) {
+  out_discard(&c->ts);
+  free(c->rows);
+  dsmc_hist_free(c->hist);
+  free(c->rec.command);
+  free(c->rec.resumed_by);
+}
+
+static void options_copy(dsmc_run_options *to, const dsmc_run_options *from) {
+  memset(to, 0, sizeof *to);
+  if (from)
+    memcpy(to, from, from->struct_size < sizeof *to ? from->struct_size : sizeof *to);
+}
+
+int dsmc_sim_run_with(dsmc_sim *sim, const char *outdir, const dsmc_run_options *opt_in) {
+  if (!sim || !outdir) return DSMC_EINVAL;
+  run_ctx c;
+  memset(&c, 0, sizeof c);
+  c.sim = sim;
+  c.outdir = outdir;
+  options_copy(&c.opt, opt_in);
+  const dsmc_plan *pl = &sim->plan;
+  if (!pl->has_length)
+    return dsmc__fail(sim->err, DSMC_ESCENE,
+                      "dsmc_sim_run: the scene has no run length: set [run] collisions (per "
+                      "particle) or duration (physical time); a sim stepped by hand needs neither");
+  c.rec.start = time(NULL);
+  c.rec.cpu_start = cpu_seconds();
+  c.force = c.opt.force;
+  dsmc_run_cost cost;
+  int st = dsmc_sim_run_cost(sim, &cost);
+  if (!st) st = check_cost(sim, c.force, &cost);
+  if (st) return st;
+  c.rec.estimate = cost.cpu_seconds;
+  if (c.opt.command && !(c.rec.command = strdup(c.opt.command)))
+    return dsmc__fail(sim->err, DSMC_ENOMEM, "out of memory");
+  if ((st = make_dir(outdir, sim->err))) goto done;
+  snprintf(c.ckpt, sizeof c.ckpt, "%s/%s", outdir, DSMC_CHECKPOINT_FILE);
+  if (pl->histogram &&
+      (st = dsmc_hist_new(sim->d, pl->hist_min, pl->hist_max, pl->hist_bins, &c.hist))) {
+    dsmc__fail(sim->err, st, "histogram: bad range [%g, %g]", pl->hist_min, pl->hist_max);
+    goto done;
+  }
+  c.nobs = dsmc__run_observations(pl);
+  dsmc_state s0;
+  dsmc_sim_state(sim, &s0);
+  c.s0_coll = s0.collisions;
+  c.s0_time = s0.time;
+  if ((st = dsmc__out_open(&c.ts, outdir, "timeseries.tsv", sim->err))) goto done;
+  header(sim, c.ts.fp);
+  st = run_to_end(&c);
+done:
+  ctx_free(&c);
+  return st;
+}
+
+int dsmc_run_resume(const char *outdir, const dsmc_run_options *opt_in, dsmc_sim **out,
+                    char *errbuf, size_t errlen) {
+  if (!outdir || !out) return DSMC_EINVAL;
+  *out = NULL;
+  char err[DSMC_ERRLEN] = "";
+  run_ctx c;
+  memset(&c, 0, sizeof c);
+  c.outdir = outdir;
+  options_copy(&c.opt, opt_in);
+  c.rec.cpu_start = cpu_seconds();
+  int st = dsmc__checkpoint_load(&c, err);
+  dsmc_sim *sim = c.sim;
+  if (!st) {
+    /* the estimate and the limits for what is left */
+    const dsmc_plan *pl = &sim->plan;
+    dsmc_state now;
+    dsmc_sim_state(sim, &now);
+    double done = pl->by_collisions ? now.collisions - c.s0_coll : now.time - c.s0_time;
+    dsmc_run_cost cost;
+    st = dsmc__run_cost_left(sim, fmax(0, pl->length - done), (double)(c.nobs - c.k), &cost);
+    if (!st) st = check_cost(sim, c.force || c.opt.force, &cost);
+    if (st) snprintf(err, sizeof err, "%s", sim->err);
+    c.rec.estimate_left = cost.cpu_seconds;
+  }
+  if (!st) {
+    c.rec.resumes++;
+    c.rec.resumed_at = c.k;
+    free(c.rec.resumed_by);
+    c.rec.resumed_by = c.opt.command ? strdup(c.opt.command) : NULL;
+    if (c.opt.command && !c.rec.resumed_by) st = dsmc__fail(err, DSMC_ENOMEM, "out of memory");
+  }
+  /* the rows so far into this part's own temporary: the folder is not
+   * touched until the checks above have passed */
+  if (!st && !(st = dsmc__out_open(&c.ts, outdir, "timeseries.tsv", err))) {
+    fwrite(c.rows, 1, c.rows_len, c.ts.fp);
+    free(c.rows);
+    c.rows = NULL;
+    if (fflush(c.ts.fp) != 0)
+      st = dsmc__fail(err, DSMC_EIO, "%s: write failed: %s", c.ts.path, strerror(errno));
+  }
+  if (!st) {
+    st = run_to_end(&c);
+    snprintf(err, sizeof err, "%s", sim->err);
+  }
+  ctx_free(&c);
+  *out = sim;
+  if (st && errbuf && errlen) snprintf(errbuf, errlen, "%s", err[0] ? err : dsmc_strerror(st));
   return st;
 }
 

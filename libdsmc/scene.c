@@ -36,6 +36,9 @@ static const key_spec ENGINE_KEYS[] = {
      "exact (default: forcings with a closed-form flow are applied exactly) or split (always "
      "Strang splitting)"},
     {"run", "force", "yes/no: run even when the cost estimate is over the limits, default no"},
+    {"run", "checkpoint_every",
+     "write a checkpoint into the output folder every K observations (dsmc resume continues "
+     "it), default 0: none"},
     {"observe", "every", "observation interval, in the run's unit (default: run length / 100)"},
     {"observe", "moments", "list of s for <c^s> (scaled moments)"},
     {"observe", "pair_moments", "list of s for <<g^s>> (scaled pair moments)"},
@@ -678,6 +681,11 @@ int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
   if (!st) st = dsmc__scene_double(sc, "observe", "pairs", 1e5, 2, 1e12, &x, err);
   if (!st) pl->pairs = (size_t)x; /* x is unset once st != 0 */
   if (!st) st = scene_yesno(sc, "run", "force", &pl->force, err);
+  if (!st) st = dsmc__scene_double(sc, "run", "checkpoint_every", 0, 0, 1e15, &x, err);
+  if (!st && x != floor(x))
+    st = dsmc__fail(err, DSMC_ERANGE, "%s: run.checkpoint_every = %g must be a whole number of "
+                    "observations", dsmc__scene_find(sc, "run", "checkpoint_every")->where, x);
+  if (!st) pl->checkpoint_every = (uint64_t)x;
   if (!st) st = scene_yesno(sc, "observe", "a2", &pl->a2, err);
   if (!st) st = scene_yesno(sc, "observe", "histogram", &pl->histogram, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &pl->hist_from, err);

@@ -14,6 +14,7 @@
  * random stream, and the plugins' own mutable state (their optional save /
  * restore callbacks).  A file is written to a temporary name in the same
  * folder and renamed, so a crash leaves the old snapshot or the new one. */
+#include "binio.h"
 #include "internal.h"
 
 #include <errno.h>
@@ -31,11 +32,6 @@
 #define SNAP_HEAD (8 + 4 * 4 + 8)
 
 /* ---- writing ---- */
-static void put(FILE *fp, const void *p, size_t n) { fwrite(p, 1, n, fp); }
-static void put_u32(FILE *fp, uint32_t x) { put(fp, &x, sizeof x); }
-static void put_u64(FILE *fp, uint64_t x) { put(fp, &x, sizeof x); }
-static void put_f64(FILE *fp, double x) { put(fp, &x, sizeof x); }
-static void put_i32(FILE *fp, int32_t x) { put(fp, &x, sizeof x); }
 
 static void put_rng(FILE *fp, const gsl_rng *r) {
   put_u64(fp, r->type->size);
@@ -102,7 +98,7 @@ static int put_state(FILE *fp, const dsmc_sim *sim) {
 }
 
 /* The whole file in memory: header, scene, state, CRC. */
-static int encode(const dsmc_sim *sim, char **buf, size_t *len) {
+int dsmc__snapshot_encode(const dsmc_sim *sim, char **buf, size_t *len) {
   FILE *fp = open_memstream(buf, len);
   if (!fp) return DSMC_ENOMEM;
   char *state = NULL;
@@ -129,12 +125,7 @@ static int encode(const dsmc_sim *sim, char **buf, size_t *len) {
     *buf = NULL;
     return st;
   }
-  uint32_t crc = (uint32_t)crc32(0L, Z_NULL, 0);
-  for (size_t off = 0; off < *len;) { /* crc32 takes at most UINT_MAX bytes at once */
-    size_t chunk = *len - off > (1u << 30) ? (1u << 30) : *len - off;
-    crc = (uint32_t)crc32(crc, (const Bytef *)*buf + off, (uInt)chunk);
-    off += chunk;
-  }
+  uint32_t crc = crc32_of(*buf, *len);
   char *grown = realloc(*buf, *len + 4);
   if (!grown) {
     free(*buf);
@@ -148,10 +139,10 @@ static int encode(const dsmc_sim *sim, char **buf, size_t *len) {
 }
 
 /* Temporary file in the target's folder, written, synced, renamed. */
-static int write_atomically(const char *path, const char *buf, size_t len, char *err) {
+int dsmc__write_atomically(const char *path, const char *buf, size_t len, char *err) {
   size_t plen = strlen(path);
   char *tmp = malloc(plen + 16);
-  if (!tmp) return dsmc__fail(err, DSMC_ENOMEM, "snapshot: out of memory");
+  if (!tmp) return dsmc__fail(err, DSMC_ENOMEM, "%s: out of memory", path);
   const char *slash = strrchr(path, '/');
   size_t dirlen = slash ? (size_t)(slash - path) + 1 : 0;
   /* ".NAME.XXXXXX" beside NAME: hidden, and never a name a run writes */
@@ -160,8 +151,7 @@ static int write_atomically(const char *path, const char *buf, size_t len, char 
   if (fd < 0) {
     int e = errno;
     free(tmp);
-    return dsmc__fail(err, DSMC_EIO, "snapshot %s: cannot create a file there: %s", path,
-                      strerror(e));
+    return dsmc__fail(err, DSMC_EIO, "%s: cannot create a file there: %s", path, strerror(e));
   }
   int e = 0;
   for (size_t off = 0; off < len && !e;) {
@@ -175,7 +165,7 @@ static int write_atomically(const char *path, const char *buf, size_t len, char 
   if (e) {
     unlink(tmp);
     free(tmp);
-    return dsmc__fail(err, DSMC_EIO, "snapshot %s: write failed: %s (no file was changed)", path,
+    return dsmc__fail(err, DSMC_EIO, "%s: write failed: %s (no file was changed)", path,
                       strerror(e));
   }
   free(tmp);
@@ -187,37 +177,15 @@ int dsmc_sim_snapshot(dsmc_sim *sim, const char *path) {
   if (!path || !*path) return dsmc__fail(sim->err, DSMC_EINVAL, "snapshot: no file name");
   char *buf = NULL;
   size_t len = 0;
-  int st = encode(sim, &buf, &len);
+  int st = dsmc__snapshot_encode(sim, &buf, &len);
   if (st) return dsmc__fail(sim->err, st, "snapshot %s: cannot encode the state: %s", path,
                             dsmc_strerror(st));
-  st = write_atomically(path, buf, len, sim->err);
+  st = dsmc__write_atomically(path, buf, len, sim->err);
   free(buf);
   return st;
 }
 
 /* ---- reading ---- */
-typedef struct reader {
-  const unsigned char *p;
-  size_t left;
-  int short_read; /* a read went past the end */
-} reader;
-
-static void get(reader *r, void *out, size_t n) {
-  if (n > r->left) {
-    r->short_read = 1;
-    memset(out, 0, n);
-    r->left = 0;
-    return;
-  }
-  memcpy(out, r->p, n);
-  r->p += n;
-  r->left -= n;
-}
-static uint32_t get_u32(reader *r) { uint32_t x; get(r, &x, sizeof x); return x; }
-static uint64_t get_u64(reader *r) { uint64_t x; get(r, &x, sizeof x); return x; }
-static double get_f64(reader *r) { double x; get(r, &x, sizeof x); return x; }
-static int32_t get_i32(reader *r) { int32_t x; get(r, &x, sizeof x); return x; }
-
 static int get_rng(reader *r, gsl_rng *g) {
   uint64_t size = get_u64(r);
   if (size != g->type->size || size > r->left) return -1;
@@ -305,7 +273,7 @@ static int apply_state(dsmc_sim *sim, reader *r, char *err, const char *path) {
   return 0;
 }
 
-static int read_file(const char *path, unsigned char **buf, size_t *len, char *err) {
+int dsmc__read_whole_file(const char *path, unsigned char **buf, size_t *len, char *err) {
   *buf = NULL;
   FILE *fp = fopen(path, "rb");
   if (!fp) return dsmc__fail(err, DSMC_EIO, "%s: cannot read: %s", path, strerror(errno));
@@ -368,12 +336,7 @@ static int check_envelope(const unsigned char *buf, size_t len, const char *path
   if (r.left - slen > 4)
     return dsmc__fail(err, DSMC_EIO, "%s: corrupt: %zu unexpected bytes after the checksum",
                       path, r.left - slen - 4);
-  uint32_t crc = (uint32_t)crc32(0L, Z_NULL, 0), want;
-  for (size_t off = 0; off < len - 4;) {
-    size_t chunk = len - 4 - off > (1u << 30) ? (1u << 30) : len - 4 - off;
-    crc = (uint32_t)crc32(crc, buf + off, (uInt)chunk);
-    off += chunk;
-  }
+  uint32_t crc = crc32_of(buf, len - 4), want;
   memcpy(&want, buf + len - 4, 4);
   if (crc != want)
     return dsmc__fail(err, DSMC_EIO,
@@ -390,17 +353,13 @@ static int check_envelope(const unsigned char *buf, size_t len, const char *path
   return 0;
 }
 
-int dsmc_sim_restore(const char *path, dsmc_sim **out, char *errbuf, size_t errlen) {
-  char err[DSMC_ERRLEN] = "";
-  if (!out || !path) return DSMC_EINVAL;
-  *out = NULL;
-  unsigned char *buf = NULL;
-  size_t len = 0;
+int dsmc__snapshot_decode(const unsigned char *buf, size_t len, const char *path,
+                          dsmc_sim **out, char *err) {
   dsmc_scene *sc = NULL;
   dsmc_sim *sim = NULL;
   reader scene = {0}, state = {0};
-  int st = read_file(path, &buf, &len, err);
-  if (!st) st = check_envelope(buf, len, path, err, &scene, &state);
+  *out = NULL;
+  int st = check_envelope(buf, len, path, err, &scene, &state);
   char *text = NULL;
   if (!st && !(text = malloc(scene.left + 1))) st = dsmc__fail(err, DSMC_ENOMEM, "out of memory");
   if (!st) {
@@ -416,13 +375,24 @@ int dsmc_sim_restore(const char *path, dsmc_sim **out, char *errbuf, size_t errl
   }
   if (!st) st = apply_state(sim, &state, err, path);
   free(text);
-  free(buf);
   dsmc_scene_free(sc);
   if (st) {
     dsmc_sim_free(sim);
-    if (errbuf && errlen) snprintf(errbuf, errlen, "%s", err[0] ? err : dsmc_strerror(st));
     return st;
   }
   *out = sim;
   return 0;
+}
+
+int dsmc_sim_restore(const char *path, dsmc_sim **out, char *errbuf, size_t errlen) {
+  char err[DSMC_ERRLEN] = "";
+  if (!out || !path) return DSMC_EINVAL;
+  *out = NULL;
+  unsigned char *buf = NULL;
+  size_t len = 0;
+  int st = dsmc__read_whole_file(path, &buf, &len, err);
+  if (!st) st = dsmc__snapshot_decode(buf, len, path, out, err);
+  free(buf);
+  if (st && errbuf && errlen) snprintf(errbuf, errlen, "%s", err[0] ? err : dsmc_strerror(st));
+  return st;
 }

@@ -1,0 +1,70 @@
+/* A run of a scene in progress (run.c) and its checkpoints
+ * (run-checkpoint.c).  Not installed. */
+#ifndef DSMC_RUN_H
+#define DSMC_RUN_H
+
+#include "internal.h"
+
+#include <stdio.h>
+#include <time.h>
+
+#define DSMC_CHECKPOINT_FILE "checkpoint.dsmc"
+
+/* An output file written to a mkstemp temporary in the folder. */
+typedef struct out_file {
+  char path[4096], tmp[4096];
+  FILE *fp;
+} out_file;
+int dsmc__out_open(out_file *o, const char *dir, const char *name, char *err);
+
+/* What run.tsv records besides the sim. */
+typedef struct run_record {
+  char *command;       /* the command that started the run (owned; NULL: a library call) */
+  time_t start;        /* when the run started (its first part, if resumed) */
+  double cpu_start;    /* this process's CPU clock when its part began */
+  double cpu_before;   /* CPU seconds of the earlier parts, up to their checkpoint */
+  double estimate;     /* CPU seconds estimated for the whole run at its start */
+  double estimate_left; /* resumed: for what was left */
+  uint32_t resumes;    /* times it was resumed */
+  char *resumed_by;    /* the last resume's command (owned; NULL: not resumed) */
+  uint64_t resumed_at; /* the observation it was resumed from */
+} run_record;
+
+typedef struct run_ctx {
+  dsmc_sim *sim;
+  const char *outdir;
+  dsmc_run_options opt;
+  run_record rec;
+  int force;              /* started with options.force: a resume runs on past the limits too */
+  dsmc_hist *hist;        /* NULL without observe.histogram */
+  out_file ts;            /* the rows so far, in their temporary */
+  uint64_t k, nobs;       /* rows 0..k are written; the last one is row nobs */
+  double s0_coll, s0_time; /* the origin the observation schedule is measured from */
+  char ckpt[4096];        /* OUTDIR/checkpoint.dsmc */
+  uint64_t rows_k;        /* the last checkpoint's k (0: none yet) */
+  uint64_t rows_len;      /* bytes of the rows then (0: no checkpoint yet) */
+  uint32_t rows_crc;      /* and their CRC-32 */
+  char *rows;             /* resumed: the rows so far, read and checked, until copied */
+  char old_rows[4200];    /* resumed: the temporary its rows came from, dropped at the
+                           * next checkpoint or the end ("" none) */
+} run_ctx;
+
+/* Observations after row 0 (the last lands on the run length exactly). */
+static inline uint64_t dsmc__run_observations(const dsmc_plan *pl) {
+  uint64_t nobs = (uint64_t)ceil(pl->length / pl->every - 1e-9);
+  return nobs < 1 ? 1 : nobs;
+}
+/* The text of OUTDIR/scene.ini for this sim's run (run.c). */
+void dsmc__put_scene_ini(const dsmc_sim *sim, FILE *fp);
+
+/* Writes OUTDIR/checkpoint.dsmc for rows 0..k (flushed and synced first). */
+int dsmc__checkpoint_write(run_ctx *c, double cpu_so_far);
+/* Fills c (the sim, the schedule, the histogram, the record, the rows so
+ * far in c->rows) from c->outdir's checkpoint, after checking it whole:
+ * err gets a message naming the file and the problem.  Writes nothing. */
+int dsmc__checkpoint_load(run_ctx *c, char *err);
+/* Removes OUTDIR's checkpoint and the rows temporary it names (a finished
+ * or a new run's folder has none). */
+void dsmc__checkpoint_remove(const char *outdir);
+
+#endif
