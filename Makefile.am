@@ -165,10 +165,10 @@ PAIRSEL_SOURCES = libdsmc/pairsel.c libdsmc/pairsel-speedclass.c libdsmc/collide
 tests_test_pairsel_SOURCES = tests/test-pairsel.c $(PAIRSEL_SOURCES)
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.

@@ -263,9 +263,9 @@ static int find_rows(run_ctx *c, const char *name, const char *path, int *from_t
                     path, tmp, tsv, c->rows_len, c->rows_crc);
 }
 
-/* The folder's scene.ini must be the one there at the checkpoint, or this
- * run's own (a stopped run wrote it): anything else was edited, and the
- * resumed run would neither use nor keep the edit. */
+/* The folder's scene.ini must be the one there at the checkpoint, this
+ * run's own (a stopped run wrote it) or gone: anything else was edited, and
+ * the resumed run would neither use nor keep the edit. */
 static int check_scene_ini(const run_ctx *c, uint64_t then_len, uint32_t then_crc,
                            const char *path, char *err) {
   char scene[4200];
@@ -274,7 +274,8 @@ static int check_scene_ini(const run_ctx *c, uint64_t then_len, uint32_t then_cr
   uint32_t crc;
   int st = fingerprint(scene, &len, &crc, err);
   if (st) return st;
-  if (len == then_len && crc == then_crc) return 0;
+  /* removing it is harmless: the resumed run writes it */
+  if (len == NO_TEXT || (len == then_len && crc == then_crc)) return 0;
   char *own = NULL;
   size_t own_len = 0;
   FILE *fp = open_memstream(&own, &own_len);
@@ -285,10 +286,10 @@ static int check_scene_ini(const run_ctx *c, uint64_t then_len, uint32_t then_cr
   free(own);
   if (same) return 0;
   return dsmc__fail(err, DSMC_EIO,
-                    "%s: %s since the checkpoint was written: the resumed run continues the "
+                    "%s: changed since the checkpoint was written: the resumed run continues the "
                     "scene inside %s and would replace it; undo the edit (or move the file "
                     "away), or start a new run",
-                    scene, len == NO_TEXT ? "removed" : "changed", path);
+                    scene, path);
 }
 
 /* The fields up to the rows' name, which must be a temporary of the run's

@@ -1,0 +1,232 @@
+#!/bin/sh
+# Checkpoints and `dsmc resume` (issue 7): a run killed with SIGKILL after a
+# checkpoint and resumed (even twice) gives timeseries.tsv and histogram.tsv
+# byte-identical to the same run unbroken, free cooling and forced (white
+# noise by its exact flow and by splitting, the Gaussian thermostat); SIGINT
+# still ends a checkpointed run cleanly and the run can be resumed; a folder
+# without checkpoint, a finished run, a truncated or corrupt checkpoint,
+# missing rows and an edited scene.ini are refused with one line naming the
+# file and the problem, rc 1, and the folder left as it was.  The kills wait
+# for the file they are about (no fixed sleeps), so a slow start cannot
+# make them miss.  Run by `make check` from the top build directory.
+dsmc=./examples/dsmc
+scenes=${DSMC_SCENES:-examples/scenes}
+tmp=${TMPDIR:-/tmp}/dsmc-resume-$$
+n=0
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+notok() { n=$((n + 1)); echo "not ok $n - $1"; }
+check() { if eval "$2"; then ok "$1"; else notok "$1"; fi; }
+show() { sed 's/^/# /' "$1"; }
+hidden() { ls -A "$1" 2>/dev/null | grep '^\.'; }
+mkdir -p "$tmp"
+trap 'rm -rf "$tmp"' EXIT
+
+# waits (at most 120 s) until the test `$1` holds or process $2 has ended
+wait_for() {
+  i=0
+  while [ $i -lt 6000 ] && ! eval "$1" && kill -0 "$2" 2>/dev/null; do
+    sleep 0.02
+    i=$((i + 1))
+  done
+}
+# ends process $1 with signal $2 and waits for it; rc in $rc
+stop() {
+  kill -s "$2" "$1" 2>/dev/null
+  (sleep 120 && kill -s KILL "$1") >/dev/null 2>&1 &
+  watchdog=$!
+  wait "$1" 2>/dev/null # no "Killed" notice on stderr
+  rc=$?
+  kill $watchdog 2>/dev/null
+}
+
+# the same run unbroken, into DIR.ref: scene, DIR, overrides
+reference() {
+  s=$1
+  d=$2
+  shift 2
+  $dsmc run "$s" -o "$d.ref" "$@" >"$tmp/out" 2>&1 || show "$tmp/out"
+}
+# starts the run in the background; pid in $pid
+start() {
+  s=$1
+  d=$2
+  shift 2
+  $dsmc run "$s" -o "$d" "$@" >"$tmp/run.out" 2>&1 &
+  pid=$!
+}
+# killed: SIGKILL once the first checkpoint is there; the folder then has
+# the checkpoint and no finished file
+killed() {
+  wait_for "[ -e '$1/checkpoint.dsmc' ]" $pid
+  stop $pid KILL
+  [ $rc -eq 137 ] && [ -e "$1/checkpoint.dsmc" ] && [ ! -e "$1/timeseries.tsv" ]
+}
+same() { # DIR: the resumed run's files against DIR.ref's
+  for f in timeseries.tsv histogram.tsv; do
+    if [ -e "$1.ref/$f" ]; then cmp "$1.ref/$f" "$1/$f" || return 1; fi
+  done
+  [ -s "$1/timeseries.tsv" ]
+}
+finished() { # DIR: complete, no checkpoint, no temporary
+  grep -q '^status	complete' "$1/run.tsv" && [ ! -e "$1/checkpoint.dsmc" ] && [ -z "$(hidden "$1")" ]
+}
+
+# ---- 1. free cooling with a histogram and every observable: SIGKILL, resume
+fc="$tmp/fc.ini"
+printf '[system]\ndim = 2\nparticles = 2000\nseed = 3\n[kernel hard]\nalpha = 0.8\n[run]\ncollisions = 20\ncheckpoint_every = 4\n[observe]\nevery = 0.1\na2 = yes\nmoments = 3\npair_moments = 1 2\npairs = 50000\nhistogram = yes\nhist_from = 2\n' >"$fc"
+reference "$fc" "$tmp/fc"
+start "$fc" "$tmp/fc"
+check "free cooling: killed (SIGKILL) after a checkpoint, before its end" "killed '$tmp/fc'"
+check "scene.ini of the run records checkpoint_every" "grep -q '^checkpoint_every = 4' '$tmp/fc.ref/scene.ini'"
+$dsmc resume "$tmp/fc" >"$tmp/out" 2>&1
+rc=$?
+show "$tmp/out"
+check "dsmc resume continues it (rc 0)" "[ $rc -eq 0 ]"
+check "timeseries.tsv and histogram.tsv are byte-identical to the unbroken run's" "same '$tmp/fc'"
+check "and scene.ini too" "cmp -s '$tmp/fc.ref/scene.ini' '$tmp/fc/scene.ini'"
+check "the finished run removed its checkpoint and left no temporary" "finished '$tmp/fc'"
+check "run.tsv records the resume and the estimate of what was left" \
+  "grep -q '^resumed	1 time; last from observation [1-9][0-9]* (estimated .* CPU seconds left) by .*dsmc resume' '$tmp/fc/run.tsv'"
+check "and the first part's command" "grep -q '^command	.*dsmc run .*fc.ini' '$tmp/fc/run.tsv'"
+left=$(sed -n 's/^resumed.*(estimated \([^ ]*\) CPU seconds left).*/\1/p' "$tmp/fc/run.tsv")
+whole=$(sed -n 's/^estimated_cpu_seconds	//p' "$tmp/fc/run.tsv")
+check "the estimate left ($left s) is below the whole run's ($whole s)" \
+  "awk -v a='$left' -v b='$whole' 'BEGIN { exit !(a + 0 > 0 && a + 0 < b + 0) }'"
+$dsmc resume "$tmp/fc" >"$tmp/out" 2>&1
+rc=$?
+show "$tmp/out"
+check "resuming the finished run: rc 1, one line saying it is complete" \
+  "[ $rc -eq 1 ] && [ \$(wc -l <'$tmp/out') -eq 1 ] && grep -q '^dsmc: .*fc: the run there is complete' '$tmp/out'"
+
+# ---- 2. forced runs: white noise by its exact (lazy) flow, by splitting,
+# and the Gaussian thermostat; killed twice, resumed twice
+forced() { # name, scene, overrides
+  name=$1
+  s=$2
+  shift 2
+  d="$tmp/$name"
+  reference "$s" "$d" "$@"
+  start "$s" "$d" "$@"
+  killed "$d" || return 1
+  tmpname=$(hidden "$d")
+  $dsmc resume "$d" >"$tmp/out" 2>&1 &
+  pid=$!
+  # the resumed part's first checkpoint drops the rows it came from
+  wait_for "[ ! -e '$d/$tmpname' ]" $pid
+  stop $pid KILL
+  [ $rc -eq 137 ] || { echo "# second part ended with rc $rc"; return 1; }
+  $dsmc resume "$d" >"$tmp/out" 2>&1 || { show "$tmp/out"; return 1; }
+  same "$d" && finished "$d" && grep -q '^resumed	2 times' "$d/run.tsv"
+}
+wn="system.particles=2000 run.collisions=12 observe.every=0.1 run.checkpoint_every=3 observe.hist_from=0"
+check "white noise (exact flow), killed twice: the same files as unbroken" \
+  "forced wn '$scenes/wn-hard-2d.ini' $wn"
+check "white noise by splitting (run.flows = split): the same" \
+  "forced wns '$scenes/wn-hard-2d.ini' $wn run.flows=split"
+printf '[system]\ndim = 3\nparticles = 1500\nseed = 4\n[kernel maxwell]\nalpha = 0.6\n[forcing gaussian]\n[run]\ncollisions = 12\ndt_collisions = 0.2\ncheckpoint_every = 3\n[observe]\nevery = 0.1\nmoments = 4\n' >"$tmp/g.ini"
+check "the Gaussian thermostat, Maxwell molecules 3D: the same" "forced g '$tmp/g.ini'"
+
+# ---- 3. SIGINT during a checkpointed run: a clean end, then resume
+d="$tmp/int"
+reference "$fc" "$d"
+start "$fc" "$d"
+wait_for "[ -e '$d/checkpoint.dsmc' ]" $pid
+stop $pid INT
+show "$tmp/run.out"
+check "SIGINT ends a checkpointed run with rc 130" "[ $rc -eq 130 ]"
+check "run.tsv: interrupted, and it can be resumed from its checkpoint" \
+  "grep -q '^status	interrupted after .*resumed from its checkpoint at observation' '$d/run.tsv'"
+check "the checkpoint is kept, no temporary is left" "[ -e '$d/checkpoint.dsmc' ] && [ -z \"\$(hidden '$d')\" ]"
+cp "$d/scene.ini" "$tmp/scene.keep"
+sed -i 's/^alpha = 0.8/alpha = 0.5/' "$d/scene.ini"
+ls -l --time-style=full-iso "$d" >"$tmp/before"
+cksum "$d"/* >>"$tmp/before"
+$dsmc resume "$d" >"$tmp/out" 2>&1
+rc=$?
+show "$tmp/out"
+ls -l --time-style=full-iso "$d" >"$tmp/after"
+cksum "$d"/* >>"$tmp/after"
+check "an edited scene.ini is refused: rc 1, one line naming scene.ini" \
+  "[ $rc -eq 1 ] && [ \$(wc -l <'$tmp/out') -eq 1 ] && grep -q '^dsmc: .*int/scene.ini: changed since the checkpoint' '$tmp/out'"
+check "and the folder is as it was" "cmp -s '$tmp/before' '$tmp/after'"
+cp "$tmp/scene.keep" "$d/scene.ini"
+$dsmc resume "$d" >"$tmp/out" 2>&1
+rc=$?
+show "$tmp/out"
+check "with scene.ini restored the interrupted run resumes (rc 0)" "[ $rc -eq 0 ]"
+check "to the unbroken run's files, and finishes clean" "same '$d' && finished '$d'"
+
+# ---- 4. bad folders and checkpoints: one line, rc 1, nothing changed
+refused() { # what, expected message, dir
+  want=$2
+  dir=$3
+  ls -l --time-style=full-iso -A "$dir" >"$tmp/before" 2>&1
+  cksum "$dir"/* "$dir"/.[!.]* >>"$tmp/before" 2>/dev/null
+  $dsmc resume "$dir" >"$tmp/out" 2>"$tmp/err"
+  rc=$?
+  show "$tmp/err"
+  ls -l --time-style=full-iso -A "$dir" >"$tmp/after" 2>&1
+  cksum "$dir"/* "$dir"/.[!.]* >>"$tmp/after" 2>/dev/null
+  [ $rc -eq 1 ] && [ ! -s "$tmp/out" ] && [ "$(wc -l <"$tmp/err")" -eq 1 ] &&
+    grep -q "^dsmc: .*$want" "$tmp/err" && cmp -s "$tmp/before" "$tmp/after"
+}
+# a killed run to damage copies of
+d="$tmp/k"
+start "$fc" "$d"
+killed "$d"
+mkdir -p "$tmp/plain"
+$dsmc run "$fc" -o "$tmp/plain" run.checkpoint_every=0 run.collisions=1 >/dev/null 2>&1
+rm -f "$tmp/plain/run.tsv"
+check "a folder without checkpoint" "refused x 'plain/checkpoint.dsmc: no checkpoint to resume' '$tmp/plain'"
+check "a folder that does not exist" "refused x 'nowhere: no such folder' '$tmp/nowhere'"
+damaged() { # name: a copy of the killed run's folder
+  rm -rf "$tmp/$1"
+  cp -a "$d" "$tmp/$1"
+  echo "$tmp/$1"
+}
+c=$(damaged trunc)
+size=$(wc -c <"$c/checkpoint.dsmc")
+head -c $((size / 2)) "$d/checkpoint.dsmc" >"$c/checkpoint.dsmc"
+check "a checkpoint cut to half its size" "refused x 'trunc/checkpoint.dsmc: corrupt or truncated' '$c'"
+head -c 10 "$d/checkpoint.dsmc" >"$c/checkpoint.dsmc"
+check "a checkpoint cut inside its header" "refused x 'trunc/checkpoint.dsmc: truncated' '$c'"
+: >"$c/checkpoint.dsmc"
+check "an empty checkpoint" "refused x 'trunc/checkpoint.dsmc: truncated' '$c'"
+c=$(damaged flip)
+printf 'X' | dd of="$c/checkpoint.dsmc" bs=1 seek=$((size - 100)) conv=notrunc 2>/dev/null
+check "a checkpoint with a changed byte" "refused x 'flip/checkpoint.dsmc: corrupt or truncated: CRC-32' '$c'"
+c=$(damaged foreign)
+cp "$fc" "$c/checkpoint.dsmc"
+check "a scene where the checkpoint should be" "refused x 'not a libdsmc run checkpoint' '$c'"
+c=$(damaged norows)
+rm -f "$c"/.timeseries.tsv.*
+check "a checkpoint whose rows are gone" "refused x 'norows/checkpoint.dsmc: the rows written before it are missing or changed' '$c'"
+c=$(damaged badrows)
+f=$(ls "$c"/.timeseries.tsv.*)
+sed -i '3s/^0/1/; 3s/\t[0-9]/\t9/' "$f"
+check "a checkpoint whose rows were changed" "refused x 'badrows/checkpoint.dsmc: the rows written before it are missing or changed' '$c'"
+c=$(damaged stale)
+printf '# another run\n' >"$c/scene.ini"
+check "a scene.ini put there after the checkpoint" "refused x 'stale/scene.ini: changed since the checkpoint' '$c'"
+check "the killed run itself still resumes to the same files" \
+  "$dsmc resume '$d' >/dev/null 2>&1 && cmp -s '$tmp/fc.ref/timeseries.tsv' '$d/timeseries.tsv'"
+$dsmc resume >"$tmp/out" 2>&1
+check "dsmc resume without a folder: one line, rc 2" \
+  "[ $? -eq 2 ] && grep -q '^dsmc: resume: no output folder given' '$tmp/out'"
+$dsmc resume "$d" system.seed=2 >"$tmp/out" 2>&1
+check "dsmc resume with a scene override: one line, rc 2" \
+  "[ $? -eq 2 ] && grep -q \"^dsmc: resume: unexpected argument 'system.seed=2'\" '$tmp/out'"
+
+# ---- 5. a stale checkpoint does not outlive a new run; bad values
+d="$tmp/reuse"
+start "$fc" "$d"
+killed "$d"
+$dsmc run "$fc" -o "$d" run.checkpoint_every=0 run.collisions=1 >/dev/null 2>&1
+check "a new run in a killed run's folder removes its checkpoint and rows" \
+  "[ ! -e '$d/checkpoint.dsmc' ] && [ -z \"\$(hidden '$d')\" ] && [ -s '$d/timeseries.tsv' ]"
+$dsmc check "$fc" run.checkpoint_every=2.5 >"$tmp/out" 2>&1
+check "run.checkpoint_every = 2.5 is refused by name (rc 2)" \
+  "[ $? -eq 2 ] && grep -q 'run.checkpoint_every = 2.5 must be a whole number' '$tmp/out'"
+$dsmc check "$fc" run.checkpoint_every=-1 >"$tmp/out" 2>&1
+check "run.checkpoint_every = -1 is refused (rc 2)" "[ $? -eq 2 ] && grep -q 'checkpoint_every' '$tmp/out'"
+echo "1..$n"
