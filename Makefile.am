@@ -148,7 +148,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-elastic-relaxation tests/test-loader tests/test-loader-paths tests/test-scene \
 	tests/test-scene-format tests/test-step-collisions tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
-	tests/test-host-api tests/test-threads tests/test-snapshot \
+	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
 	tests/test-pairsel
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
