@@ -181,6 +181,19 @@ static char *command_line(int argc, char **argv) {
   return s;
 }
 
+/* A run's options in the driver: progress on a terminal, the signal flag,
+ * the command line for run.tsv. */
+static dsmc_run_options driver_options(progress_ctx *pc, int force, const char *cmd) {
+  double t0 = monotonic();
+  *pc = (progress_ctx){.tty = isatty(2), .start = t0, .last_time = t0, .last_print = t0};
+  return (dsmc_run_options){.struct_size = sizeof(dsmc_run_options),
+                            .progress = progress,
+                            .user_data = pc,
+                            .stop = &stop_signal,
+                            .force = force,
+                            .command = cmd};
+}
+
 /* The run's last words and rc; frees sim. */
 static int report(const char *what, const char *outdir, dsmc_sim *sim, int st, const char *msg,
                   const char *predicted) {
@@ -225,15 +238,9 @@ static int cmd_run(const char *path, int argc, char **argv, int full_argc, char 
   char predicted[256];
   if (dsmc_theory_stability_line(sc, predicted, sizeof predicted)) predicted[0] = 0;
   dsmc_scene_free(sc);
-  double t0 = monotonic();
-  progress_ctx pc = {.tty = isatty(2), .start = t0, .last_time = t0, .last_print = t0};
+  progress_ctx pc;
   char *cmd = command_line(full_argc, full_argv);
-  dsmc_run_options opt = {.struct_size = sizeof opt,
-                          .progress = progress,
-                          .user_data = &pc,
-                          .stop = &stop_signal,
-                          .force = ra.force,
-                          .command = cmd};
+  dsmc_run_options opt = driver_options(&pc, ra.force, cmd);
   st = dsmc_sim_run_with(sim, ra.outdir, &opt);
   free(cmd);
   return report(path, ra.outdir, sim, st, dsmc_sim_errmsg(sim), predicted);
@@ -248,15 +255,9 @@ static int cmd_resume(const char *outdir, int argc, char **argv, int full_argc, 
     else return usage_error("resume: unexpected argument '%s' (the scene is the checkpoint's)",
                             argv[k]);
   }
-  double t0 = monotonic();
-  progress_ctx pc = {.tty = isatty(2), .start = t0, .last_time = t0, .last_print = t0};
+  progress_ctx pc;
   char *cmd = command_line(full_argc, full_argv);
-  dsmc_run_options opt = {.struct_size = sizeof opt,
-                          .progress = progress,
-                          .user_data = &pc,
-                          .stop = &stop_signal,
-                          .force = force,
-                          .command = cmd};
+  dsmc_run_options opt = driver_options(&pc, force, cmd);
   dsmc_sim *sim = NULL;
   char err[1024];
   int st = dsmc_run_resume(outdir, &opt, &sim, err, sizeof err);

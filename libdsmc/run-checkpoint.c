@@ -22,6 +22,7 @@
 #include "binio.h"
 #include "run.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <inttypes.h>
@@ -72,6 +73,22 @@ static int fingerprint(const char *path, uint64_t *len, uint32_t *crc, char *err
   *crc = crc32_of(buf, n);
   free(buf);
   return 0;
+}
+
+/* Temporaries of checkpoints whose writing was killed (".checkpoint.dsmc.XXXXXX"). */
+static void remove_killed_writes(const char *outdir) {
+  DIR *dir = opendir(outdir);
+  if (!dir) return;
+  const char *prefix = "." DSMC_CHECKPOINT_FILE ".";
+  struct dirent *e;
+  while ((e = readdir(dir)))
+    if (!strncmp(e->d_name, prefix, strlen(prefix)) &&
+        strlen(e->d_name) == strlen(prefix) + 6) {
+      char path[4200];
+      snprintf(path, sizeof path, "%s/%s", outdir, e->d_name);
+      unlink(path);
+    }
+  closedir(dir);
 }
 
 /* ---- writing ---- */
@@ -183,8 +200,12 @@ int dsmc__checkpoint_write(run_ctx *c, double cpu_so_far) {
   c->rows_k = c->k;
   c->rows_len = rows_len;
   c->rows_crc = rows_crc;
-  /* the new checkpoint names this part's rows: the ones it came from go */
-  if (c->old_rows[0]) unlink(c->old_rows);
+  /* the new checkpoint names this part's rows: the ones it came from go,
+   * with what a kill during an earlier part's checkpoint left behind */
+  if (c->old_rows[0]) {
+    unlink(c->old_rows);
+    remove_killed_writes(c->outdir);
+  }
   c->old_rows[0] = 0;
   return 0;
 }
@@ -435,4 +456,5 @@ void dsmc__checkpoint_remove(const char *outdir) {
   free(rows_name);
   free(buf);
   unlink(path);
+  remove_killed_writes(outdir);
 }

@@ -63,8 +63,9 @@ int dsmc__checkpoint_write(run_ctx *c, double cpu_so_far);
  * far in c->rows) from c->outdir's checkpoint, after checking it whole:
  * err gets a message naming the file and the problem.  Writes nothing. */
 int dsmc__checkpoint_load(run_ctx *c, char *err);
-/* Removes OUTDIR's checkpoint and the rows temporary it names (a finished
- * or a new run's folder has none). */
+/* Removes OUTDIR's checkpoint, the rows temporary it names and the
+ * temporaries of checkpoints a kill interrupted (a finished or a new run's
+ * folder has none). */
 void dsmc__checkpoint_remove(const char *outdir);
 
 #endif

@@ -26,7 +26,7 @@
 #include <zlib.h>
 
 #define SNAP_MAGIC "DSMCSNAP"
-#define SNAP_FORMAT 1u
+#define SNAP_FORMAT 2u /* 2: the scale flow's parameter */
 #define SNAP_ENDIAN 0x01020304u
 /* magic, 4 u32, scene length */
 #define SNAP_HEAD (8 + 4 * 4 + 8)
@@ -72,6 +72,9 @@ static int put_state(FILE *fp, const dsmc_sim *sim) {
   put_f64(fp, sim->ncand);
   put_f64(fp, sim->energy_lost);
   put_f64(fp, sim->energy_injected);
+  /* the thermostat flow's target ln v0 is fixed at the first step and kept
+   * by the sim, not the plugin: a restored sim must not fix it again */
+  put_f64(fp, sim->scale_a);
   const dsmc_work *w = &sim->work;
   const uint64_t work[5] = {w->batches, w->forcing_calls, w->moment_evals, w->pair_evals,
                             w->hist_evals};
@@ -232,6 +235,8 @@ static int apply_state(dsmc_sim *sim, reader *r, char *err, const char *path) {
   sim->ncand = get_f64(r);
   sim->energy_lost = get_f64(r);
   sim->energy_injected = get_f64(r);
+  double scale_a = get_f64(r);
+  if (sim->scale_kind) sim->scale_a = scale_a;
   uint64_t work[5];
   get(r, work, sizeof work);
   sim->work = (dsmc_work){.batches = work[0],

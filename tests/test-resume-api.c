@@ -6,7 +6,9 @@
  * histogram.tsv must be byte-identical to the unbroken run's and the final
  * state (time, collisions, candidates, energies) exactly equal, for
  * - free cooling measured in collisions per particle and a white-noise run
- *   measured in physical time (the two schedules);
+ *   measured in physical time (the two schedules), and the Gaussian
+ *   thermostat's exact flow (its target is fixed at the first step and must
+ *   travel in the snapshot, not be fixed again at the resumed one);
  * - a sim the host stepped by hand before dsmc_sim_run_with, so that the
  *   schedule's origin is not zero and must come from the checkpoint;
  * - the host's stop flag instead of a kill (DSMC_EINTERRUPTED, the
@@ -34,8 +36,12 @@ static const struct {
      "[system]\ndim = 3\nparticles = 400\nseed = 12\n[kernel maxwell]\nalpha = 0.5\n"
      "[forcing wn]\nD = 0.3\n[run]\nduration = 3\ndt_collisions = 0.3\ncheckpoint_every = 7\n"
      "[observe]\nevery = 0.05\na2 = yes\nhistogram = yes\n"},
+    {"Gaussian thermostat by its exact flow, hard disks (nu = 1)",
+     "[system]\ndim = 2\nparticles = 400\nseed = 13\n[kernel hard]\nalpha = 0.6\n"
+     "[forcing gaussian]\n[run]\ncollisions = 6\ndt = 0.05\ncheckpoint_every = 7\n"
+     "[observe]\nevery = 0.1\nmoments = 4\n"},
 };
-#define NOBS 60 /* both scenes: 6 / 0.1 and 3 / 0.05 observations */
+#define NOBS 60 /* every scene: 6 / 0.1 or 3 / 0.05 observations */
 static const int kill_at[] = {7, 10, 20, 41};
 
 static char *slurp(const char *dir, const char *name) {
@@ -53,9 +59,10 @@ static char *slurp(const char *dir, const char *name) {
   return buf;
 }
 
+/* Both there with the same bytes, or both absent. */
 static int same_file(const char *a, const char *b, const char *name) {
   char *x = slurp(a, name), *y = slurp(b, name);
-  int same = x && y && !strcmp(x, y);
+  int same = x && y ? !strcmp(x, y) : !x && !y;
   free(x);
   free(y);
   return same;
@@ -141,7 +148,8 @@ static void broken_run(size_t s, double prestep, int j, int by_kill, const char 
   char err[1024] = "";
   int st = dsmc_run_resume(dir, &ropt, &sim, err, sizeof err);
   if (st) tap_diag("resume: %s", err);
-  tap_ok(st == 0 && sim && same_file(ref, dir, "timeseries.tsv") &&
+
+  tap_ok(st == 0 && sim && exists(dir, "timeseries.tsv") && same_file(ref, dir, "timeseries.tsv") &&
              same_file(ref, dir, "histogram.tsv") && same_file(ref, dir, "scene.ini"),
          "%s, prestep %g, %s at %d: resumed, the files are the unbroken run's byte for byte",
          scenes[s].name, prestep, how, j);
@@ -174,11 +182,17 @@ int main(void) {
       broken_run(s, prestep, 23, 0, ref, ref_sim, dir);
       dsmc_sim_free(ref_sim);
     }
-  /* no checkpoint there */
+  /* a finished run, and a folder without checkpoint */
   dsmc_sim *sim = (dsmc_sim *)1;
   char err[1024] = "";
   int st = dsmc_run_resume(ref, NULL, &sim, err, sizeof err);
-  tap_ok(st == DSMC_EIO && sim == NULL && strstr(err, "ref/checkpoint.dsmc: no checkpoint"),
+  tap_ok(st == DSMC_EIO && sim == NULL && strstr(err, "ref: the run there is complete"),
+         "a finished run: DSMC_EIO, no sim, says so (%s)", err);
+  rm_all(dir);
+  mkdir(dir, 0777);
+  sim = (dsmc_sim *)1;
+  st = dsmc_run_resume(dir, NULL, &sim, err, sizeof err);
+  tap_ok(st == DSMC_EIO && sim == NULL && strstr(err, "run/checkpoint.dsmc: no checkpoint"),
          "a folder without checkpoint: DSMC_EIO, no sim, the file named (%s)", err);
   rm_all(base);
   return tap_done();

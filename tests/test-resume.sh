@@ -61,6 +61,11 @@ killed() {
   stop $pid KILL
   [ $rc -eq 137 ] && [ -e "$1/checkpoint.dsmc" ] && [ ! -e "$1/timeseries.tsv" ]
 }
+resume() { # DIR: dsmc resume DIR, its output shown, rc in $rc
+  $dsmc resume "$1" >"$tmp/out" 2>&1
+  rc=$?
+  show "$tmp/out"
+}
 same() { # DIR: the resumed run's files against DIR.ref's
   for f in timeseries.tsv histogram.tsv; do
     if [ -e "$1.ref/$f" ]; then cmp "$1.ref/$f" "$1/$f" || return 1; fi
@@ -78,9 +83,7 @@ reference "$fc" "$tmp/fc"
 start "$fc" "$tmp/fc"
 check "free cooling: killed (SIGKILL) after a checkpoint, before its end" "killed '$tmp/fc'"
 check "scene.ini of the run records checkpoint_every" "grep -q '^checkpoint_every = 4' '$tmp/fc.ref/scene.ini'"
-$dsmc resume "$tmp/fc" >"$tmp/out" 2>&1
-rc=$?
-show "$tmp/out"
+resume "$tmp/fc"
 check "dsmc resume continues it (rc 0)" "[ $rc -eq 0 ]"
 check "timeseries.tsv and histogram.tsv are byte-identical to the unbroken run's" "same '$tmp/fc'"
 check "and scene.ini too" "cmp -s '$tmp/fc.ref/scene.ini' '$tmp/fc/scene.ini'"
@@ -92,9 +95,7 @@ left=$(sed -n 's/^resumed.*(estimated \([^ ]*\) CPU seconds left).*/\1/p' "$tmp/
 whole=$(sed -n 's/^estimated_cpu_seconds	//p' "$tmp/fc/run.tsv")
 check "the estimate left ($left s) is below the whole run's ($whole s)" \
   "awk -v a='$left' -v b='$whole' 'BEGIN { exit !(a + 0 > 0 && a + 0 < b + 0) }'"
-$dsmc resume "$tmp/fc" >"$tmp/out" 2>&1
-rc=$?
-show "$tmp/out"
+resume "$tmp/fc"
 check "resuming the finished run: rc 1, one line saying it is complete" \
   "[ $rc -eq 1 ] && [ \$(wc -l <'$tmp/out') -eq 1 ] && grep -q '^dsmc: .*fc: the run there is complete' '$tmp/out'"
 
@@ -108,7 +109,7 @@ forced() { # name, scene, overrides
   reference "$s" "$d" "$@"
   start "$s" "$d" "$@"
   killed "$d" || return 1
-  tmpname=$(hidden "$d")
+  tmpname=$(hidden "$d" | grep '^\.timeseries\.tsv\.')
   $dsmc resume "$d" >"$tmp/out" 2>&1 &
   pid=$!
   # the resumed part's first checkpoint drops the rows it came from
@@ -141,18 +142,14 @@ cp "$d/scene.ini" "$tmp/scene.keep"
 sed -i 's/^alpha = 0.8/alpha = 0.5/' "$d/scene.ini"
 ls -l --time-style=full-iso "$d" >"$tmp/before"
 cksum "$d"/* >>"$tmp/before"
-$dsmc resume "$d" >"$tmp/out" 2>&1
-rc=$?
-show "$tmp/out"
+resume "$d"
 ls -l --time-style=full-iso "$d" >"$tmp/after"
 cksum "$d"/* >>"$tmp/after"
 check "an edited scene.ini is refused: rc 1, one line naming scene.ini" \
   "[ $rc -eq 1 ] && [ \$(wc -l <'$tmp/out') -eq 1 ] && grep -q '^dsmc: .*int/scene.ini: changed since the checkpoint' '$tmp/out'"
 check "and the folder is as it was" "cmp -s '$tmp/before' '$tmp/after'"
 cp "$tmp/scene.keep" "$d/scene.ini"
-$dsmc resume "$d" >"$tmp/out" 2>&1
-rc=$?
-show "$tmp/out"
+resume "$d"
 check "with scene.ini restored the interrupted run resumes (rc 0)" "[ $rc -eq 0 ]"
 check "to the unbroken run's files, and finishes clean" "same '$d' && finished '$d'"
 
@@ -208,8 +205,11 @@ check "a checkpoint whose rows were changed" "refused x 'badrows/checkpoint.dsmc
 c=$(damaged stale)
 printf '# another run\n' >"$c/scene.ini"
 check "a scene.ini put there after the checkpoint" "refused x 'stale/scene.ini: changed since the checkpoint' '$c'"
+# what a kill in the middle of writing a checkpoint leaves
+: >"$d/.checkpoint.dsmc.AbC123"
 check "the killed run itself still resumes to the same files" \
   "$dsmc resume '$d' >/dev/null 2>&1 && cmp -s '$tmp/fc.ref/timeseries.tsv' '$d/timeseries.tsv'"
+check "and the temporary of a killed checkpoint write is gone with the rest" "finished '$d'"
 $dsmc resume >"$tmp/out" 2>&1
 check "dsmc resume without a folder: one line, rc 2" \
   "[ $? -eq 2 ] && grep -q '^dsmc: resume: no output folder given' '$tmp/out'"
