@@ -65,6 +65,7 @@ static int usage_error(const char *fmt, const char *arg) {
 /* ---- progress ---- */
 typedef struct progress_ctx {
   int tty;
+  unsigned long calls;      /* observations made */
   double start, last_print; /* monotonic seconds */
   double last_time, last_fraction, last_accepted;
   double rate, speed;       /* smoothed: fraction per second, collisions per second */
@@ -82,6 +83,7 @@ static double monotonic(void) {
  * before the first window closes. */
 static void progress(double fraction, const dsmc_state *st, void *user_data) {
   progress_ctx *p = user_data;
+  p->calls++;
   if (!p->tty) return;
   double now = monotonic(), span = now - p->last_time;
   if (span >= 0.5) {
@@ -264,6 +266,12 @@ static int cmd_resume(const char *outdir, int argc, char **argv, int full_argc, 
   free(cmd);
   if (!sim) {
     fprintf(stderr, "dsmc: %s\n", err);
+    return 1;
+  }
+  /* a resume refused before it stepped (the cost limits) is one line too */
+  if (st && st != DSMC_EINTERRUPTED && !pc.calls) {
+    fprintf(stderr, "dsmc: %s: %s\n", outdir, err);
+    dsmc_sim_free(sim);
     return 1;
   }
   return report(outdir, outdir, sim, st, err, "");

@@ -217,7 +217,20 @@ $dsmc resume "$d" system.seed=2 >"$tmp/out" 2>&1
 check "dsmc resume with a scene override: one line, rc 2" \
   "[ $? -eq 2 ] && grep -q \"^dsmc: resume: unexpected argument 'system.seed=2'\" '$tmp/out'"
 
-# ---- 5. a stale checkpoint does not outlive a new run; bad values
+# ---- 5. a run started with --force goes on past the limits when resumed
+d="$tmp/force"
+start "$fc" "$d" run.collisions=1e15 observe.every=1 --force run.checkpoint_every=1
+killed "$d"
+tmpname=$(hidden "$d" | grep '^\.timeseries\.tsv\.')
+$dsmc resume "$d" >"$tmp/out" 2>&1 &
+pid=$!
+wait_for "[ ! -e '$d/$tmpname' ]" $pid
+stop $pid INT
+show "$tmp/out"
+check "a --force run (1e15 collisions) resumes without --force and checkpoints; SIGINT: rc 130" \
+  "[ $rc -eq 130 ] && grep -q '^status	interrupted' '$d/run.tsv' && [ -e '$d/checkpoint.dsmc' ]"
+
+# ---- 6. a stale checkpoint does not outlive a new run; bad values
 d="$tmp/reuse"
 start "$fc" "$d"
 killed "$d"
