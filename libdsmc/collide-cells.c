@@ -1,18 +1,49 @@
-/* The candidate loop for nu < 0 on the cell hierarchy (pairsel-cells.h):
- * a level with probability R_l / R, a pair from it, accepted with
- * g^nu / W(depth).  The rates change only when a cell outgrows its level's
- * Cmax, so time advances in Poisson windows as in the uniform loop. */
+/* The candidate loop for nu < 0 on the shifted-grid hierarchy
+ * (pairsel-cells.h): a level with probability R_l / R, a pair from it,
+ * accepted with g^nu / W.  Every refiling changes R, so instead of Poisson
+ * windows each accepted candidate, the k-th since the last change, comes
+ * after a Gamma(k, 1/R) wait (the sum of its k exponential gaps); when that
+ * passes the batch's end, nothing happened before the end and the process
+ * restarts there (memoryless), so the candidate is dropped. */
 #include "pairsel.h"
 
-static inline double time_of_kth(gsl_rng *r, uint64_t k, uint64_t K, double w) {
-  if (k > K || K == 0) return w;
-  return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
-}
+#include <gsl/gsl_randist.h>
+
+/* Rejections in a row before the clock is brought up to date (so that a
+ * batch with a finite end stops even if nothing is ever accepted). */
+#define DSMC_CELLS_RUN 4096
 
 static inline double pow_g(double g2, double nu) {
   if (nu == -1) return 1 / sqrt(g2);
   if (nu == -2) return 1 / g2;
   return pow(g2, 0.5 * nu);
+}
+
+/* An ordered pair sharing a cell at level l, uniform over (grid, pair);
+ * 0 when the bucket's bound rejects the drawn cell.  One draw y uniform in
+ * [0, P_l): the bucket where y falls, then y's quotient by the bucket bound
+ * names the cell and its remainder, uniform in [0, bound), either rejects or
+ * (below n (n - 1)) names the two members. */
+static inline int pair_at_level(const dsmc_cell_level *lv, gsl_rng *r, size_t *i, size_t *j) {
+  uint64_t y = dsmc_rng_index(r, lv->weight);
+  for (int w = 0; w < (DSMC_CELLS_BUCKETS + 63) / 64; w++)
+    for (uint64_t bits = lv->nonempty[w]; bits; bits &= bits - 1) {
+      int b = 64 * w + __builtin_ctzll(bits);
+      uint64_t bound = dsmc__cells_bucket_bound(b), tot = lv->bucket[b].size * bound;
+      if (y >= tot) {
+        y -= tot;
+        continue;
+      }
+      const dsmc_cell *cl = &lv->cell[lv->bucket[b].cell[y / bound]];
+      uint64_t rem = y % bound, n = cl->count;
+      if (rem >= n * (n - 1)) return 0;
+      const uint32_t *m = dsmc__cell_members_c(cl);
+      uint64_t a = rem / (n - 1), o = rem % (n - 1);
+      *i = m[a];
+      *j = m[o + (o >= a)];
+      return 1;
+    }
+  return 0; /* not reached: y < P_l */
 }
 
 static inline __attribute__((always_inline)) int
@@ -25,88 +56,75 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
   const double gcut_v = c->gcut * job->v0, gcut2 = gcut_v * gcut_v;
   const uint64_t max_coll = job->max_coll;
   const double tau_max = job->tau_max;
-  const int three_d = d == 1 ? 3 : d == 2 ? 9 : 27;
   double tau = job->tau, gn2_sum = 0, vmax = job->vmax;
-  uint64_t ncoll = job->ncoll, ncand = 0, over = 0;
+  uint64_t ncoll = job->ncoll, ncand = 0, over = 0, k = 0;
   int st = 0;
-  while (tau < tau_max && ncoll < max_coll && !st) {
-    const double rate = beta_sigma * c->total;
-    const double remaining = tau_max - tau;
-    double w = 0.5 * (double)n / rate;
-    int last_window = 0;
-    if (w >= remaining) {
-      w = remaining;
-      last_window = 1;
+  while (tau < tau_max && ncoll < max_coll) {
+    if (++k > DSMC_CELLS_RUN) { /* a long run of rejections: its last candidate's time */
+      tau += gsl_ran_gamma(r, (double)(k - 1), 1.0) / (beta_sigma * c->total);
+      ncand += k - 1;
+      k = 1;
+      if (tau >= tau_max) {
+        tau = tau_max;
+        k = 0;
+        break;
+      }
     }
-    uint64_t K = gsl_ran_poisson(r, rate * w), k = 0;
-    int stop = 0;
-    while (k < K) {
-      k++;
-      /* the level */
-      double u = dsmc_rng_u01(r) * c->total;
-      int idx = 0; /* rate[idx] is level idx - 1 */
-      while (idx < c->levels && u >= c->rate[idx]) u -= c->rate[idx++];
-      const int l = idx - 1;
-      size_t i = dsmc_rng_index(r, n), j;
-      double *v1 = v + i * d;
-      if (l < 0) {
-        j = dsmc_rng_index(r, n);
-      } else {
-        const dsmc_cell_level *lv = &c->lv[l];
-        uint64_t key;
-        if (dsmc__cells_key(c, l, v1, &key)) continue; /* cannot happen: i is filed */
-        long s = dsmc__cells_find(c, l, dsmc__cells_neighbour(c, key, (int)dsmc_rng_index(r, three_d)));
-        if (s < 0) continue;
-        uint32_t slot = (uint32_t)dsmc_rng_index(r, lv->cmax);
-        if (slot >= lv->cell[s].count) continue;
-        j = lv->cell[s].member[slot];
-      }
-      if (j == i) continue;
-      double *v2 = v + j * d;
-      double g[DSMC_MAX_DIM], g2 = 0;
-      for (int x = 0; x < d; x++) {
-        g[x] = v1[x] - v2[x];
-        g2 += g[x] * g[x];
-      }
-      if (g2 < gcut2) continue; /* below the cut-off: rate 0 */
-      double W = c->prefix[dsmc__cells_depth(c, v1, v2) + 1];
-      double gnu = pow_g(g2, nu);
-      over += gnu > W;
-      if (dsmc_rng_u01(r) * W >= gnu) continue;
-      double dv[DSMC_MAX_DIM];
-      gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
-      dsmc_apply_kick(v1, v2, dv, d);
-      ncoll++;
-      double a2 = 0, b2 = 0;
-      for (int x = 0; x < d; x++) {
-        a2 += v1[x] * v1[x];
-        b2 += v2[x] * v2[x];
-      }
-      if (a2 > vmax * vmax || b2 > vmax * vmax) vmax = sqrt(a2 > b2 ? a2 : b2);
-      st = dsmc__cells_moved(c, (uint32_t)i, v1);
-      if (!st) st = dsmc__cells_moved(c, (uint32_t)j, v2);
-      if (st == DSMC_ERANGE) { /* a speed beyond the cell keys: rebuild */
-        double gcut = c->gcut;
-        dsmc__cells_free(c);
-        st = dsmc__cells_init(c, v, n, d, nu, gcut, job->v0);
-        stop = 1;
-      }
-      if (st) break;
-      if (c->rates_changed) {
-        dsmc__cells_rates(c);
-        stop = 1;
-      }
-      if (ncoll >= max_coll) stop = 1;
-      if (stop) break;
-    }
-    ncand += k;
-    if (stop || st) {
-      tau += time_of_kth(r, k, K, w);
+    size_t i, j;
+    double u = dsmc_rng_u01(r) * c->total;
+    if (u < c->rate_all) { /* level -1: any distinct pair */
+      i = dsmc_rng_index(r, n);
+      j = dsmc_rng_index(r, n - 1);
+      j += j >= i;
     } else {
-      tau += w;
-      if (last_window) tau = tau_max;
+      u -= c->rate_all;
+      int l = 0;
+      while (l < c->levels - 1 && u >= c->rate[l]) u -= c->rate[l++];
+      if (!c->lv[l].weight || !pair_at_level(&c->lv[l], r, &i, &j)) continue;
     }
+    double *v1 = v + i * d, *v2 = v + j * d;
+    double g[DSMC_MAX_DIM], g2 = 0;
+    for (int x = 0; x < d; x++) {
+      g[x] = v1[x] - v2[x];
+      g2 += g[x] * g[x];
+    }
+    if (g2 < gcut2) continue; /* below the cut-off: rate 0 */
+    uint64_t ui[DSMC_CELLS_MAX_DIM], uj[DSMC_CELLS_MAX_DIM];
+    if (dsmc__cells_fine(c, v1, ui) || dsmc__cells_fine(c, v2, uj)) {
+      st = DSMC_ERANGE; /* cannot happen: both are filed */
+      break;
+    }
+    double W = dsmc__cells_bound(c, ui, uj);
+    double gnu = pow_g(g2, nu);
+    over += gnu > W;
+    if (dsmc_rng_u01(r) * W >= gnu) continue;
+    /* accepted: its time, the k-th candidate at the current rate */
+    double wait = (k == 1 ? -log(dsmc_rng_u01_pos(r)) : gsl_ran_gamma(r, (double)k, 1.0)) /
+                  (beta_sigma * c->total);
+    ncand += k;
+    k = 0;
+    if (tau + wait >= tau_max) {
+      tau = tau_max;
+      break;
+    }
+    tau += wait;
+    double dv[DSMC_MAX_DIM];
+    gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
+    dsmc_apply_kick(v1, v2, dv, d);
+    ncoll++;
+    double a2 = 0, b2 = 0;
+    for (int x = 0; x < d; x++) {
+      a2 += v1[x] * v1[x];
+      b2 += v2[x] * v2[x];
+    }
+    if (a2 > vmax * vmax || b2 > vmax * vmax) vmax = sqrt(a2 > b2 ? a2 : b2);
+    uint64_t ni[DSMC_CELLS_MAX_DIM], nj[DSMC_CELLS_MAX_DIM];
+    st = dsmc__cells_fine(c, v1, ni);
+    if (!st) st = dsmc__cells_fine(c, v2, nj);
+    if (!st) st = dsmc__cells_moved(c, (uint32_t)i, ui, ni, (uint32_t)j, uj, nj);
+    if (st) break; /* a speed beyond the keys, or no memory: the caller rebuilds */
   }
+  ncand += k;
   job->tau = tau;
   job->ncoll = ncoll;
   job->ncand += ncand;

@@ -1,142 +1,274 @@
-/* The cell hierarchy for nu < 0: building, keys, moving a particle
- * (pairsel-cells.h has the thinning argument). */
+/* The shifted-grid hierarchy for nu < 0: building, filing a particle,
+ * buckets of cells by count (pairsel-cells.h has the thinning argument). */
 #include "pairsel-cells.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-static int rehash(dsmc_cell_level *lv, size_t size) {
+static inline int grid_of(const dsmc_cells *c, uint64_t key) {
+  return (int)(key & (uint64_t)(c->grids - 1));
+}
+
+/* The cell now at table index t moved there: its members and its bucket follow. */
+static void relocated(const dsmc_cells *c, dsmc_cell_level *lv, size_t t) {
+  dsmc_cell *cl = &lv->cell[t];
+  const int G = grid_of(c, cl->key);
+  const uint32_t *m = dsmc__cell_members(cl);
+  for (uint32_t k = 0; k < cl->count; k++) lv->slot[(size_t)m[k] * c->grids + G].where = (uint32_t)t;
+  if (cl->count >= 2) lv->bucket[dsmc__cells_bucket(cl->count)].cell[cl->bpos] = (uint32_t)t;
+}
+
+static int rehash(const dsmc_cells *c, dsmc_cell_level *lv, size_t size) {
   dsmc_cell *old = lv->cell;
   size_t oldsize = old ? lv->mask + 1 : 0;
+  if (size > (size_t)UINT32_MAX + 1) return DSMC_ENOMEM;
   dsmc_cell *cell = malloc(size * sizeof *cell);
   if (!cell) return DSMC_ENOMEM;
   for (size_t s = 0; s < size; s++) cell[s] = (dsmc_cell){.key = DSMC_CELL_FREE};
+  lv->cell = cell;
+  lv->mask = size - 1;
   for (size_t s = 0; s < oldsize; s++) {
     if (old[s].key == DSMC_CELL_FREE) continue;
     size_t t = dsmc__cells_slot(old[s].key, size - 1);
     while (cell[t].key != DSMC_CELL_FREE) t = (t + 1) & (size - 1);
     cell[t] = old[s];
+    relocated(c, lv, t);
   }
-  lv->cell = cell;
-  lv->mask = size - 1;
-  /* particles name their cell by table index: follow the move */
-  if (oldsize)
-    for (size_t s = 0; s < size; s++)
-      for (uint32_t k = 0; k < cell[s].count; k++) lv->where[cell[s].member[k]] = (uint32_t)s;
   free(old);
   return 0;
 }
 
-/* The cell with `key` at level l, created if absent; -1 when out of memory. */
-static long find_or_add(dsmc_cells *c, int l, uint64_t key) {
-  dsmc_cell_level *lv = &c->lv[l];
-  if (2 * (lv->used + 1) > lv->mask + 1 && rehash(lv, 2 * (lv->mask + 1))) return -1;
+/* The table index of the cell with `key`, created (empty) if absent; -1 when out of memory. */
+static long find_or_add(const dsmc_cells *c, dsmc_cell_level *lv, uint64_t key) {
   size_t s = dsmc__cells_slot(key, lv->mask);
   for (;; s = (s + 1) & lv->mask) {
     if (lv->cell[s].key == key) return (long)s;
     if (lv->cell[s].key == DSMC_CELL_FREE) break;
   }
-  lv->cell[s].key = key;
+  if (2 * (lv->used + 1) > lv->mask + 1) { /* load <= 1/2 */
+    if (rehash(c, lv, 2 * (lv->mask + 1))) return -1;
+    for (s = dsmc__cells_slot(key, lv->mask); lv->cell[s].key != DSMC_CELL_FREE;)
+      s = (s + 1) & lv->mask;
+  }
+  lv->cell[s] = (dsmc_cell){.key = key, .cap = DSMC_CELL_INLINE};
   lv->used++;
   return (long)s;
 }
 
-static int file_in(dsmc_cells *c, int l, uint32_t i, long s) {
-  dsmc_cell_level *lv = &c->lv[l];
-  dsmc_cell *cl = &lv->cell[s];
-  if (cl->count == cl->alloc) {
-    uint32_t alloc = cl->alloc ? 2 * cl->alloc : 4;
-    uint32_t *m = realloc(cl->member, alloc * sizeof *m);
+/* Removes the (empty) cell at s, shifting later cells of its probe run back. */
+static void remove_cell(const dsmc_cells *c, dsmc_cell_level *lv, size_t s) {
+  if (lv->cell[s].cap > DSMC_CELL_INLINE) free(lv->cell[s].m.heap);
+  for (size_t t = (s + 1) & lv->mask;; t = (t + 1) & lv->mask) {
+    uint64_t key = lv->cell[t].key;
+    if (key == DSMC_CELL_FREE) break;
+    size_t home = dsmc__cells_slot(key, lv->mask);
+    /* the entry at t may move to s unless its home lies cyclically in (s, t] */
+    int stays = s < t ? (home > s && home <= t) : (home > s || home <= t);
+    if (stays) continue;
+    lv->cell[s] = lv->cell[t];
+    relocated(c, lv, s);
+    s = t;
+  }
+  lv->cell[s] = (dsmc_cell){.key = DSMC_CELL_FREE};
+  lv->used--;
+}
+
+static int bucket_push(dsmc_cell_level *lv, int b, uint32_t t) {
+  dsmc_cell_bucket *bk = &lv->bucket[b];
+  if (bk->size == bk->alloc) {
+    uint32_t alloc = bk->alloc ? 2 * bk->alloc : 16;
+    uint32_t *m = realloc(bk->cell, alloc * sizeof *m);
     if (!m) return DSMC_ENOMEM;
-    cl->member = m;
-    cl->alloc = alloc;
+    bk->cell = m;
+    bk->alloc = alloc;
   }
-  lv->where[i] = (uint32_t)s;
-  lv->pos[i] = cl->count;
-  cl->member[cl->count++] = i;
-  if (cl->count > lv->cmax) {
-    lv->cmax = cl->count;
-    c->rates_changed = 1;
-  }
+  lv->cell[t].bpos = bk->size;
+  bk->cell[bk->size++] = t;
+  lv->nonempty[b / 64] |= (uint64_t)1 << (b % 64);
+  lv->weight += dsmc__cells_bucket_bound(b);
   return 0;
 }
 
-void dsmc__cells_rates(dsmc_cells *c) {
-  const double n = (double)c->n, nb = n / (2 * (n - 1));
-  double three_d = c->d == 1 ? 3 : c->d == 2 ? 9 : 27;
-  c->rate[0] = c->w_all * n * nb;
-  c->total = c->rate[0];
-  for (int l = 0; l < c->levels; l++) {
-    c->rate[l + 1] = c->lv[l].w * three_d * (double)c->lv[l].cmax * nb;
-    c->total += c->rate[l + 1];
-  }
-  c->rates_changed = 0;
+static void bucket_pop(dsmc_cell_level *lv, int b, uint32_t t) {
+  dsmc_cell_bucket *bk = &lv->bucket[b];
+  uint32_t last = bk->cell[--bk->size], at = lv->cell[t].bpos;
+  bk->cell[at] = last;
+  lv->cell[last].bpos = at;
+  if (!bk->size) lv->nonempty[b / 64] &= ~((uint64_t)1 << (b % 64));
+  lv->weight -= dsmc__cells_bucket_bound(b);
 }
 
-int dsmc__cells_moved(dsmc_cells *c, uint32_t i, const double *u) {
-  for (int l = 0; l < c->levels; l++) {
+/* Cell t's count changed from `from` to `to`: its bucket follows. */
+static int recount(dsmc_cell_level *lv, uint32_t t, uint32_t from, uint32_t to) {
+  int bf = from >= 2 ? dsmc__cells_bucket(from) : -1, bt = to >= 2 ? dsmc__cells_bucket(to) : -1;
+  if (bf == bt) return 0;
+  if (bf >= 0) bucket_pop(lv, bf, t);
+  return bt >= 0 ? bucket_push(lv, bt, t) : 0;
+}
+
+static int file_in(dsmc_cells *c, dsmc_cell_level *lv, int G, uint32_t i, uint64_t key) {
+  long s = find_or_add(c, lv, key);
+  if (s < 0) return DSMC_ENOMEM;
+  dsmc_cell *cl = &lv->cell[s];
+  if (cl->count == cl->cap) {
+    uint32_t cap = 2 * cl->cap;
+    uint32_t *m = cl->cap > DSMC_CELL_INLINE ? realloc(cl->m.heap, cap * sizeof *m)
+                                             : malloc(cap * sizeof *m);
+    if (!m) return DSMC_ENOMEM;
+    if (cl->cap == DSMC_CELL_INLINE) memcpy(m, cl->m.in, sizeof cl->m.in);
+    cl->m.heap = m;
+    cl->cap = cap;
+  }
+  dsmc_cell_slot *sl = &lv->slot[(size_t)i * c->grids + G];
+  sl->where = (uint32_t)s;
+  sl->pos = cl->count;
+  dsmc__cell_members(cl)[cl->count++] = i;
+  return recount(lv, (uint32_t)s, cl->count - 1, cl->count);
+}
+
+static int file_out(dsmc_cells *c, dsmc_cell_level *lv, int G, uint32_t i) {
+  const dsmc_cell_slot sl = lv->slot[(size_t)i * c->grids + G];
+  dsmc_cell *cl = &lv->cell[sl.where];
+  uint32_t *m = dsmc__cell_members(cl);
+  uint32_t last = m[--cl->count]; /* swap-remove */
+  m[sl.pos] = last;
+  lv->slot[(size_t)last * c->grids + G].pos = sl.pos;
+  int st = recount(lv, sl.where, cl->count + 1, cl->count);
+  if (!cl->count) remove_cell(c, lv, sl.where);
+  return st;
+}
+
+static void level_rate(dsmc_cells *c, int l) {
+  c->rate[l] = c->lv[l].w * (double)c->lv[l].weight / (2 * ((double)c->n - 1));
+}
+
+static void total_rate(dsmc_cells *c) {
+  double t = c->rate_all;
+  for (int l = 0; l < c->levels; l++) t += c->rate[l];
+  c->total = t;
+}
+
+/* The grids of each level where a particle's cell changed (bit G of
+ * changed[l]); returns the coarsest level that may have changed (the
+ * coarser ones did not). */
+static int changes(const dsmc_cells *c, const uint64_t *uo, const uint64_t *un, int *changed) {
+  const int mask = c->grids - 1;
+  int l = c->levels - 1;
+  /* finest first: once the offset-0 cell of a level is unchanged in every
+   * coordinate, no coarser boundary (all multiples of its side) was crossed */
+  for (; l >= 0; l--) {
+    const int s = c->lv[l].shift;
+    const uint64_t half = (uint64_t)1 << (s - 1);
+    int ch0 = 0, ch1 = 0;
+    for (int x = 0; x < c->d; x++) {
+      ch0 |= ((uo[x] >> s) != (un[x] >> s)) << x;
+      ch1 |= (((uo[x] + half) >> s) != ((un[x] + half) >> s)) << x;
+    }
+    int m = 0;
+    for (int G = 0; G <= mask; G++) m |= (((ch0 & ~G) | (ch1 & G)) & mask ? 1 : 0) << G;
+    changed[l] = m;
+    if (!ch0) break;
+  }
+  return l < 0 ? 0 : l;
+}
+
+/* Brings the lines a refiling will touch into the cache, all at once, so
+ * that their misses overlap: the particle's slots (stage 0), then its old
+ * cells and the new cells' home entries (stage 1). */
+static void prefetch_moves(const dsmc_cells *c, uint32_t i, const uint64_t *un, int from,
+                           const int *changed, int stage) {
+  for (int l = from; l < c->levels; l++) {
+    if (!changed[l]) continue;
+    const dsmc_cell_level *lv = &c->lv[l];
+    const dsmc_cell_slot *sl = &lv->slot[(size_t)i * c->grids];
+    if (stage == 0) {
+      __builtin_prefetch(sl, 1);
+      continue;
+    }
+    for (int G = 0; G < c->grids; G++)
+      if (changed[l] >> G & 1) {
+        __builtin_prefetch(&lv->cell[sl[G].where], 1);
+        __builtin_prefetch(&lv->cell[dsmc__cells_slot(dsmc__cells_key(c, l, G, un), lv->mask)], 1);
+      }
+  }
+}
+
+static int refile(dsmc_cells *c, uint32_t i, const uint64_t *un, int from, const int *changed) {
+  int st = 0;
+  for (int l = from; l < c->levels && !st; l++) {
+    if (!changed[l]) continue;
     dsmc_cell_level *lv = &c->lv[l];
-    uint64_t key;
-    if (dsmc__cells_key(c, l, u, &key)) return DSMC_ERANGE;
-    dsmc_cell *old = &lv->cell[lv->where[i]];
-    if (old->key == key) continue; /* unchanged at this level */
-    uint32_t last = old->member[--old->count]; /* swap-remove */
-    old->member[lv->pos[i]] = last;
-    lv->pos[last] = lv->pos[i];
-    long s = find_or_add(c, l, key);
-    if (s < 0) return DSMC_ENOMEM;
-    int st = file_in(c, l, i, s);
-    if (st) return st;
+    for (int G = 0; G < c->grids && !st; G++) {
+      if (!(changed[l] >> G & 1)) continue;
+      st = file_out(c, lv, G, i);
+      if (!st) st = file_in(c, lv, G, i, dsmc__cells_key(c, l, G, un));
+    }
+    level_rate(c, l);
   }
-  return 0;
+  return st;
+}
+
+int dsmc__cells_moved(dsmc_cells *c, uint32_t i, const uint64_t *uoi, const uint64_t *uni,
+                      uint32_t j, const uint64_t *uoj, const uint64_t *unj) {
+  int chi[DSMC_CELLS_MAX_LEVELS], chj[DSMC_CELLS_MAX_LEVELS];
+  int fi = changes(c, uoi, uni, chi), fj = changes(c, uoj, unj, chj);
+  prefetch_moves(c, i, uni, fi, chi, 0);
+  prefetch_moves(c, j, unj, fj, chj, 0);
+  prefetch_moves(c, i, uni, fi, chi, 1);
+  prefetch_moves(c, j, unj, fj, chj, 1);
+  int st = refile(c, i, uni, fi, chi);
+  if (!st) st = refile(c, j, unj, fj, chj);
+  total_rate(c);
+  return st;
 }
 
 int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu, double gcut,
                      double v0) {
   memset(c, 0, sizeof *c);
-  if (d > DSMC_CELLS_MAX_DIM || !(gcut > 0) || !(v0 > 0) || !(nu < 0)) return DSMC_EINVAL;
+  if (d < 1 || d > DSMC_CELLS_MAX_DIM || !(gcut > 0) || !(v0 > 0) || !(nu < 0) || n < 2 ||
+      n >= ((size_t)1 << 31))
+    return DSMC_EINVAL;
   c->n = n;
   c->d = d;
+  c->grids = 1 << d;
   c->nu = nu;
   c->gcut = gcut;
   /* the internal v0 drifts by up to a few per cent between rebuilds */
   c->gcut_lo = 0.9 * gcut * v0;
-  const double h0 = 1.0; /* internal thermal speed */
-  /* L + 1 = ceil(log2(h0 / gcut_lo)): h_(L+1) <= gcut_lo < h_L */
-  int levels = (int)ceil(log2(h0 / c->gcut_lo));
-  if (levels < 1) levels = 1;
-  if (levels > DSMC_CELLS_MAX_LEVELS) return DSMC_ERANGE;
-  c->levels = levels;
-  c->w_all = pow(h0, nu);
-  c->prefix[0] = c->w_all;
-  for (int l = 0; l < levels; l++) {
-    double h = ldexp(h0, -l);
-    c->lv[l].inv_h = 1 / h;
-    c->lv[l].w = l == levels - 1 ? pow(c->gcut_lo, nu) : pow(0.5 * h, nu);
-    c->prefix[l + 1] = c->prefix[l] + c->lv[l].w;
+  /* r_l = 2^-l; L is the smallest level with r_(L+1) <= gcut_lo */
+  int L = (int)ceil(-log2(c->gcut_lo)) - 1;
+  if (L < 0) L = 0;
+  c->bits = d == 1 ? 52 : d == 2 ? 31 : 20;
+  if (L + 1 > DSMC_CELLS_MAX_LEVELS || L > c->bits - 3) return DSMC_ERANGE;
+  c->levels = L + 1;
+  c->scale = ldexp(1, L);
+  c->bias = (uint64_t)1 << (c->bits - 1);
+  /* U + the largest grid offset (2^L) must stay below 2^bits */
+  c->umax = (double)(c->bias - ((uint64_t)1 << L));
+  c->w_all = 1; /* r_0 = 1 */
+  for (int l = 0; l <= L; l++) {
+    c->lv[l].shift = L - l + 1;
+    c->lv[l].w = l == L ? pow(c->gcut_lo, nu) : pow(ldexp(1, -(l + 1)), nu);
   }
-  for (int l = 0; l < levels; l++) {
+  c->rate_all = c->w_all * (double)n / 2;
+  uint64_t *U = malloc(n * d * sizeof *U);
+  int st = U ? 0 : DSMC_ENOMEM;
+  for (size_t i = 0; i < n && !st; i++) st = dsmc__cells_fine(c, v + i * d, U + i * d);
+  for (int l = 0; l <= L && !st; l++) {
     dsmc_cell_level *lv = &c->lv[l];
-    lv->where = malloc(n * sizeof *lv->where);
-    lv->pos = malloc(n * sizeof *lv->pos);
-    size_t size = 64; /* grows with the cells (load <= 1/2) */
-    if (!lv->where || !lv->pos || rehash(lv, size)) {
-      dsmc__cells_free(c);
-      return DSMC_ENOMEM;
-    }
-    for (size_t i = 0; i < n; i++) {
-      uint64_t key;
-      int st = dsmc__cells_key(c, l, v + i * d, &key);
-      long s = st ? -1 : find_or_add(c, l, key);
-      if (!st && s < 0) st = DSMC_ENOMEM;
-      if (!st) st = file_in(c, l, (uint32_t)i, s);
-      if (st) {
-        dsmc__cells_free(c);
-        return st;
-      }
-    }
+    lv->slot = malloc(n * c->grids * sizeof *lv->slot);
+    st = lv->slot ? rehash(c, lv, 64) : DSMC_ENOMEM;
+    for (int G = 0; G < c->grids && !st; G++)
+      for (size_t i = 0; i < n && !st; i++)
+        st = file_in(c, lv, G, (uint32_t)i, dsmc__cells_key(c, l, G, U + i * d));
+    level_rate(c, l);
   }
-  dsmc__cells_rates(c);
+  free(U);
+  if (st) {
+    dsmc__cells_free(c);
+    return st;
+  }
+  total_rate(c);
   return 0;
 }
 
@@ -144,10 +276,56 @@ void dsmc__cells_free(dsmc_cells *c) {
   for (int l = 0; l < DSMC_CELLS_MAX_LEVELS; l++) {
     dsmc_cell_level *lv = &c->lv[l];
     if (lv->cell)
-      for (size_t s = 0; s <= lv->mask; s++) free(lv->cell[s].member);
+      for (size_t s = 0; s <= lv->mask; s++)
+        if (lv->cell[s].key != DSMC_CELL_FREE && lv->cell[s].cap > DSMC_CELL_INLINE)
+          free(lv->cell[s].m.heap);
+    for (int b = 0; b < DSMC_CELLS_BUCKETS; b++) free(lv->bucket[b].cell);
     free(lv->cell);
-    free(lv->where);
-    free(lv->pos);
+    free(lv->slot);
   }
   memset(c, 0, sizeof *c);
+}
+
+long dsmc__cells_check(const dsmc_cells *c, const double *v) {
+  long bad = 0;
+  const int d = c->d;
+  for (int l = 0; l < c->levels; l++) {
+    const dsmc_cell_level *lv = &c->lv[l];
+    size_t cells = 0, members = 0;
+    uint64_t weight = 0;
+    for (size_t t = 0; t <= lv->mask; t++) {
+      const dsmc_cell *cl = &lv->cell[t];
+      if (cl->key == DSMC_CELL_FREE) continue;
+      cells++;
+      members += cl->count;
+      bad += cl->count == 0 || cl->count > cl->cap;
+      if (cl->count >= 2) {
+        int b = dsmc__cells_bucket(cl->count);
+        weight += dsmc__cells_bucket_bound(b);
+        bad += cl->bpos >= lv->bucket[b].size || lv->bucket[b].cell[cl->bpos] != t;
+        bad += (uint64_t)cl->count * (cl->count - 1) > dsmc__cells_bucket_bound(b);
+      }
+    }
+    for (int b = 0; b < DSMC_CELLS_BUCKETS; b++)
+      bad += !(lv->nonempty[b / 64] >> (b % 64) & 1) != !lv->bucket[b].size;
+    bad += cells != lv->used || members != c->n * c->grids || weight != lv->weight;
+    bad += c->rate[l] != lv->w * (double)lv->weight / (2 * ((double)c->n - 1));
+    for (size_t i = 0; i < c->n; i++) {
+      uint64_t U[DSMC_CELLS_MAX_DIM];
+      if (dsmc__cells_fine(c, v + i * d, U)) {
+        bad++;
+        continue;
+      }
+      for (int G = 0; G < c->grids; G++) {
+        const dsmc_cell_slot sl = lv->slot[i * c->grids + G];
+        const dsmc_cell *cl = &lv->cell[sl.where];
+        bad += sl.where > lv->mask || cl->key != dsmc__cells_key(c, l, G, U) ||
+               sl.pos >= cl->count || dsmc__cell_members_c(cl)[sl.pos] != i;
+      }
+    }
+  }
+  double t = c->rate_all;
+  for (int l = 0; l < c->levels; l++) t += c->rate[l];
+  bad += fabs(t - c->total) > 1e-12 * t;
+  return bad;
 }

@@ -1,25 +1,36 @@
-/* Pair selection for nu < 0 with a cut-off, by a hierarchy of velocity
- * cells (not installed).
+/* Pair selection for nu < 0 with a cut-off, by a hierarchy of shifted
+ * velocity grids (not installed).
  *
- * Levels l = 0..L cut velocity space into cubes of side h_l = h_0 2^-l; two
- * particles are neighbours at level l when their cell indices differ by at
- * most 1 in every coordinate, which every pair with g < h_l is.  Neighbours
- * at level l are neighbours at every coarser level, so a pair's neighbour
- * levels are 0..m for some m >= -1.  Level -1 is all pairs.  Bounds:
- *     w_-1 = h_0^nu,  w_l = h_(l+1)^nu (l < L),  w_L = gcut_lo^nu,
- * with h_(L+1) <= gcut_lo <= gcut (the cut-off in internal units).  A pair
- * with h_(l+1) <= g < h_l is a neighbour at levels 0..l, so
- *     W = w_-1 + sum_(l <= m) w_l >= g^nu   for every g >= gcut.
- * Level l proposes ordered pairs (i, j) with i uniform, j drawn from one of
- * the 3^d cells around i's (uniform) and a slot uniform in [0, Cmax_l)
- * (Cmax_l >= every cell's count; empty slot or j = i: rejected), i.e. with
- * probability 1 / (N 3^d Cmax_l) for each neighbour j; level -1 draws j
- * uniform in [0, N).  With level rates
- *     R_l = beta w_l N 3^d Cmax_l / (2 (N - 1)),  R_-1 = beta w_-1 N^2 / (2 (N - 1))
- * each neighbour pair gets intensity beta w_l / (N - 1) from level l, and a
- * pair with neighbour levels up to m gets beta W / (N - 1) in all.  Accepting
- * with g^nu / W when g >= gcut (and never below) thins that to exactly the
- * kernel's rate.  The rates change only when some Cmax_l must grow. */
+ * Levels l = 0..L have cells of side h_l = 2^(1-l) (internal units, v0 ~ 1)
+ * in 2^d grids, shifted by 0 or h_l / 2 in each coordinate.  Two velocities
+ * closer than r_l = h_l / 2 in every coordinate share a cell in at least one
+ * of the grids (per coordinate, the two grids' boundaries together are the
+ * multiples of h_l / 2, and an interval shorter than that crosses at most
+ * one of them).  mult_l(i, j) counts the grids at level l where i and j
+ * share a cell; it is > 0 whenever g < r_l, and mult_(l+1) > 0 implies
+ * mult_l > 0.  Level -1 is all pairs.  Bounds:
+ *     w_-1 = r_0^nu,  w_l = r_(l+1)^nu (l < L),  w_L = gcut_lo^nu,
+ * with r_(L+1) <= gcut_lo <= gcut (the cut-off in internal units), so that
+ *     W(i, j) = w_-1 + sum_l w_l mult_l(i, j) >= g^nu   for every g >= gcut
+ * (the deepest l with g < r_l has g >= r_(l+1), or g >= gcut_lo at l = L).
+ *
+ * Proposals: level -1 draws an ordered distinct pair uniformly, at rate
+ * w_-1 N (N - 1) / (2 (N - 1)); level l draws an ordered pair sharing a cell
+ * of one of its grids uniformly among all such (grid, pair) choices: a cell
+ * with probability n_c (n_c - 1) / P_l, then two distinct members.  Cells are
+ * kept in buckets by count (exact up to 63, then 8 per binade), so that a
+ * bucket is drawn by its total bound, a cell uniformly in it, and accepted
+ * with n_c (n_c - 1) / max_bucket (>= 0.79): P_l is the sum of the bucket
+ * bounds, an integer kept exactly, and level l's rate is w_l P_l / (2 (N - 1)).
+ * Each unordered pair then gets intensity beta W(i, j) / (N - 1); accepting
+ * with g^nu / W (never below the cut) thins it to exactly the kernel's rate.
+ * The rates change with every refiling, so time advances by the exact
+ * Gamma-distributed wait of each accepted candidate (collide-cells.c).
+ *
+ * A velocity's cells come from one integer per coordinate, its fine
+ * coordinate U = floor(v / r_L) + bias (r_L a power of two: exact), so that
+ * the cell in grid offset o at level l is (U + o 2^(s_l - 1)) >> s_l with
+ * s_l = L - l + 1, and the whole hierarchy needs one conversion per axis. */
 #ifndef DSMC_PAIRSEL_CELLS_H
 #define DSMC_PAIRSEL_CELLS_H
 
@@ -31,76 +42,118 @@
 
 #define DSMC_CELLS_MAX_LEVELS 24
 #define DSMC_CELLS_MAX_DIM 3
+#define DSMC_CELLS_BUCKETS 270 /* counts 2 .. 2^32 - 1 */
 #define DSMC_CELL_FREE UINT64_MAX /* key of an unused table entry */
+#define DSMC_CELL_INLINE 4        /* members kept in the cell itself up to this many */
 
 typedef struct dsmc_cell {
-  uint64_t key;     /* packed cell coordinates; DSMC_CELL_FREE when unused */
-  uint32_t count, alloc;
-  uint32_t *member;
+  uint64_t key;   /* grid (low d bits) and packed cell coordinates; DSMC_CELL_FREE when unused */
+  uint32_t count; /* members; a cell with none is removed */
+  uint32_t cap;   /* member capacity: DSMC_CELL_INLINE (inline) or that of `heap` */
+  uint32_t bpos;  /* position in its bucket (count >= 2) */
+  union {
+    uint32_t in[DSMC_CELL_INLINE];
+    uint32_t *heap;
+  } m;
 } dsmc_cell;
 
+typedef struct dsmc_cell_slot {
+  uint32_t where; /* table index of the particle's cell in this grid */
+  uint32_t pos;   /* its place among that cell's members */
+} dsmc_cell_slot;
+
+typedef struct dsmc_cell_bucket {
+  uint32_t size, alloc;
+  uint32_t *cell; /* table indices */
+} dsmc_cell_bucket;
+
 typedef struct dsmc_cell_level {
-  double inv_h;     /* 1 / h_l */
-  double w;         /* w_l */
-  uint32_t cmax;    /* >= every cell's count */
-  size_t mask;      /* hash table size - 1 */
-  size_t used;      /* cells in the table */
-  dsmc_cell *cell;  /* open addressing, linear probing */
-  uint32_t *where;  /* cell of each particle (index in `cell`) */
-  uint32_t *pos;    /* its slot in that cell's member array */
+  int shift;       /* s_l: a cell is 2^s_l fine units wide */
+  double w;        /* w_l */
+  uint64_t weight; /* P_l = sum over non-empty buckets of size x bound */
+  size_t mask;     /* hash table size - 1 */
+  size_t used;     /* cells in the table (all non-empty) */
+  dsmc_cell *cell; /* open addressing, linear probing, deletion by backward shift */
+  dsmc_cell_slot *slot; /* particle i, grid G: slot[i * grids + G] */
+  uint64_t nonempty[(DSMC_CELLS_BUCKETS + 63) / 64]; /* buckets with size > 0 */
+  dsmc_cell_bucket bucket[DSMC_CELLS_BUCKETS];
 } dsmc_cell_level;
 
 typedef struct dsmc_cells {
   size_t n;
-  int d, levels;    /* levels = L + 1 */
+  int d, levels, grids; /* levels = L + 1, grids = 2^d */
+  int bits;             /* bits per coordinate in a key */
   double nu;
-  double gcut;      /* cut-off in units of v0, as given */
-  double gcut_lo;   /* internal cut-off at build time x 0.9: the deepest bound is
-                     * gcut_lo^nu, valid while gcut v0 >= gcut_lo */
-  double w_all;     /* w_-1 */
-  double prefix[DSMC_CELLS_MAX_LEVELS + 1]; /* prefix[m + 1] = w_-1 + sum_(l <= m) w_l */
-  double rate[DSMC_CELLS_MAX_LEVELS + 1];   /* R_l / beta, index l + 1 */
-  double total;     /* sum of rate[] */
-  int rates_changed;
+  double gcut;          /* cut-off in units of v0, as given */
+  double gcut_lo;       /* internal cut-off at build time x 0.9: the deepest bound is
+                         * gcut_lo^nu, valid while gcut v0 >= gcut_lo */
+  double scale;         /* 1 / r_L: fine units per internal velocity unit */
+  double umax;          /* |floor(v scale)| must stay below this */
+  uint64_t bias;
+  double w_all;         /* w_-1 */
+  double rate_all;      /* level -1's rate / beta */
+  double rate[DSMC_CELLS_MAX_LEVELS]; /* level l's rate / beta */
+  double total;         /* sum of the rates / beta */
   dsmc_cell_level lv[DSMC_CELLS_MAX_LEVELS];
 } dsmc_cells;
 
-/* Builds the levels for the velocities v (n x d, d <= 3, 2 <= n < 2^32),
+/* Builds the levels for the velocities v (n x d, d <= 3, 2 <= n < 2^31),
  * for cut-off gcut (units of v0, > 0) at internal thermal speed v0.  Returns 0, DSMC_ENOMEM or
  * DSMC_ERANGE (velocities too large for the cell keys, or not finite). */
 int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu, double gcut,
                      double v0);
 void dsmc__cells_free(dsmc_cells *c);
 
-/* Particle i's velocity changed to u: refiles it at every level where its
- * cell changed.  Returns 0, DSMC_ENOMEM or DSMC_ERANGE (then rebuild). */
-int dsmc__cells_moved(dsmc_cells *c, uint32_t i, const double *u);
-/* Recomputes the level rates after some cmax grew. */
-void dsmc__cells_rates(dsmc_cells *c);
+/* Particles i and j (a collision) moved from fine coordinates uoi, uoj to
+ * uni, unj: refiles them in every grid where their cell changed and updates
+ * the rates.  0 or DSMC_ENOMEM. */
+int dsmc__cells_moved(dsmc_cells *c, uint32_t i, const uint64_t *uoi, const uint64_t *uni,
+                      uint32_t j, const uint64_t *uoj, const uint64_t *unj);
 
-/* Bits per coordinate in a key; at most 40, so that index + bias is exact in a double. */
-static inline int dsmc__cells_bits(int d) { return d == 1 ? 40 : 63 / d; }
+/* Inconsistencies between the structure and the velocities v (for tests):
+ * filing, member slots, counts, buckets, weights, rates.  0 when all agree. */
+long dsmc__cells_check(const dsmc_cells *c, const double *v);
 
-/* Cell key of velocity u at level l; 0 on success, DSMC_ERANGE outside the key range. */
-static inline int dsmc__cells_key(const dsmc_cells *c, int l, const double *u, uint64_t *key) {
-  const int bits = dsmc__cells_bits(c->d);
-  const double bias = (double)((uint64_t)1 << (bits - 1));
-  uint64_t k = 0;
+/* Fine coordinates of velocity u; 0, or DSMC_ERANGE outside the key range. */
+static inline int dsmc__cells_fine(const dsmc_cells *c, const double *u, uint64_t *U) {
   for (int x = 0; x < c->d; x++) {
-    double f = floor(u[x] * c->lv[l].inv_h) + bias;
-    /* room for the neighbours at -1 and +1 */
-    if (!(f >= 1 && f <= 2 * bias - 2)) return DSMC_ERANGE;
-    k |= (uint64_t)f << (bits * x);
+    double f = floor(u[x] * c->scale);
+    if (!(fabs(f) < c->umax)) return DSMC_ERANGE;
+    U[x] = (uint64_t)(int64_t)f + c->bias;
   }
-  *key = k;
   return 0;
 }
 
-/* The key of the cell at offset o (0 .. 3^d - 1) around `key`. */
-static inline uint64_t dsmc__cells_neighbour(const dsmc_cells *c, uint64_t key, int o) {
-  const int bits = dsmc__cells_bits(c->d);
-  for (int x = 0; x < c->d; x++, o /= 3) key += ((uint64_t)(o % 3) - 1) << (bits * x);
-  return key;
+/* Key of the cell of fine coordinates U in grid G at level l. */
+static inline uint64_t dsmc__cells_key(const dsmc_cells *c, int l, int G, const uint64_t *U) {
+  const int s = c->lv[l].shift;
+  const uint64_t half = (uint64_t)1 << (s - 1);
+  uint64_t k = (uint64_t)G;
+  for (int x = 0; x < c->d; x++)
+    k |= ((U[x] + ((G >> x) & 1) * half) >> s) << (c->d + c->bits * x);
+  return k;
+}
+
+/* mult_l: in how many grids of level l fine coordinates a and b share a cell. */
+static inline int dsmc__cells_mult(const dsmc_cells *c, int l, const uint64_t *a,
+                                   const uint64_t *b) {
+  const int s = c->lv[l].shift;
+  const uint64_t half = (uint64_t)1 << (s - 1);
+  int mult = 1;
+  for (int x = 0; x < c->d; x++)
+    mult *= ((a[x] >> s) == (b[x] >> s)) + (((a[x] + half) >> s) == ((b[x] + half) >> s));
+  return mult;
+}
+
+/* The pair's bound W = w_-1 + sum_l w_l mult_l (levels stop at the first mult_l = 0). */
+static inline double dsmc__cells_bound(const dsmc_cells *c, const uint64_t *a, const uint64_t *b) {
+  double W = c->w_all;
+  for (int l = 0; l < c->levels; l++) {
+    int mult = dsmc__cells_mult(c, l, a, b);
+    if (!mult) break;
+    W += mult * c->lv[l].w;
+  }
+  return W;
 }
 
 /* Fibonacci hashing: the high bits of key x 2^64/phi, folded down. */
@@ -109,25 +162,29 @@ static inline size_t dsmc__cells_slot(uint64_t key, size_t mask) {
   return (size_t)(h ^ (h >> 29) ^ (h >> 43)) & mask;
 }
 
-/* Index of the cell with `key` at level l, or -1 if it has none. */
-static inline long dsmc__cells_find(const dsmc_cells *c, int l, uint64_t key) {
-  const dsmc_cell_level *lv = &c->lv[l];
-  for (size_t s = dsmc__cells_slot(key, lv->mask);; s = (s + 1) & lv->mask) {
-    if (lv->cell[s].key == key) return (long)s;
-    if (lv->cell[s].key == DSMC_CELL_FREE) return -1;
-  }
+static inline uint32_t *dsmc__cell_members(dsmc_cell *cl) {
+  return cl->cap > DSMC_CELL_INLINE ? cl->m.heap : cl->m.in;
+}
+static inline const uint32_t *dsmc__cell_members_c(const dsmc_cell *cl) {
+  return cl->cap > DSMC_CELL_INLINE ? cl->m.heap : cl->m.in;
 }
 
-/* Deepest level m (-1 .. L) at which velocities a and b are neighbours. */
-static inline int dsmc__cells_depth(const dsmc_cells *c, const double *a, const double *b) {
-  int m = -1;
-  for (int l = 0; l < c->levels; l++) {
-    double ih = c->lv[l].inv_h;
-    for (int x = 0; x < c->d; x++)
-      if (fabs(floor(a[x] * ih) - floor(b[x] * ih)) > 1) return m;
-    m = l;
-  }
-  return m;
+/* Bucket of a cell with n >= 2 members: exact below 64, then 8 per binade. */
+static inline int dsmc__cells_bucket(uint32_t n) {
+  if (n < 64) return (int)n - 2;
+  int k = 31 - __builtin_clz(n); /* >= 6 */
+  return 62 + (k - 6) * 8 + (int)((n >> (k - 3)) & 7);
+}
+/* The largest count in bucket b. */
+static inline uint64_t dsmc__cells_bucket_nmax(int b) {
+  if (b < 62) return (uint64_t)b + 2;
+  int k = 6 + (b - 62) / 8, sub = (b - 62) % 8;
+  return ((uint64_t)(9 + sub) << (k - 3)) - 1;
+}
+/* Bucket b's bound n (n - 1) at its largest count. */
+static inline uint64_t dsmc__cells_bucket_bound(int b) {
+  uint64_t n = dsmc__cells_bucket_nmax(b);
+  return n * (n - 1);
 }
 
 #endif

@@ -31,7 +31,8 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
                  : dsmc__cells_init(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
     if (st) {
       ps->kind = DSMC_PAIRSEL_UNIFORM;
-      return st;
+      /* speeds beyond the cell keys: the uniform loop takes this batch */
+      return st == DSMC_ERANGE ? 0 : st;
     }
     ps->valid = 1;
   }
@@ -40,7 +41,9 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
                ? dsmc__collide_speedclass(&ps->sc, job, nu, sigma, beta_sigma, &ps->overbound)
                : dsmc__collide_cells(&ps->cells, job, nu, sigma, beta_sigma, &ps->overbound);
   if (st) release(ps);
-  return st;
+  /* a collision left a speed beyond the cell keys: the batch ends there,
+   * and the next one rebuilds */
+  return st == DSMC_ERANGE ? 0 : st;
 }
 
 void dsmc__pairsel_free(dsmc_pairsel *ps) {

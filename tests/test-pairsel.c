@@ -11,10 +11,12 @@
  *    error is mean / sqrt(count); tolerance 4.5 sigma).
  * 2. Domination, exhaustively over all pairs of 300 random velocities: the
  *    bound a pair is drawn with is >= g^nu (speed classes, nu = 0.5 .. 3, d = 3;
- *    cells, nu = -0.5, -1, -2, d = 2, every g >= gcut), and a pair closer than
- *    h_l is a neighbour at level l.
+ *    cells, nu = -0.5, -1, -2, d = 2, every g >= gcut), a pair closer than
+ *    r_l shares a cell at level l, and mult_l is the number of grids where
+ *    the two are filed in one cell.
  * 3. Bookkeeping after real collisions: every particle is filed where its
- *    velocity says (class, cell at every level, slots consistent).
+ *    velocity says (class; cell in every grid of every level, member slots,
+ *    counts, buckets, level weights and rates).
  * 4. The inlined alias lookup is GSL's: same class from the same uniform.
  * 5. Through the engine (nu = 2 and nu = -2 at gcut = 0.01, inelastic): the
  *    over_bound counter of dsmc_work stays 0. */
@@ -134,21 +136,30 @@ static void dominate_cells(double nu) {
     for (int x = 0; x < D; x++) v[(2 * k + 1) * D + x] = v[2 * k * D + x] + ldexp(0.7, -k % 9) * 0.1 * (x + 1);
   dsmc_cells c;
   int st = dsmc__cells_init(&c, v, N, D, nu, gcut, 1.0);
-  long bad = 0, miss = 0, pairs = 0;
+  long bad = 0, miss = 0, pairs = 0, shared = 0;
   for (int i = 0; i < N && !st; i++)
     for (int j = i + 1; j < N; j++) {
       double g2 = dist2(v + i * D, v + j * D, D);
-      int m = dsmc__cells_depth(&c, v + i * D, v + j * D);
-      for (int l = 0; l < c.levels; l++)
-        if (g2 < 1 / (c.lv[l].inv_h * c.lv[l].inv_h) && m < l) miss++;
+      uint64_t a[D], b[D];
+      st = dsmc__cells_fine(&c, v + i * D, a) || dsmc__cells_fine(&c, v + j * D, b);
+      for (int l = 0; l < c.levels; l++) {
+        int mult = dsmc__cells_mult(&c, l, a, b);
+        double rl = ldexp(1, -l); /* r_l */
+        if (g2 < rl * rl && mult == 0) miss++;
+        /* mult_l counts the grids where both are filed in one cell */
+        int same = 0;
+        for (int G = 0; G < c.grids; G++)
+          same += dsmc__cells_key(&c, l, G, a) == dsmc__cells_key(&c, l, G, b);
+        shared += same != mult;
+      }
       if (g2 < gcut * gcut) continue;
       pairs++;
-      bad += pow(g2, 0.5 * nu) > c.prefix[m + 1];
+      bad += pow(g2, 0.5 * nu) > dsmc__cells_bound(&c, a, b);
     }
-  tap_ok(!st && bad == 0 && miss == 0,
-         "cells nu=%g: W(depth) >= g^nu for all %ld pairs with g >= gcut, g < h_l => "
-         "neighbours at level l (%ld violations, %ld misses, %d levels)",
-         nu, pairs, bad, miss, c.levels);
+  tap_ok(!st && bad == 0 && miss == 0 && shared == 0,
+         "cells nu=%g: W >= g^nu for all %ld pairs with g >= gcut, g < r_l => a shared cell at "
+         "level l, mult_l = shared cells (%ld violations, %ld misses, %ld miscounts, %d levels)",
+         nu, pairs, bad, miss, shared, c.levels);
   if (!st) dsmc__cells_free(&c);
   gsl_rng_free(r);
 }
@@ -189,13 +200,7 @@ static void bookkeeping(int cells) {
     wrong += filed != N;
     dsmc__sc_free(&s);
   } else if (!st) {
-    for (int l = 0; l < c.levels; l++)
-      for (uint32_t i = 0; i < N; i++) {
-        uint64_t key = 0;
-        wrong += dsmc__cells_key(&c, l, v + i * d, &key) != 0;
-        const dsmc_cell *cl = &c.lv[l].cell[c.lv[l].where[i]];
-        wrong += cl->key != key || cl->member[c.lv[l].pos[i]] != i || cl->count > c.lv[l].cmax;
-      }
+    wrong = dsmc__cells_check(&c, v);
     dsmc__cells_free(&c);
   }
   tap_ok(!st && wrong == 0 && over == 0 && coll == 20 * (N / 2),
