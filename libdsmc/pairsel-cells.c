@@ -251,13 +251,27 @@ int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu,
     c->lv[l].w = l == L ? pow(c->gcut_lo, nu) : pow(ldexp(1, -(l + 1)), nu);
   }
   c->rate_all = c->w_all * (double)n / 2;
-  uint64_t *U = malloc(n * d * sizeof *U);
+  uint64_t *U = malloc(n * d * sizeof *U), lo[DSMC_CELLS_MAX_DIM], hi[DSMC_CELLS_MAX_DIM];
   int st = U ? 0 : DSMC_ENOMEM;
-  for (size_t i = 0; i < n && !st; i++) st = dsmc__cells_fine(c, v + i * d, U + i * d);
+  for (size_t i = 0; i < n && !st; i++) {
+    st = dsmc__cells_fine(c, v + i * d, U + i * d);
+    for (int x = 0; x < d && !st; x++) {
+      uint64_t u = U[i * d + x];
+      if (!i || u < lo[x]) lo[x] = u;
+      if (!i || u > hi[x]) hi[x] = u;
+    }
+  }
   for (int l = 0; l <= L && !st; l++) {
     dsmc_cell_level *lv = &c->lv[l];
+    /* the table at its final size: at most n per grid, and at most the
+     * cells of the velocities' bounding box */
+    double cells = 1;
+    for (int x = 0; x < d; x++) cells *= ldexp((double)(hi[x] - lo[x]), -lv->shift) + 2;
+    if (cells > (double)n) cells = (double)n;
+    size_t size = 64;
+    while (size < 2 * cells * c->grids + 2) size *= 2;
     lv->slot = malloc(n * c->grids * sizeof *lv->slot);
-    st = lv->slot ? rehash(c, lv, 64) : DSMC_ENOMEM;
+    st = lv->slot ? rehash(c, lv, size) : DSMC_ENOMEM;
     for (int G = 0; G < c->grids && !st; G++)
       for (size_t i = 0; i < n && !st; i++)
         st = file_in(c, lv, G, (uint32_t)i, dsmc__cells_key(c, l, G, U + i * d));
