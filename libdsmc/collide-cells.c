@@ -34,10 +34,10 @@ static inline int pair_at_level(const dsmc_cell_level *lv, gsl_rng *r, size_t *i
         y -= tot;
         continue;
       }
-      const dsmc_cell *cl = &lv->cell[lv->bucket[b].cell[y / bound]];
-      uint64_t rem = y % bound, n = cl->count;
+      const dsmc_cell_shared *sh = &lv->shared[lv->bucket[b].rec[y / bound]];
+      uint64_t rem = y % bound, n = sh->count;
       if (rem >= n * (n - 1)) return 0;
-      const uint32_t *m = dsmc__cell_members_c(cl);
+      const uint32_t *m = dsmc__cell_members_c(sh);
       uint64_t a = rem / (n - 1), o = rem % (n - 1);
       *i = m[a];
       *j = m[o + (o >= a)];

@@ -5,59 +5,28 @@
 #include <stdlib.h>
 #include <string.h>
 
-static inline int grid_of(const dsmc_cells *c, uint64_t key) {
-  return (int)(key & (uint64_t)(c->grids - 1));
-}
-
-/* The cell now at table index t moved there: its members and its bucket follow. */
-static void relocated(const dsmc_cells *c, dsmc_cell_level *lv, size_t t) {
-  dsmc_cell *cl = &lv->cell[t];
-  const int G = grid_of(c, cl->key);
-  const uint32_t *m = dsmc__cell_members(cl);
-  for (uint32_t k = 0; k < cl->count; k++) lv->slot[(size_t)m[k] * c->grids + G].where = (uint32_t)t;
-  if (cl->count >= 2) lv->bucket[dsmc__cells_bucket(cl->count)].cell[cl->bpos] = (uint32_t)t;
-}
-
-static int rehash(const dsmc_cells *c, dsmc_cell_level *lv, size_t size) {
+static int rehash(dsmc_cell_level *lv, size_t size) {
   dsmc_cell *old = lv->cell;
   size_t oldsize = old ? lv->mask + 1 : 0;
   if (size > (size_t)UINT32_MAX + 1) return DSMC_ENOMEM;
   dsmc_cell *cell = malloc(size * sizeof *cell);
   if (!cell) return DSMC_ENOMEM;
   for (size_t s = 0; s < size; s++) cell[s] = (dsmc_cell){.key = DSMC_CELL_FREE};
-  lv->cell = cell;
-  lv->mask = size - 1;
   for (size_t s = 0; s < oldsize; s++) {
     if (old[s].key == DSMC_CELL_FREE) continue;
     size_t t = dsmc__cells_slot(old[s].key, size - 1);
     while (cell[t].key != DSMC_CELL_FREE) t = (t + 1) & (size - 1);
     cell[t] = old[s];
-    relocated(c, lv, t);
   }
+  lv->cell = cell;
+  lv->mask = size - 1;
   free(old);
   return 0;
 }
 
-/* The table index of the cell with `key`, created (empty) if absent; -1 when out of memory. */
-static long find_or_add(const dsmc_cells *c, dsmc_cell_level *lv, uint64_t key) {
-  size_t s = dsmc__cells_slot(key, lv->mask);
-  for (;; s = (s + 1) & lv->mask) {
-    if (lv->cell[s].key == key) return (long)s;
-    if (lv->cell[s].key == DSMC_CELL_FREE) break;
-  }
-  if (2 * (lv->used + 1) > lv->mask + 1) { /* load <= 1/2 */
-    if (rehash(c, lv, 2 * (lv->mask + 1))) return -1;
-    for (s = dsmc__cells_slot(key, lv->mask); lv->cell[s].key != DSMC_CELL_FREE;)
-      s = (s + 1) & lv->mask;
-  }
-  lv->cell[s] = (dsmc_cell){.key = key, .cap = DSMC_CELL_INLINE};
-  lv->used++;
-  return (long)s;
-}
-
-/* Removes the (empty) cell at s, shifting later cells of its probe run back. */
-static void remove_cell(const dsmc_cells *c, dsmc_cell_level *lv, size_t s) {
-  if (lv->cell[s].cap > DSMC_CELL_INLINE) free(lv->cell[s].m.heap);
+/* Removes the cell at s, shifting later cells of its probe run back (they
+ * are named by key only, so nothing else follows them). */
+static void remove_cell(dsmc_cell_level *lv, size_t s) {
   for (size_t t = (s + 1) & lv->mask;; t = (t + 1) & lv->mask) {
     uint64_t key = lv->cell[t].key;
     if (key == DSMC_CELL_FREE) break;
@@ -66,76 +35,143 @@ static void remove_cell(const dsmc_cells *c, dsmc_cell_level *lv, size_t s) {
     int stays = s < t ? (home > s && home <= t) : (home > s || home <= t);
     if (stays) continue;
     lv->cell[s] = lv->cell[t];
-    relocated(c, lv, s);
     s = t;
   }
   lv->cell[s] = (dsmc_cell){.key = DSMC_CELL_FREE};
   lv->used--;
 }
 
-static int bucket_push(dsmc_cell_level *lv, int b, uint32_t t) {
+static int bucket_push(dsmc_cell_level *lv, int b, uint32_t rec) {
   dsmc_cell_bucket *bk = &lv->bucket[b];
   if (bk->size == bk->alloc) {
     uint32_t alloc = bk->alloc ? 2 * bk->alloc : 16;
-    uint32_t *m = realloc(bk->cell, alloc * sizeof *m);
+    uint32_t *m = realloc(bk->rec, alloc * sizeof *m);
     if (!m) return DSMC_ENOMEM;
-    bk->cell = m;
+    bk->rec = m;
     bk->alloc = alloc;
   }
-  lv->cell[t].bpos = bk->size;
-  bk->cell[bk->size++] = t;
+  lv->shared[rec].bpos = bk->size;
+  bk->rec[bk->size++] = rec;
   lv->nonempty[b / 64] |= (uint64_t)1 << (b % 64);
   lv->weight += dsmc__cells_bucket_bound(b);
   return 0;
 }
 
-static void bucket_pop(dsmc_cell_level *lv, int b, uint32_t t) {
+static void bucket_pop(dsmc_cell_level *lv, int b, uint32_t rec) {
   dsmc_cell_bucket *bk = &lv->bucket[b];
-  uint32_t last = bk->cell[--bk->size], at = lv->cell[t].bpos;
-  bk->cell[at] = last;
-  lv->cell[last].bpos = at;
+  uint32_t last = bk->rec[--bk->size], at = lv->shared[rec].bpos;
+  bk->rec[at] = last;
+  lv->shared[last].bpos = at;
   if (!bk->size) lv->nonempty[b / 64] &= ~((uint64_t)1 << (b % 64));
   lv->weight -= dsmc__cells_bucket_bound(b);
 }
 
-/* Cell t's count changed from `from` to `to`: its bucket follows. */
-static int recount(dsmc_cell_level *lv, uint32_t t, uint32_t from, uint32_t to) {
-  int bf = from >= 2 ? dsmc__cells_bucket(from) : -1, bt = to >= 2 ? dsmc__cells_bucket(to) : -1;
+/* Shared record rec's count changed from `from` to `to` (both >= 2): its bucket follows. */
+static int recount(dsmc_cell_level *lv, uint32_t rec, uint32_t from, uint32_t to) {
+  int bf = dsmc__cells_bucket(from), bt = dsmc__cells_bucket(to);
   if (bf == bt) return 0;
-  if (bf >= 0) bucket_pop(lv, bf, t);
-  return bt >= 0 ? bucket_push(lv, bt, t) : 0;
+  bucket_pop(lv, bf, rec);
+  return bucket_push(lv, bt, rec);
+}
+
+/* A shared record for members a, b (in that order); UINT32_MAX when out of memory. */
+static uint32_t new_shared(dsmc_cell_level *lv, uint32_t a, uint32_t b) {
+  uint32_t r = lv->free_shared;
+  if (r == UINT32_MAX) {
+    uint32_t n = lv->nshared ? 2 * lv->nshared : 64;
+    dsmc_cell_shared *p = realloc(lv->shared, n * sizeof *p);
+    if (!p) return UINT32_MAX;
+    lv->shared = p;
+    for (uint32_t k = lv->nshared; k < n; k++)
+      p[k] = (dsmc_cell_shared){.bpos = k + 1 < n ? k + 1 : UINT32_MAX};
+    lv->free_shared = lv->nshared;
+    lv->nshared = n;
+    r = lv->free_shared;
+  }
+  dsmc_cell_shared *sh = &lv->shared[r];
+  lv->free_shared = sh->bpos;
+  *sh = (dsmc_cell_shared){.count = 2, .cap = DSMC_CELL_INLINE, .m.in = {a, b}};
+  if (bucket_push(lv, dsmc__cells_bucket(2), r)) {
+    sh->bpos = lv->free_shared;
+    lv->free_shared = r;
+    return UINT32_MAX;
+  }
+  return r;
+}
+
+static void free_shared(dsmc_cell_level *lv, uint32_t r) {
+  dsmc_cell_shared *sh = &lv->shared[r];
+  if (sh->cap > DSMC_CELL_INLINE) free(sh->m.heap);
+  sh->cap = 0;
+  sh->bpos = lv->free_shared;
+  lv->free_shared = r;
 }
 
 static int file_in(dsmc_cells *c, dsmc_cell_level *lv, int G, uint32_t i, uint64_t key) {
-  long s = find_or_add(c, lv, key);
-  if (s < 0) return DSMC_ENOMEM;
+  size_t s = dsmc__cells_slot(key, lv->mask);
+  for (; lv->cell[s].key != key; s = (s + 1) & lv->mask) {
+    if (lv->cell[s].key != DSMC_CELL_FREE) continue;
+    /* a new singleton */
+    if (2 * (lv->used + 1) > lv->mask + 1) { /* load <= 1/2 */
+      if (rehash(lv, 2 * (lv->mask + 1))) return DSMC_ENOMEM;
+      for (s = dsmc__cells_slot(key, lv->mask); lv->cell[s].key != DSMC_CELL_FREE;)
+        s = (s + 1) & lv->mask;
+    }
+    lv->cell[s] = (dsmc_cell){.key = key, .count = 1, .ref = i};
+    lv->used++;
+    return 0;
+  }
   dsmc_cell *cl = &lv->cell[s];
-  if (cl->count == cl->cap) {
-    uint32_t cap = 2 * cl->cap;
-    uint32_t *m = cl->cap > DSMC_CELL_INLINE ? realloc(cl->m.heap, cap * sizeof *m)
+  uint32_t *pos = lv->pos + G;
+  const size_t g = c->grids;
+  if (cl->count == 1) {
+    uint32_t other = cl->ref, r = new_shared(lv, other, i);
+    if (r == UINT32_MAX) return DSMC_ENOMEM;
+    pos[other * g] = 0;
+    pos[i * g] = 1;
+    cl->ref = r;
+    cl->count = 2;
+    return 0;
+  }
+  dsmc_cell_shared *sh = &lv->shared[cl->ref];
+  if (sh->count == sh->cap) {
+    uint32_t cap = 2 * sh->cap;
+    uint32_t *m = sh->cap > DSMC_CELL_INLINE ? realloc(sh->m.heap, cap * sizeof *m)
                                              : malloc(cap * sizeof *m);
     if (!m) return DSMC_ENOMEM;
-    if (cl->cap == DSMC_CELL_INLINE) memcpy(m, cl->m.in, sizeof cl->m.in);
-    cl->m.heap = m;
-    cl->cap = cap;
+    if (sh->cap == DSMC_CELL_INLINE) memcpy(m, sh->m.in, sizeof sh->m.in);
+    sh->m.heap = m;
+    sh->cap = cap;
   }
-  dsmc_cell_slot *sl = &lv->slot[(size_t)i * c->grids + G];
-  sl->where = (uint32_t)s;
-  sl->pos = cl->count;
-  dsmc__cell_members(cl)[cl->count++] = i;
-  return recount(lv, (uint32_t)s, cl->count - 1, cl->count);
+  pos[i * g] = sh->count;
+  dsmc__cell_members(sh)[sh->count++] = i;
+  cl->count = sh->count;
+  return recount(lv, cl->ref, sh->count - 1, sh->count);
 }
 
-static int file_out(dsmc_cells *c, dsmc_cell_level *lv, int G, uint32_t i) {
-  const dsmc_cell_slot sl = lv->slot[(size_t)i * c->grids + G];
-  dsmc_cell *cl = &lv->cell[sl.where];
-  uint32_t *m = dsmc__cell_members(cl);
-  uint32_t last = m[--cl->count]; /* swap-remove */
-  m[sl.pos] = last;
-  lv->slot[(size_t)last * c->grids + G].pos = sl.pos;
-  int st = recount(lv, sl.where, cl->count + 1, cl->count);
-  if (!cl->count) remove_cell(c, lv, sl.where);
-  return st;
+static int file_out(dsmc_cells *c, dsmc_cell_level *lv, int G, uint32_t i, uint64_t key) {
+  long t = dsmc__cells_find(lv, key);
+  if (t < 0) return DSMC_EINVAL; /* not filed: cannot happen */
+  dsmc_cell *cl = &lv->cell[t];
+  if (cl->count == 1) {
+    remove_cell(lv, (size_t)t);
+    return 0;
+  }
+  uint32_t *pos = lv->pos + G;
+  const size_t g = c->grids;
+  dsmc_cell_shared *sh = &lv->shared[cl->ref];
+  uint32_t *m = dsmc__cell_members(sh);
+  uint32_t at = pos[i * g], last = m[--sh->count]; /* swap-remove */
+  m[at] = last;
+  pos[last * g] = at;
+  cl->count = sh->count;
+  if (sh->count >= 2) return recount(lv, cl->ref, sh->count + 1, sh->count);
+  /* back to a singleton */
+  bucket_pop(lv, dsmc__cells_bucket(2), cl->ref);
+  uint32_t r = cl->ref;
+  cl->ref = m[0];
+  free_shared(lv, r);
+  return 0;
 }
 
 static void level_rate(dsmc_cells *c, int l) {
@@ -172,35 +208,29 @@ static int changes(const dsmc_cells *c, const uint64_t *uo, const uint64_t *un, 
   return l < 0 ? 0 : l;
 }
 
-/* Brings the lines a refiling will touch into the cache, all at once, so
- * that their misses overlap: the particle's slots (stage 0), then its old
- * cells and the new cells' home entries (stage 1). */
-static void prefetch_moves(const dsmc_cells *c, uint32_t i, const uint64_t *un, int from,
-                           const int *changed, int stage) {
+/* Brings the table lines a refiling will probe into the cache, all at
+ * once, so that their misses overlap: the old and new cells' home entries. */
+static void prefetch_moves(const dsmc_cells *c, const uint64_t *uo, const uint64_t *un,
+                           int from, const int *changed) {
   for (int l = from; l < c->levels; l++) {
-    if (!changed[l]) continue;
     const dsmc_cell_level *lv = &c->lv[l];
-    const dsmc_cell_slot *sl = &lv->slot[(size_t)i * c->grids];
-    if (stage == 0) {
-      __builtin_prefetch(sl, 1);
-      continue;
-    }
     for (int G = 0; G < c->grids; G++)
       if (changed[l] >> G & 1) {
-        __builtin_prefetch(&lv->cell[sl[G].where], 1);
+        __builtin_prefetch(&lv->cell[dsmc__cells_slot(dsmc__cells_key(c, l, G, uo), lv->mask)], 1);
         __builtin_prefetch(&lv->cell[dsmc__cells_slot(dsmc__cells_key(c, l, G, un), lv->mask)], 1);
       }
   }
 }
 
-static int refile(dsmc_cells *c, uint32_t i, const uint64_t *un, int from, const int *changed) {
+static int refile(dsmc_cells *c, uint32_t i, const uint64_t *uo, const uint64_t *un, int from,
+                  const int *changed) {
   int st = 0;
   for (int l = from; l < c->levels && !st; l++) {
     if (!changed[l]) continue;
     dsmc_cell_level *lv = &c->lv[l];
     for (int G = 0; G < c->grids && !st; G++) {
       if (!(changed[l] >> G & 1)) continue;
-      st = file_out(c, lv, G, i);
+      st = file_out(c, lv, G, i, dsmc__cells_key(c, l, G, uo));
       if (!st) st = file_in(c, lv, G, i, dsmc__cells_key(c, l, G, un));
     }
     level_rate(c, l);
@@ -212,12 +242,10 @@ int dsmc__cells_moved(dsmc_cells *c, uint32_t i, const uint64_t *uoi, const uint
                       uint32_t j, const uint64_t *uoj, const uint64_t *unj) {
   int chi[DSMC_CELLS_MAX_LEVELS], chj[DSMC_CELLS_MAX_LEVELS];
   int fi = changes(c, uoi, uni, chi), fj = changes(c, uoj, unj, chj);
-  prefetch_moves(c, i, uni, fi, chi, 0);
-  prefetch_moves(c, j, unj, fj, chj, 0);
-  prefetch_moves(c, i, uni, fi, chi, 1);
-  prefetch_moves(c, j, unj, fj, chj, 1);
-  int st = refile(c, i, uni, fi, chi);
-  if (!st) st = refile(c, j, unj, fj, chj);
+  prefetch_moves(c, uoi, uni, fi, chi);
+  prefetch_moves(c, uoj, unj, fj, chj);
+  int st = refile(c, i, uoi, uni, fi, chi);
+  if (!st) st = refile(c, j, uoj, unj, fj, chj);
   total_rate(c);
   return st;
 }
@@ -270,8 +298,9 @@ int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu,
     if (cells > (double)n) cells = (double)n;
     size_t size = 64;
     while (size < 2 * cells * c->grids + 2) size *= 2;
-    lv->slot = malloc(n * c->grids * sizeof *lv->slot);
-    st = lv->slot ? rehash(c, lv, size) : DSMC_ENOMEM;
+    lv->free_shared = UINT32_MAX;
+    lv->pos = malloc(n * c->grids * sizeof *lv->pos);
+    st = lv->pos ? rehash(lv, size) : DSMC_ENOMEM;
     for (int G = 0; G < c->grids && !st; G++)
       for (size_t i = 0; i < n && !st; i++)
         st = file_in(c, lv, G, (uint32_t)i, dsmc__cells_key(c, l, G, U + i * d));
@@ -289,13 +318,12 @@ int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu,
 void dsmc__cells_free(dsmc_cells *c) {
   for (int l = 0; l < DSMC_CELLS_MAX_LEVELS; l++) {
     dsmc_cell_level *lv = &c->lv[l];
-    if (lv->cell)
-      for (size_t s = 0; s <= lv->mask; s++)
-        if (lv->cell[s].key != DSMC_CELL_FREE && lv->cell[s].cap > DSMC_CELL_INLINE)
-          free(lv->cell[s].m.heap);
-    for (int b = 0; b < DSMC_CELLS_BUCKETS; b++) free(lv->bucket[b].cell);
+    for (uint32_t r = 0; r < lv->nshared; r++)
+      if (lv->shared[r].cap > DSMC_CELL_INLINE) free(lv->shared[r].m.heap);
+    for (int b = 0; b < DSMC_CELLS_BUCKETS; b++) free(lv->bucket[b].rec);
+    free(lv->shared);
     free(lv->cell);
-    free(lv->slot);
+    free(lv->pos);
   }
   memset(c, 0, sizeof *c);
 }
@@ -305,24 +333,30 @@ long dsmc__cells_check(const dsmc_cells *c, const double *v) {
   const int d = c->d;
   for (int l = 0; l < c->levels; l++) {
     const dsmc_cell_level *lv = &c->lv[l];
-    size_t cells = 0, members = 0;
+    size_t cells = 0, members = 0, shared = 0, in_buckets = 0;
     uint64_t weight = 0;
     for (size_t t = 0; t <= lv->mask; t++) {
       const dsmc_cell *cl = &lv->cell[t];
       if (cl->key == DSMC_CELL_FREE) continue;
       cells++;
       members += cl->count;
-      bad += cl->count == 0 || cl->count > cl->cap;
+      bad += cl->count == 0 || (cl->count == 1 && cl->ref >= c->n);
       if (cl->count >= 2) {
+        shared++;
+        const dsmc_cell_shared *sh = &lv->shared[cl->ref];
         int b = dsmc__cells_bucket(cl->count);
         weight += dsmc__cells_bucket_bound(b);
-        bad += cl->bpos >= lv->bucket[b].size || lv->bucket[b].cell[cl->bpos] != t;
+        bad += cl->ref >= lv->nshared || sh->count != cl->count || sh->count > sh->cap;
+        bad += sh->bpos >= lv->bucket[b].size || lv->bucket[b].rec[sh->bpos] != cl->ref;
         bad += (uint64_t)cl->count * (cl->count - 1) > dsmc__cells_bucket_bound(b);
       }
     }
-    for (int b = 0; b < DSMC_CELLS_BUCKETS; b++)
+    for (int b = 0; b < DSMC_CELLS_BUCKETS; b++) {
+      in_buckets += lv->bucket[b].size;
       bad += !(lv->nonempty[b / 64] >> (b % 64) & 1) != !lv->bucket[b].size;
-    bad += cells != lv->used || members != c->n * c->grids || weight != lv->weight;
+    }
+    bad += cells != lv->used || members != c->n * c->grids || weight != lv->weight ||
+           shared != in_buckets;
     bad += c->rate[l] != lv->w * (double)lv->weight / (2 * ((double)c->n - 1));
     for (size_t i = 0; i < c->n; i++) {
       uint64_t U[DSMC_CELLS_MAX_DIM];
@@ -331,10 +365,19 @@ long dsmc__cells_check(const dsmc_cells *c, const double *v) {
         continue;
       }
       for (int G = 0; G < c->grids; G++) {
-        const dsmc_cell_slot sl = lv->slot[i * c->grids + G];
-        const dsmc_cell *cl = &lv->cell[sl.where];
-        bad += sl.where > lv->mask || cl->key != dsmc__cells_key(c, l, G, U) ||
-               sl.pos >= cl->count || dsmc__cell_members_c(cl)[sl.pos] != i;
+        long t = dsmc__cells_find(lv, dsmc__cells_key(c, l, G, U));
+        if (t < 0) {
+          bad++;
+          continue;
+        }
+        const dsmc_cell *cl = &lv->cell[t];
+        if (cl->count == 1) {
+          bad += cl->ref != i;
+          continue;
+        }
+        uint32_t p = lv->pos[i * c->grids + G];
+        const dsmc_cell_shared *sh = &lv->shared[cl->ref];
+        bad += p >= sh->count || dsmc__cell_members_c(sh)[p] != i;
       }
     }
   }

@@ -46,25 +46,30 @@
 #define DSMC_CELL_FREE UINT64_MAX /* key of an unused table entry */
 #define DSMC_CELL_INLINE 4        /* members kept in the cell itself up to this many */
 
+/* A table entry: 16 bytes, so that the many singleton cells of the deep
+ * levels stay compact.  A cell with one member names it; a cell with more
+ * names its record in the level's pool of shared cells. */
 typedef struct dsmc_cell {
   uint64_t key;   /* grid (low d bits) and packed cell coordinates; DSMC_CELL_FREE when unused */
-  uint32_t count; /* members; a cell with none is removed */
+  uint32_t count; /* members (>= 1: an emptied cell is removed) */
+  uint32_t ref;   /* count == 1: the member; count >= 2: index in `shared` */
+} dsmc_cell;
+
+/* A cell with two members or more: its members, and its place in a bucket. */
+typedef struct dsmc_cell_shared {
+  uint32_t count; /* = the cell's count */
   uint32_t cap;   /* member capacity: DSMC_CELL_INLINE (inline) or that of `heap` */
-  uint32_t bpos;  /* position in its bucket (count >= 2) */
+  uint32_t bpos;  /* position in its bucket; next free record when unused */
+  uint32_t unused;
   union {
     uint32_t in[DSMC_CELL_INLINE];
     uint32_t *heap;
   } m;
-} dsmc_cell;
-
-typedef struct dsmc_cell_slot {
-  uint32_t where; /* table index of the particle's cell in this grid */
-  uint32_t pos;   /* its place among that cell's members */
-} dsmc_cell_slot;
+} dsmc_cell_shared;
 
 typedef struct dsmc_cell_bucket {
   uint32_t size, alloc;
-  uint32_t *cell; /* table indices */
+  uint32_t *rec; /* indices in `shared` */
 } dsmc_cell_bucket;
 
 typedef struct dsmc_cell_level {
@@ -72,9 +77,12 @@ typedef struct dsmc_cell_level {
   double w;        /* w_l */
   uint64_t weight; /* P_l = sum over non-empty buckets of size x bound */
   size_t mask;     /* hash table size - 1 */
-  size_t used;     /* cells in the table (all non-empty) */
+  size_t used;     /* cells in the table */
   dsmc_cell *cell; /* open addressing, linear probing, deletion by backward shift */
-  dsmc_cell_slot *slot; /* particle i, grid G: slot[i * grids + G] */
+  dsmc_cell_shared *shared; /* pool of shared-cell records */
+  uint32_t nshared, free_shared; /* pool size; head of its free list (UINT32_MAX: none) */
+  uint32_t *pos;   /* particle i, grid G: pos[i * grids + G], its place among the
+                    * members of a shared cell (meaningless in a singleton) */
   uint64_t nonempty[(DSMC_CELLS_BUCKETS + 63) / 64]; /* buckets with size > 0 */
   dsmc_cell_bucket bucket[DSMC_CELLS_BUCKETS];
 } dsmc_cell_level;
@@ -162,11 +170,19 @@ static inline size_t dsmc__cells_slot(uint64_t key, size_t mask) {
   return (size_t)(h ^ (h >> 29) ^ (h >> 43)) & mask;
 }
 
-static inline uint32_t *dsmc__cell_members(dsmc_cell *cl) {
-  return cl->cap > DSMC_CELL_INLINE ? cl->m.heap : cl->m.in;
+static inline uint32_t *dsmc__cell_members(dsmc_cell_shared *sh) {
+  return sh->cap > DSMC_CELL_INLINE ? sh->m.heap : sh->m.in;
 }
-static inline const uint32_t *dsmc__cell_members_c(const dsmc_cell *cl) {
-  return cl->cap > DSMC_CELL_INLINE ? cl->m.heap : cl->m.in;
+static inline const uint32_t *dsmc__cell_members_c(const dsmc_cell_shared *sh) {
+  return sh->cap > DSMC_CELL_INLINE ? sh->m.heap : sh->m.in;
+}
+
+/* Table index of the cell with `key` at level lv, or -1. */
+static inline long dsmc__cells_find(const dsmc_cell_level *lv, uint64_t key) {
+  for (size_t s = dsmc__cells_slot(key, lv->mask);; s = (s + 1) & lv->mask) {
+    if (lv->cell[s].key == key) return (long)s;
+    if (lv->cell[s].key == DSMC_CELL_FREE) return -1;
+  }
 }
 
 /* Bucket of a cell with n >= 2 members: exact below 64, then 8 per binade. */
