@@ -112,7 +112,7 @@ static int file_in(dsmc_cells *c, dsmc_cell_level *lv, int G, uint32_t i, uint64
   for (; lv->cell[s].key != key; s = (s + 1) & lv->mask) {
     if (lv->cell[s].key != DSMC_CELL_FREE) continue;
     /* a new singleton */
-    if (2 * (lv->used + 1) > lv->mask + 1) { /* load <= 1/2 */
+    if (4 * (lv->used + 1) > 3 * (lv->mask + 1)) { /* load <= 3/4: compact, still short runs */
       if (rehash(lv, 2 * (lv->mask + 1))) return DSMC_ENOMEM;
       for (s = dsmc__cells_slot(key, lv->mask); lv->cell[s].key != DSMC_CELL_FREE;)
         s = (s + 1) & lv->mask;
@@ -297,7 +297,7 @@ int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu,
     for (int x = 0; x < d; x++) cells *= ldexp((double)(hi[x] - lo[x]), -lv->shift) + 2;
     if (cells > (double)n) cells = (double)n;
     size_t size = 64;
-    while (size < 2 * cells * c->grids + 2) size *= 2;
+    while (3 * size < 4 * (cells * c->grids + 1)) size *= 2;
     lv->free_shared = UINT32_MAX;
     lv->pos = malloc(n * c->grids * sizeof *lv->pos);
     st = lv->pos ? rehash(lv, size) : DSMC_ENOMEM;
