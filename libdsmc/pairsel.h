@@ -2,10 +2,10 @@
  * candidate scheme a power-law kernel uses, and the state it keeps between
  * collision batches.
  *   nu > 1:                  speed classes (pairsel-speedclass.h);
- *   nu < 0, gcut <= 0.02:    a hierarchy of velocity cells (pairsel-cells.h);
+ *   nu < 0, gcut <= 0.012:   a hierarchy of shifted velocity grids (pairsel-cells.h);
  *   otherwise, and N < 64:   the uniform candidate loop (nu = 0 accepts every
  *                            candidate already; for 0 < nu <= 1 and for
- *                            gcut > 0.02 it measured faster, doc/results/pairsel.tsv).
+ *                            gcut > 0.012 it measured faster, doc/results/pairsel.tsv).
  * The state describes the velocities as the last batch left them: when they
  * change otherwise (renormalisation, which also follows every change by a
  * forcing or the host) the sim calls dsmc__pairsel_invalidate and the next
@@ -19,7 +19,7 @@
 /* Where each scheme takes over from the uniform loop (measured, see above). */
 #define DSMC_PAIRSEL_MIN_N 64
 #define DSMC_PAIRSEL_SPEEDCLASS_NU 1.0
-#define DSMC_PAIRSEL_CELLS_GCUT 0.02
+#define DSMC_PAIRSEL_CELLS_GCUT 0.012
 
 typedef enum { DSMC_PAIRSEL_UNIFORM = 0, DSMC_PAIRSEL_SPEEDCLASS, DSMC_PAIRSEL_CELLS } dsmc_pairsel_kind;
 
