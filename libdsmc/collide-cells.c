@@ -5,9 +5,8 @@
  * after a Gamma(k, 1/R) wait (the sum of its k exponential gaps); when that
  * passes the batch's end, nothing happened before the end and the process
  * restarts there (memoryless), so the candidate is dropped. */
+#include "collide-candidate.h"
 #include "pairsel.h"
-
-#include <gsl/gsl_randist.h>
 
 /* Rejections in a row before the clock is brought up to date (so that a
  * batch with a finite end stops even if nothing is ever accepted). */
@@ -56,10 +55,11 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
   const double gcut_v = c->gcut * job->v0, gcut2 = gcut_v * gcut_v;
   const uint64_t max_coll = job->max_coll;
   const double tau_max = job->tau_max;
-  double tau = job->tau, gn2_sum = 0, vmax = job->vmax;
-  uint64_t ncoll = job->ncoll, ncand = 0, over = 0, k = 0;
+  double tau = job->tau;
+  dsmc_cand_tally t = {.ncoll = job->ncoll, .gn2_sum = 0, .vmax = job->vmax};
+  uint64_t ncand = 0, over = 0, k = 0;
   int st = 0;
-  while (tau < tau_max && ncoll < max_coll) {
+  while (tau < tau_max && t.ncoll < max_coll) {
     if (++k > DSMC_CELLS_RUN) { /* a long run of rejections: its last candidate's time */
       tau += gsl_ran_gamma(r, (double)(k - 1), 1.0) / (beta_sigma * c->total);
       ncand += k - 1;
@@ -95,9 +95,7 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
       break;
     }
     double W = dsmc__cells_bound(c, ui, uj);
-    double gnu = pow_g(g2, nu);
-    over += gnu > W;
-    if (dsmc_rng_u01(r) * W >= gnu) continue;
+    if (!dsmc__cand_accept(dsmc_rng_u01(r), pow_g(g2, nu), W, &over)) continue;
     /* accepted: its time, the k-th candidate at the current rate */
     double wait = (k == 1 ? -log(dsmc_rng_u01_pos(r)) : gsl_ran_gamma(r, (double)k, 1.0)) /
                   (beta_sigma * c->total);
@@ -108,16 +106,8 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
       break;
     }
     tau += wait;
-    double dv[DSMC_MAX_DIM];
-    gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
-    dsmc_apply_kick(v1, v2, dv, d);
-    ncoll++;
-    double a2 = 0, b2 = 0;
-    for (int x = 0; x < d; x++) {
-      a2 += v1[x] * v1[x];
-      b2 += v2[x] * v2[x];
-    }
-    if (a2 > vmax * vmax || b2 > vmax * vmax) vmax = sqrt(a2 > b2 ? a2 : b2);
+    double a2, b2;
+    dsmc__cand_collide(r, d, sigma, p, g, g2, v1, v2, &t, 1, &a2, &b2);
     uint64_t ni[DSMC_CELLS_MAX_DIM], nj[DSMC_CELLS_MAX_DIM];
     st = dsmc__cells_fine(c, v1, ni);
     if (!st) st = dsmc__cells_fine(c, v2, nj);
@@ -126,10 +116,10 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
   }
   ncand += k;
   job->tau = tau;
-  job->ncoll = ncoll;
+  job->ncoll = t.ncoll;
   job->ncand += ncand;
-  job->gn2_sum += gn2_sum;
-  job->vmax = vmax;
+  job->gn2_sum += t.gn2_sum;
+  job->vmax = t.vmax;
   *overbound += over;
   return st;
 }
