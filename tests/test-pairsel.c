@@ -11,7 +11,8 @@
  *    error is mean / sqrt(count); tolerance 4.5 sigma).
  * 2. Domination, exhaustively over all pairs of 300 random velocities: the
  *    bound a pair is drawn with is >= g^nu (speed classes, nu = 0.5 .. 3, d = 3;
- *    cells, nu = -0.5, -1, -2, d = 2, every g >= gcut), a pair closer than
+ *    cells, nu = -0.5, -1, -2 in d = 2, -2 in d = 3, -1 in d = 1, every
+ *    g >= gcut), a pair closer than
  *    r_l shares a cell at level l, and mult_l is the number of grids where
  *    the two are filed in one cell.
  * 3. Bookkeeping after real collisions: every particle is filed where its
@@ -125,9 +126,9 @@ static void dominate_speedclass(double nu) {
   gsl_rng_free(r);
 }
 
-static void dominate_cells(double nu) {
-  enum { N = 300, D = 2 };
-  static double v[N * D];
+static void dominate_cells(double nu, int D) {
+  enum { N = 300 };
+  static double v[N * 3];
   const double gcut = 0.01;
   gsl_rng *r = dsmc_rng_stream(13, 0);
   random_velocities(r, v, N, D);
@@ -140,7 +141,7 @@ static void dominate_cells(double nu) {
   for (int i = 0; i < N && !st; i++)
     for (int j = i + 1; j < N; j++) {
       double g2 = dist2(v + i * D, v + j * D, D);
-      uint64_t a[D], b[D];
+      uint64_t a[3], b[3];
       st = dsmc__cells_fine(&c, v + i * D, a) || dsmc__cells_fine(&c, v + j * D, b);
       for (int l = 0; l < c.levels; l++) {
         int mult = dsmc__cells_mult(&c, l, a, b);
@@ -157,9 +158,10 @@ static void dominate_cells(double nu) {
       bad += pow(g2, 0.5 * nu) > dsmc__cells_bound(&c, a, b);
     }
   tap_ok(!st && bad == 0 && miss == 0 && shared == 0,
-         "cells nu=%g: W >= g^nu for all %ld pairs with g >= gcut, g < r_l => a shared cell at "
-         "level l, mult_l = shared cells (%ld violations, %ld misses, %ld miscounts, %d levels)",
-         nu, pairs, bad, miss, shared, c.levels);
+         "cells nu=%g d=%d: W >= g^nu for all %ld pairs with g >= gcut, g < r_l => a shared "
+         "cell at level l, mult_l = shared cells (%ld violations, %ld misses, %ld miscounts, %d "
+         "levels)",
+         nu, D, pairs, bad, miss, shared, c.levels);
   if (!st) dsmc__cells_free(&c);
   gsl_rng_free(r);
 }
@@ -258,7 +260,9 @@ int main(void) {
   const double pos[] = {0.5, 1, 1.5, 2, 3};
   for (size_t k = 0; k < sizeof pos / sizeof *pos; k++) dominate_speedclass(pos[k]);
   const double neg[] = {-0.5, -1, -2};
-  for (size_t k = 0; k < sizeof neg / sizeof *neg; k++) dominate_cells(neg[k]);
+  for (size_t k = 0; k < sizeof neg / sizeof *neg; k++) dominate_cells(neg[k], 2);
+  dominate_cells(-2, 3);
+  dominate_cells(-1, 1);
   bookkeeping(0);
   bookkeeping(1);
   alias_matches_gsl();
