@@ -250,8 +250,48 @@ int dsmc__cells_moved(dsmc_cells *c, uint32_t i, const uint64_t *uoi, const uint
   return st;
 }
 
-int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu, double gcut,
-                     double v0) {
+/* Level l's arrays from the previous structure `old` (NULL: none), when
+ * they fit, so that the frequent rebuilds (every renormalisation) reuse
+ * memory already mapped instead of faulting fresh pages in; `size` is the
+ * table size wanted. */
+static int level_arrays(dsmc_cells *c, dsmc_cell_level *lv, dsmc_cell_level *old, size_t old_n,
+                        int old_grids, size_t size) {
+  const size_t n = c->n;
+  lv->free_shared = UINT32_MAX;
+  if (old) {
+    if (old_n == n && old_grids == c->grids) {
+      lv->pos = old->pos;
+      old->pos = NULL;
+    }
+    size_t have = old->cell ? old->mask + 1 : 0;
+    if (have >= size && have <= 4 * size) {
+      lv->cell = old->cell;
+      lv->mask = have - 1;
+      old->cell = NULL;
+      for (size_t t = 0; t < have; t++) lv->cell[t] = (dsmc_cell){.key = DSMC_CELL_FREE};
+    }
+    /* the shared records, all free again, and the buckets' arrays, empty */
+    for (uint32_t r = 0; r < old->nshared; r++) {
+      if (old->shared[r].cap > DSMC_CELL_INLINE) free(old->shared[r].m.heap);
+      old->shared[r] = (dsmc_cell_shared){.bpos = r + 1 < old->nshared ? r + 1 : UINT32_MAX};
+    }
+    lv->shared = old->shared;
+    lv->nshared = old->nshared;
+    lv->free_shared = old->nshared ? 0 : UINT32_MAX;
+    old->shared = NULL;
+    old->nshared = 0;
+    for (int b = 0; b < DSMC_CELLS_BUCKETS; b++) {
+      lv->bucket[b] = (dsmc_cell_bucket){.alloc = old->bucket[b].alloc, .rec = old->bucket[b].rec};
+      old->bucket[b] = (dsmc_cell_bucket){0};
+    }
+  }
+  if (!lv->pos) lv->pos = malloc(n * c->grids * sizeof *lv->pos);
+  if (!lv->pos) return DSMC_ENOMEM;
+  return lv->cell ? 0 : rehash(lv, size);
+}
+
+static int build(dsmc_cells *c, dsmc_cells *old, const double *v, size_t n, int d, double nu,
+                 double gcut, double v0) {
   memset(c, 0, sizeof *c);
   if (d < 1 || d > DSMC_CELLS_MAX_DIM || !(gcut > 0) || !(v0 > 0) || !(nu < 0) || n < 2 ||
       n >= ((size_t)1 << 31))
@@ -298,9 +338,8 @@ int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu,
     if (cells > (double)n) cells = (double)n;
     size_t size = 64;
     while (3 * size < 4 * (cells * c->grids + 1)) size *= 2;
-    lv->free_shared = UINT32_MAX;
-    lv->pos = malloc(n * c->grids * sizeof *lv->pos);
-    st = lv->pos ? rehash(lv, size) : DSMC_ENOMEM;
+    st = level_arrays(c, lv, old && l < old->levels ? &old->lv[l] : NULL, old ? old->n : 0,
+                      old ? old->grids : 0, size);
     for (int G = 0; G < c->grids && !st; G++)
       for (size_t i = 0; i < n && !st; i++)
         st = file_in(c, lv, G, (uint32_t)i, dsmc__cells_key(c, l, G, U + i * d));
@@ -313,6 +352,19 @@ int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu,
   }
   total_rate(c);
   return 0;
+}
+
+int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu, double gcut,
+                     double v0) {
+  return build(c, NULL, v, n, d, nu, gcut, v0);
+}
+
+int dsmc__cells_rebuild(dsmc_cells *c, const double *v, size_t n, int d, double nu, double gcut,
+                        double v0) {
+  dsmc_cells old = *c;
+  int st = build(c, &old, v, n, d, nu, gcut, v0);
+  dsmc__cells_free(&old); /* what was not taken over */
+  return st;
 }
 
 void dsmc__cells_free(dsmc_cells *c) {

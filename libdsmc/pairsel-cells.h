@@ -110,6 +110,10 @@ typedef struct dsmc_cells {
  * DSMC_ERANGE (velocities too large for the cell keys, or not finite). */
 int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu, double gcut,
                      double v0);
+/* The same for a structure c built before (by init or rebuild), reusing
+ * its memory; on failure c is left empty (freed). */
+int dsmc__cells_rebuild(dsmc_cells *c, const double *v, size_t n, int d, double nu, double gcut,
+                        double v0);
 void dsmc__cells_free(dsmc_cells *c);
 
 /* Particles i and j (a collision) moved from fine coordinates uoi, uoj to

@@ -24,11 +24,17 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
   /* the deepest cell bound holds down to gcut_lo only (cooling lowers v0) */
   if (ps->valid && kind == DSMC_PAIRSEL_CELLS && gcut * job->v0 < ps->cells.gcut_lo) ps->valid = 0;
   if (!ps->valid) {
-    release(ps);
-    ps->kind = kind;
-    int st = kind == DSMC_PAIRSEL_SPEEDCLASS
-                 ? dsmc__sc_init(&ps->sc, job->v, job->n, job->dim, nu)
-                 : dsmc__cells_init(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
+    int st;
+    if (kind == DSMC_PAIRSEL_CELLS && ps->kind == kind && ps->cells.n) {
+      /* rebuilt at every renormalisation: in the memory it already has */
+      st = dsmc__cells_rebuild(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
+    } else {
+      release(ps);
+      ps->kind = kind;
+      st = kind == DSMC_PAIRSEL_SPEEDCLASS
+               ? dsmc__sc_init(&ps->sc, job->v, job->n, job->dim, nu)
+               : dsmc__cells_init(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
+    }
     if (st) {
       ps->kind = DSMC_PAIRSEL_UNIFORM;
       /* speeds beyond the cell keys: the uniform loop takes this batch */
