@@ -31,7 +31,9 @@ libdsmc_libdsmc_la_SOURCES = \
 	libdsmc/velocities.c \
 	libdsmc/model.c \
 	libdsmc/hist.c \
-	libdsmc/run.c \
+	libdsmc/binio.h \
+	libdsmc/run.h libdsmc/run.c \
+	libdsmc/run-checkpoint.c \
 	libdsmc/snapshot.c \
 	libdsmc/run-cost.c \
 	libdsmc/monitor.c \
@@ -146,7 +148,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-elastic-relaxation tests/test-loader tests/test-loader-paths tests/test-scene \
 	tests/test-scene-format tests/test-step-collisions tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
-	tests/test-host-api tests/test-threads tests/test-snapshot \
+	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
 	tests/test-pairsel
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
@@ -163,10 +165,10 @@ PAIRSEL_SOURCES = libdsmc/pairsel.c libdsmc/pairsel-speedclass.c libdsmc/collide
 tests_test_pairsel_SOURCES = tests/test-pairsel.c $(PAIRSEL_SOURCES)
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.

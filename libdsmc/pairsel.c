@@ -24,14 +24,21 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
   /* the deepest cell bound holds down to gcut_lo only (cooling lowers v0) */
   if (ps->valid && kind == DSMC_PAIRSEL_CELLS && gcut * job->v0 < ps->cells.gcut_lo) ps->valid = 0;
   if (!ps->valid) {
-    release(ps);
-    ps->kind = kind;
-    int st = kind == DSMC_PAIRSEL_SPEEDCLASS
-                 ? dsmc__sc_init(&ps->sc, job->v, job->n, job->dim, nu)
-                 : dsmc__cells_init(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
+    int st;
+    if (kind == DSMC_PAIRSEL_CELLS && ps->kind == kind && ps->cells.n) {
+      /* rebuilt at every renormalisation: in the memory it already has */
+      st = dsmc__cells_rebuild(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
+    } else {
+      release(ps);
+      ps->kind = kind;
+      st = kind == DSMC_PAIRSEL_SPEEDCLASS
+               ? dsmc__sc_init(&ps->sc, job->v, job->n, job->dim, nu)
+               : dsmc__cells_init(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
+    }
     if (st) {
       ps->kind = DSMC_PAIRSEL_UNIFORM;
-      return st;
+      /* speeds beyond the cell keys: the uniform loop takes this batch */
+      return st == DSMC_ERANGE ? 0 : st;
     }
     ps->valid = 1;
   }
@@ -40,7 +47,9 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
                ? dsmc__collide_speedclass(&ps->sc, job, nu, sigma, beta_sigma, &ps->overbound)
                : dsmc__collide_cells(&ps->cells, job, nu, sigma, beta_sigma, &ps->overbound);
   if (st) release(ps);
-  return st;
+  /* a collision left a speed beyond the cell keys: the batch ends there,
+   * and the next one rebuilds */
+  return st == DSMC_ERANGE ? 0 : st;
 }
 
 void dsmc__pairsel_free(dsmc_pairsel *ps) {
