@@ -230,7 +230,8 @@ endif
 .PHONY: fuzz
 
 # ---- benchmarks (make bench; not part of check) ----
-EXTRA_PROGRAMS = tests/bench/bench-kernels tests/bench/bench-pairsel
+EXTRA_PROGRAMS = tests/bench/bench-forced tests/bench/bench-kernels tests/bench/bench-pairsel
+tests_bench_bench_forced_SOURCES = tests/bench/bench-forced.c
 tests_bench_bench_kernels_SOURCES = tests/bench/bench-kernels.c
 tests_bench_bench_pairsel_SOURCES = tests/bench/bench-pairsel.c
 bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)

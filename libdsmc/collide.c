@@ -61,7 +61,11 @@ static inline __attribute__((always_inline)) void prefetch_row(const double *row
  * window's candidates come one exponential gap after the other instead of
  * as a Poisson count, and both rows are brought up to that time before they
  * are read.  For nu > 0 the majorant covers vmax + margin, the drift an
- * untouched particle may have had since the last flush. */
+ * untouched particle may have had since its last touch (kept by sweeps), and
+ * a candidate is first thinned against a bound of its own rate from the
+ * stale rows (dsmc__lazy_pair_bound): accepted with B / M, it is then
+ * touched and tested against B, so its acceptance is g^nu / M as it must
+ * be, and most rejections need no touch. */
 static inline __attribute__((always_inline)) int
 collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const double sigma,
                  const double gcut, const double beta_sigma, dsmc_lazy *lz, const int lazy) {
@@ -94,12 +98,23 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     prefetch_row(v + ring_j[k] * (size_t)d, d);
   }
   unsigned slot = 0;
+  /* lazy: the stream and constants in locals (see dsmc_lazy_hot) */
+  dsmc_lazy_hot h = {0};
+  double lz_now = 0, margin = 0;
+  if (lazy) {
+    h = dsmc__lazy_hot_load(lz);
+    lz_now = lz->now;
+    margin = lz->margin;
+  }
   while (tau < tau_max && ncoll < max_coll) {
-    double M = majorant(nu, lazy && nu > 0 ? vmax + lz->margin : vmax, gcut_v);
+    double M = majorant(nu, lazy && nu > 0 ? vmax + margin : vmax, gcut_v);
     double rate = 0.5 * (double)n * beta_sigma * M; /* candidates per unit tau */
     double remaining = tau_max - tau;
     if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
-      if (isinf(remaining)) return DSMC_ENUMERIC;
+      if (isinf(remaining)) {
+        if (lazy) dsmc__lazy_hot_store(lz, &h);
+        return DSMC_ENUMERIC;
+      }
       tau = tau_max;
       break;
     }
@@ -113,11 +128,11 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     uint64_t K = lazy ? UINT64_MAX : gsl_ran_poisson(r, rate * w);
     uint64_t k = 0;
     int stop = 0;
-    double tw = 0; /* lazy: time of the current candidate in the window */
+    double tw = 0, gap = 1 / rate; /* lazy: the current candidate's time in the window */
     while (k < K) {
       if (lazy) {
         if (stop) break; /* a touch raised vmax on a rejected candidate */
-        tw += -log(dsmc_rng_u01_pos(r)) / rate;
+        tw += dsmc__lazy_expo(&h) * gap;
         if (tw >= w) break;
       }
       k++;
@@ -132,10 +147,18 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
         slot = (slot + 1) % DSMC_PREFETCH;
       }
       double *v1 = v + i * (size_t)d, *v2 = v + j * (size_t)d;
+      double Mc = M; /* the bound this candidate is thinned against */
       if (lazy) {
-        double now = lz->now + tau + tw;
-        dsmc__lazy_touch(lz, v1, i, d, now);
-        dsmc__lazy_touch(lz, v2, j, d, now);
+        double now = lz_now + tau + tw;
+        if (nu > 0) { /* most candidates are rejected before their rows are touched */
+          double B = dsmc__lazy_pair_bound(&h, v1, v2, i, j, d, now, nu);
+          if (B < M) {
+            if (dsmc_rng_u01(r) * M >= B) continue;
+            Mc = B;
+          }
+        }
+        dsmc__lazy_touch(&h, v1, i, d, now);
+        dsmc__lazy_touch(&h, v2, j, d, now);
         if (nu > 0) { /* vmax stays a bound of the up-to-date speeds */
           double a2 = 0, b2 = 0;
           for (int c = 0; c < d; c++) {
@@ -155,16 +178,16 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
         g2 += g[c] * g[c];
       }
       if (nu == 1) { /* accept if u M < g, i.e. (u M)^2 < g^2: no sqrt on rejection */
-        double uM = dsmc_rng_u01(r) * M;
+        double uM = dsmc_rng_u01(r) * Mc;
         if (uM * uM >= g2) continue;
       } else if (nu == 2) {
-        if (dsmc_rng_u01(r) * M >= g2) continue;
+        if (dsmc_rng_u01(r) * Mc >= g2) continue;
       } else if (nu != 0) {
         if (nu < 0 && g2 < gcut2) continue;
-        double acc = pow_g(g2, nu) / M;
+        double acc = pow_g(g2, nu) / Mc;
         if (dsmc_rng_u01(r) >= acc) continue;
       }
-      if (lazy && nu > 0 && pow_g(g2, nu) > M) lz->over_bound++;
+      if (lazy && nu > 0 && pow_g(g2, nu) > Mc) lz->over_bound++;
       double dv[DSMC_MAX_DIM];
       gn2_sum += dsmc_sample_kick(r, d, sigma, p, g, g2, dv);
       dsmc_apply_kick(v1, v2, dv, d);
@@ -192,6 +215,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       if (last_window) tau = tau_max; /* exact end, no rounding drift */
     }
   }
+  if (lazy) dsmc__lazy_hot_store(lz, &h);
   job->tau = tau;
   job->ncoll = ncoll;
   job->ncand += ncand;

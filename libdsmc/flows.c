@@ -20,7 +20,7 @@ int dsmc__flows_choose(dsmc_sim *sim, const dsmc_scene *sc) {
   switch (info.kind) {
   case DSMC_FLOW_BROWNIAN:
     if (sim->kernel->collide || !(info.a > 0) || !isfinite(info.a)) return 0;
-    if (dsmc__lazy_init(&sim->lazy, sim->n, info.a, f->rng)) return -1;
+    if (dsmc__lazy_init(&sim->lazy, sim->d, sim->n, info.a, f->rng)) return -1;
     dsmc__lazy_set_scale(&sim->lazy, sim->d, sim->kinfo.nu, sim->store.log_scale,
                          sim->store.vmax);
     return 1;
@@ -53,6 +53,8 @@ void dsmc__flows_sync(dsmc_sim *sim) {
   if (!lz->active) return;
   dsmc__lazy_flush(lz, &sim->store, lz->now);
   dsmc__flows_book(sim);
+  /* nothing pending between steps: a snapshot then holds the whole state */
+  lz->ngauss = lz->nexpo = 0;
   /* the flushed speeds may exceed the old bound by up to the margin */
   if (sim->kinfo.nu > 0) sim->store.dirty = 1;
 }

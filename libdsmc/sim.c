@@ -92,7 +92,6 @@ static double scale_flow_budget(const dsmc_sim *sim, double dt_phys, double ls0)
 static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, double *used) {
   dsmc_store *store = &sim->store;
   dsmc_lazy *lz = &sim->lazy;
-  if (lz->active && lz->now >= lz->lag_max) dsmc__flows_sync(sim); /* nu > 0: the margin's lag */
   if (sim->scale_kind == DSMC_FLOW_THERMOSTAT) {
     double lv0 = store->log_scale + 0.5 * log(2 * store->u2 / sim->d);
     if (isnan(sim->scale_a)) sim->scale_a = lv0;
@@ -102,6 +101,11 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
    * scale as it is now, also after the host set the velocities */
   if (lz->active && lz->now == 0)
     dsmc__lazy_set_scale(lz, sim->d, sim->kinfo.nu, store->log_scale, vmax);
+  /* nu > 0: the majorant's margin for the untouched particles' drift */
+  if (lz->active && lz->now >= lz->next_sweep) {
+    dsmc__lazy_sweep(lz, store, &vmax);
+    store->vmax = vmax;
+  }
   if (!isfinite(vmax))
     return dsmc__fail(sim->err, DSMC_ENUMERIC,
                       "non-finite velocities after %.6g collisions per particle (kernel '%s')",
@@ -118,9 +122,9 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   double tau_max = sim->scale_kind ? scale_flow_budget(sim, dt_phys, ls0)
                    : isfinite(dt_phys) ? exp(log(dt_phys) + log_rate_factor)
                                        : INFINITY;
-  int capped = 0; /* the lazy flow's lag limit, not dt_phys, ends this batch */
-  if (lz->active && lz->lag_max - lz->now < tau_max) {
-    tau_max = lz->lag_max - lz->now;
+  int capped = 0; /* the lazy flow's next sweep, not dt_phys, ends this batch */
+  if (lz->active && lz->next_sweep - lz->now < tau_max) {
+    tau_max = lz->next_sweep - lz->now;
     capped = 1;
   }
   dsmc_collide_job job = {.struct_size = sizeof job,
