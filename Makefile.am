@@ -161,6 +161,8 @@ tests_test_snapshot_LDADD = $(LDADD) $(ZLIB_LIBS)
 PAIRSEL_SOURCES = libdsmc/pairsel.c libdsmc/pairsel-speedclass.c libdsmc/collide-speedclass.c \
 	libdsmc/pairsel-cells.c libdsmc/collide-cells.c libdsmc/bigalloc.c
 tests_test_pairsel_SOURCES = tests/test-pairsel.c $(PAIRSEL_SOURCES)
+# the lazy flow's deviates are internal too
+tests_test_forcing_exact_flows_SOURCES = tests/test-forcing-exact-flows.c libdsmc/lazy-forcing.c
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
 	tests/test-fuzz-scene.sh
@@ -230,7 +232,9 @@ endif
 .PHONY: fuzz
 
 # ---- benchmarks (make bench; not part of check) ----
-EXTRA_PROGRAMS = tests/bench/bench-forced tests/bench/bench-kernels tests/bench/bench-pairsel
+EXTRA_PROGRAMS = examples/benchmarks/cauchy-quantiles tests/bench/bench-forced \
+	tests/bench/bench-kernels tests/bench/bench-pairsel
+examples_benchmarks_cauchy_quantiles_SOURCES = examples/benchmarks/cauchy-quantiles.c
 tests_bench_bench_forced_SOURCES = tests/bench/bench-forced.c
 tests_bench_bench_kernels_SOURCES = tests/bench/bench-kernels.c
 tests_bench_bench_pairsel_SOURCES = tests/bench/bench-pairsel.c

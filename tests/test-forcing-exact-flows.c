@@ -2,7 +2,8 @@
  *
  * 1. The inline ziggurat Gaussian (dsmc-sdk.h): mean, variance, fourth
  *    moment and the tail fraction beyond the base layer's r = 3.4426 (the
- *    tail algorithm) against N(0,1), 4 sigma of their sampling errors.
+ *    tail algorithm) against N(0,1), 4 sigma of their sampling errors; the
+ *    lazy flow's exponential ziggurat and buffered Gaussians likewise.
  * 2. White noise on 3D Maxwell molecules (alpha = 0.5, sigma = 0): the flow
  *    is applied exactly per particle when touched, so the stationary
  *    R = <c^4>/<c^2>^2 has no time-step term: at step lengths 0.02 and 2
@@ -26,6 +27,8 @@
 #include <dsmc-sdk.h>
 #include <gsl/gsl_cdf.h>
 
+#include "lazy-forcing.h" /* internal: compiled into this test */
+
 static void gaussian_check(void) {
   gsl_rng *r = dsmc_rng_stream(7, 0);
   const long n = 2000000;
@@ -41,6 +44,34 @@ static void gaussian_check(void) {
   tap_near(s2 / n, 1, 4 * sqrt(2.0 / n), "ziggurat: variance 1");
   tap_near(s4 / n, 3, 4 * sqrt(96.0 / n), "ziggurat: <x^4> = 3");
   tap_near(tail / n, pt, 4 * sqrt(pt / n), "ziggurat: tail beyond r");
+}
+
+/* The lazy flow's exponential ziggurat (the gaps between candidates) and
+ * its buffered Gaussians: moments and tails against Exp(1) and N(0, 1),
+ * 4 sigma of their sampling errors. */
+static void lazy_deviates_check(void) {
+  dsmc_lazy lz = {.rng = dsmc_rng_stream(9, 0)};
+  const long blocks = 10000, n = blocks * DSMC_LAZY_BUF;
+  const double r = 7.69711747013105; /* the base layer's edge */
+  double e1 = 0, e2 = 0, e3 = 0, tail = 0, g2 = 0, g4 = 0;
+  for (long b = 0; b < blocks; b++) {
+    dsmc__lazy_fill_expo(&lz);
+    dsmc__lazy_fill_gauss(&lz);
+    for (int k = 0; k < DSMC_LAZY_BUF; k++) {
+      double x = lz.expo[k], y = lz.gauss[k];
+      e1 += x, e2 += x * x, e3 += x * x * x, tail += x > r;
+      g2 += y * y, g4 += y * y * y * y;
+    }
+  }
+  gsl_rng_free(lz.rng);
+  double pt = exp(-r);
+  /* Exp(1): <x^k> = k!, so Var(x) = 1, Var(x^2) = 20, Var(x^3) = 684 */
+  tap_near(e1 / n, 1, 4 * sqrt(1.0 / n), "exponential ziggurat: mean 1");
+  tap_near(e2 / n, 2, 4 * sqrt(20.0 / n), "exponential ziggurat: <x^2> = 2");
+  tap_near(e3 / n, 6, 4 * sqrt(684.0 / n), "exponential ziggurat: <x^3> = 6");
+  tap_near(tail / n, pt, 4 * sqrt(pt / n), "exponential ziggurat: tail beyond r");
+  tap_near(g2 / n, 1, 4 * sqrt(2.0 / n), "buffered Gaussians: variance 1");
+  tap_near(g4 / n, 3, 4 * sqrt(96.0 / n), "buffered Gaussians: <x^4> = 3");
 }
 
 /* Maxwell d = 3, alpha = 0.5, sigma = 0: A, B, lambda_2 of the exact moments. */
@@ -121,6 +152,7 @@ static void hard_disks(int split, double *c4, double *se, dsmc_work *w, double *
 
 int main(void) {
   gaussian_check();
+  lazy_deviates_check();
 
   const int d = 3;
   double Rwn = (B_ + 2 * (d + 2) * L2_ / d) / A_, Rhcs = B_ / (A_ - 2 * L2_);
