@@ -20,7 +20,7 @@ int dsmc__flows_choose(dsmc_sim *sim, const dsmc_scene *sc) {
   switch (info.kind) {
   case DSMC_FLOW_BROWNIAN:
     if (sim->kernel->collide || !(info.a > 0) || !isfinite(info.a)) return 0;
-    if (dsmc__lazy_init(&sim->lazy, sim->d, sim->n, info.a, f->rng)) return -1;
+    if (dsmc__lazy_init(&sim->lazy, sim->n, info.a, f->rng)) return -1;
     dsmc__lazy_set_scale(&sim->lazy, sim->d, sim->kinfo.nu, sim->store.log_scale,
                          sim->store.vmax);
     return 1;

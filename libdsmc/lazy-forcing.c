@@ -303,8 +303,8 @@ void dsmc__lazy_fill_expo(dsmc_lazy *lz) {
   regs_store(lz->rng, &h);
 }
 
-int dsmc__lazy_init(dsmc_lazy *lz, int d, size_t n, double D, gsl_rng *rng) {
-  *lz = (dsmc_lazy){.active = 1, .dim = d, .D = D, .rng = rng, .sweep_every = INFINITY,
+int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng) {
+  *lz = (dsmc_lazy){.active = 1, .D = D, .rng = rng, .sweep_every = INFINITY,
                     .next_sweep = INFINITY};
   lz->t_last = calloc(n ? n : 1, sizeof *lz->t_last);
   return lz->t_last ? 0 : DSMC_ENOMEM; /* buffers start empty */

@@ -26,7 +26,6 @@
 
 typedef struct dsmc_lazy {
   int active;       /* a Brownian flow is applied lazily */
-  int dim;
   double D;         /* physical noise strength: variance 2 D per unit physical time */
   double kappa;     /* internal variance per component per unit internal time */
   double zk;        /* nu > 0: z sqrt(kappa), z the drift bound in standard deviations */
@@ -47,7 +46,7 @@ typedef struct dsmc_lazy {
 } dsmc_lazy;
 
 /* Allocates t_last (zeroed); returns 0 or DSMC_ENOMEM. */
-int dsmc__lazy_init(dsmc_lazy *lz, int d, size_t n, double D, gsl_rng *rng);
+int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng);
 void dsmc__lazy_free(dsmc_lazy *lz);
 
 /* Sets kappa, margin and the sweep interval for the current scale and speed
