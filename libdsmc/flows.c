@@ -53,6 +53,8 @@ void dsmc__flows_sync(dsmc_sim *sim) {
   if (!lz->active) return;
   dsmc__lazy_flush(lz, &sim->store, lz->now);
   dsmc__flows_book(sim);
+  /* nothing pending between steps: a snapshot then holds the whole state */
+  lz->ngauss = lz->nexpo = 0;
   /* the flushed speeds may exceed the old bound by up to the margin */
   if (sim->kinfo.nu > 0) sim->store.dirty = 1;
 }
