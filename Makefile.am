@@ -174,7 +174,7 @@ TEST_PLUGIN_LDFLAGS = -module -avoid-version -no-undefined -rpath /nowhere $(AM_
 check_LTLIBRARIES = tests/plugins/badabi.la tests/plugins/shortdesc.la \
 	tests/plugins/nosymbol.la tests/plugins/nocollide.la tests/plugins/counting.la \
 	tests/plugins/misnamed.la tests/plugins/olddesc.la tests/plugins/longdesc.la \
-	tests/plugins/newdesc.la tests/plugins/damped.la
+	tests/plugins/newdesc.la tests/plugins/damped.la tests/plugins/precost.la
 tests_plugins_badabi_la_SOURCES = tests/plugins/badabi.c
 tests_plugins_badabi_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_shortdesc_la_SOURCES = tests/plugins/shortdesc.c
@@ -191,6 +191,8 @@ tests_plugins_longdesc_la_SOURCES = tests/plugins/longdesc.c
 tests_plugins_longdesc_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_newdesc_la_SOURCES = tests/plugins/newdesc.c
 tests_plugins_newdesc_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
+tests_plugins_precost_la_SOURCES = tests/plugins/precost.c
+tests_plugins_precost_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_damped_la_SOURCES = tests/plugins/damped.c
 tests_plugins_damped_la_LDFLAGS = $(TEST_PLUGIN_LDFLAGS)
 tests_plugins_damped_la_LIBADD = $(PLUGIN_LIBS)

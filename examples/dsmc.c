@@ -244,11 +244,17 @@ static int cmd_check(const char *path, int argc, char **argv, int theory) {
     char b[512];
     if (!huge && (st = dsmc_sim_create(sc, &sim)))
       fprintf(stderr, "dsmc: %s\n", dsmc_scene_errmsg(sc)); /* a plugin's init refused */
+    else if (!huge && (st = dsmc_sim_run_cost(sim, &c)) == DSMC_ESCENE)
+      /* valid for a host that steps by hand, but `dsmc run` would refuse it */
+      fprintf(stderr,
+              "dsmc: %s: the scene has no run length: set [run] collisions (per particle) or "
+              "duration (physical time); dsmc run needs one\n",
+              path);
     else {
       printf("%s: scene is valid\n", path);
       if (huge) printf("estimated cost: not computed here for N d > 5e7 (dsmc run computes it)\n");
-      else if (!dsmc_sim_run_cost(sim, &c))
-        printf("estimated cost: %s\n", dsmc_run_cost_format(&c, b, sizeof b));
+      else if (!st) printf("estimated cost: %s\n", dsmc_run_cost_format(&c, b, sizeof b));
+      st = 0;
     }
     dsmc_sim_free(sim);
   }

@@ -123,6 +123,12 @@ typedef struct dsmc_forcing_job {
   int changed;       /* out: the library sets 1; a forcing that left v as it
                       * was (e.g. no event this sub-step) may set 0, which
                       * spares the pass that re-normalises after it */
+  /* ---- appended ---- */
+  const volatile sig_atomic_t *stop; /* in, may be NULL: the host's stop flag
+                      * (dsmc_run_options.stop).  A long advance may look at it
+                      * now and then and, once *stop is non-zero, return
+                      * DSMC_EINTERRUPTED with the sub-step cut short but
+                      * consistent (momentum removed, dv2 and log_scale set) */
 } dsmc_forcing_job;
 
 /* ---- closed-form flows ---------------------------------------------------
@@ -186,6 +192,14 @@ typedef struct dsmc_plugin {
   /* forcings, optional (appended): states the closed-form flow, called once
    * after init; NULL or kind DSMC_FLOW_NONE: splitting through advance. */
   int (*flow)(void *state, dsmc_flow_info *out);
+  /* forcings, optional (appended): the expected work of one advance over
+   * job->dt from the state in job, in particle updates (one particle given a
+   * new velocity: a few random numbers and d components).  Read only by the
+   * cost estimate before a run (dsmc_sim_run_cost), never during it.  NULL
+   * (an older plugin too): N updates per sub-step, one pass over every
+   * particle.  A forcing whose work grows with its parameters (source: rate
+   * N dt events) gives it, so that an absurd scene is refused up front. */
+  double (*cost)(void *state, const dsmc_forcing_job *job);
 } dsmc_plugin;
 
 /* Frozen: the smallest descriptor the loader accepts (fields up to max_dt). */

@@ -292,7 +292,8 @@ typedef struct dsmc_run_options {
   void *user_data;
   /* may be NULL; when it becomes non-zero (a signal handler may set it) the
    * run stops at the next collision batch (free cooling) or splitting step,
-   * writes the rows complete so far with status "interrupted" in run.tsv
+   * or inside a long forcing sub-step of a plugin that looks at the flag
+   * (dsmc_forcing_job.stop; the source forcing does), writes the rows complete so far with status "interrupted" in run.tsv
    * and returns DSMC_EINTERRUPTED */
   const volatile sig_atomic_t *stop;
   int force;                  /* run even over the cost limits */
@@ -305,8 +306,9 @@ int dsmc_sim_run(dsmc_sim *sim, const char *outdir, dsmc_progress_fn progress, v
 /* The estimate, from the sim as created: free cooling by duration follows
  * the Maxwellian cooling law, forced runs the initial collision rate; the
  * candidates come from the kernel's majorant over the Maxwellian <<g^nu>>.
- * An order of magnitude, not a promise (a forcing plugin's own cost per
- * sub-step is not known to it). */
+ * A forcing's own work per sub-step comes from its descriptor's cost
+ * callback (dsmc-plugin.h; without one, a pass over the particles).  An
+ * order of magnitude, not a promise. */
 typedef struct dsmc_run_cost {
   double collisions;       /* accepted collisions */
   double candidates;       /* candidate pairs tried */
@@ -314,12 +316,18 @@ typedef struct dsmc_run_cost {
   double rows;             /* time-series rows */
   double bytes;            /* output size */
   double cpu_seconds;      /* CPU time, from the above */
+  /* ---- appended (the struct is caller-sized since) ---- */
+  double forcing_updates;  /* particle updates the forcings' sub-steps make */
 } dsmc_run_cost;
 #define DSMC_RUN_MAX_CPU_SECONDS (3 * 3600.0)
 #define DSMC_RUN_MAX_BYTES 2e9
 #define DSMC_RUN_MAX_ROWS 9007199254740992.0 /* 2^53: refused even with force */
-int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *cost);
-/* "3.1 CPU hours (2e+09 collisions, ...), 101 rows, 1.2e+04 bytes" */
+/* DSMC_ESCENE when the scene has no run length (no run, no cost).
+ * Caller-sized like the other out-structs (the macro passes the size). */
+int dsmc_sim_run_cost_sized(const dsmc_sim *sim, dsmc_run_cost *cost, size_t size);
+#define dsmc_sim_run_cost(sim, c) dsmc_sim_run_cost_sized((sim), (c), sizeof *(c))
+/* "3.1 CPU hours (2e+09 collisions, ...), 101 rows, 1.2e+04 bytes"; cost
+ * as filled by dsmc_sim_run_cost with this header's struct. */
 const char *dsmc_run_cost_format(const dsmc_run_cost *cost, char *buf, size_t len);
 
 /* exp(log_x) as text with 9 significant digits, for any finite log_x

@@ -181,10 +181,10 @@ static int check_descriptor(const char *name, const dsmc_plugin *d, int kind, ch
   if (d->kind == DSMC_PLUGIN_FORCING && !d->advance)
     return dsmc__fail(err, DSMC_EABI,
                       "plugin '%s': descriptor field advance (forcing callback) is NULL", name);
-  if (d->kind == DSMC_PLUGIN_KERNEL && (d->advance || d->max_dt))
+  if (d->kind == DSMC_PLUGIN_KERNEL && (d->advance || d->max_dt || d->cost))
     return dsmc__fail(err, DSMC_EABI,
                       "plugin '%s': a kernel sets the forcing callback %s", name,
-                      d->advance ? "advance" : "max_dt");
+                      d->advance ? "advance" : d->max_dt ? "max_dt" : "cost");
   for (const dsmc_param_spec *p = d->params; p->name; p++)
     if (!(p->min <= p->max) || !p->help)
       return dsmc__fail(err, DSMC_EABI, "plugin '%s': parameter '%s' has a bad range or no help",

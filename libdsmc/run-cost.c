@@ -12,6 +12,7 @@
 #define COST_CANDIDATE 1.5e-8   /* one candidate pair of the collision loop */
 #define COST_PARTICLE 3e-9      /* one particle-component in a pass (forcing, moment) */
 #define COST_PAIR 3e-8          /* one pair of a pair-moment estimate */
+#define COST_UPDATE 2e-8        /* one particle update of a forcing (a few draws) */
 #define BYTES_PER_NUMBER 16.0   /* a %.9g value and its tab */
 
 /* Collisions per particle a run of physical `duration` makes from v0 = 1.
@@ -31,11 +32,52 @@ static double collisions_in(const dsmc_sim *sim, double duration) {
   return y > -1 ? log1p(y) / x : INFINITY;
 }
 
-int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
-  if (!sim || !c) return DSMC_EINVAL;
+/* The forcings' sub-steps and the particle updates they make.  Each
+ * forcing advances over the run's physical time T in two sub-steps per
+ * splitting step (the step shortened to the forcings' stability limits)
+ * plus one per observation; the updates of a sub-step of the mean length
+ * come from the forcing's cost callback, else one pass over the N
+ * particles (the first forcing's merged half steps, one call per step,
+ * are counted as two: an upper bound).  An exact flow has no sub-steps: a
+ * Brownian increment for each particle a candidate touches, a catch-up
+ * pass per observation. */
+static void forcing_cost(const dsmc_sim *sim, double cpp, dsmc_run_cost *c) {
   const dsmc_plan *pl = &sim->plan;
+  if (sim->lazy.active || sim->scale_kind) {
+    c->forcing_updates = (sim->lazy.active ? 2 * c->candidates : 0) + c->rows * (double)sim->n;
+    return;
+  }
+  double rate = dsmc__collision_rate(sim, 0);
+  double T = pl->by_collisions ? cpp / rate : pl->length;
+  double dt = pl->dt_collisions > 0 ? pl->dt_collisions / rate : pl->dt;
+  dsmc_forcing_job job = {.struct_size = sizeof job, .v = sim->store.v, .n = sim->n,
+                          .dim = sim->d, .log_scale = sim->store.log_scale};
+  for (size_t k = 0; k < sim->nforcings; k++) {
+    const dsmc_forcing_inst *f = &sim->forcings[k];
+    if (!f->desc->max_dt) continue;
+    job.rng = f->rng;
+    double m = f->desc->max_dt(f->state, &job);
+    if (m > 0 && m < dt) dt = m;
+  }
+  double per_forcing = 2 * (T / dt + c->rows);
+  c->forcing_substeps = per_forcing * (double)sim->nforcings;
+  for (size_t k = 0; k < sim->nforcings; k++) {
+    const dsmc_forcing_inst *f = &sim->forcings[k];
+    job.rng = f->rng;
+    job.dt = T / per_forcing;
+    double u = f->desc->cost ? f->desc->cost(f->state, &job) : NAN;
+    /* no callback, or one that returns nonsense: one pass per sub-step */
+    if (!(u >= 0)) u = (double)sim->n;
+    c->forcing_updates += per_forcing * u;
+  }
+}
+
+int dsmc_sim_run_cost_sized(const dsmc_sim *sim, dsmc_run_cost *out, size_t size) {
+  if (!sim || !out || !size) return DSMC_EINVAL;
+  const dsmc_plan *pl = &sim->plan;
+  if (!pl->has_length) return DSMC_ESCENE; /* no run, no cost */
   const double n = (double)sim->n, d = sim->d;
-  memset(c, 0, sizeof *c);
+  dsmc_run_cost cost = {0}, *c = &cost;
   double cpp = pl->by_collisions ? pl->length : collisions_in(sim, pl->length);
   c->collisions = cpp * n / 2;
   /* candidates per collision: the majorant over <<g^nu>> (internal v0 = 1) */
@@ -46,32 +88,15 @@ int dsmc_sim_run_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
   double g_nu = dsmc__collision_rate(sim, 0) / dsmc_beta_s(sim->d, sim->kinfo.sigma);
   c->candidates = c->collisions * exp(log_major) / g_nu;
   c->rows = floor(pl->length / pl->every) + 2;
-  if (sim->nforcings) {
-    double rate = dsmc__collision_rate(sim, 0);
-    double steps;
-    if (pl->dt_collisions > 0) steps = cpp / pl->dt_collisions;
-    else {
-      double dt = pl->dt;
-      for (size_t k = 0; k < sim->nforcings; k++) {
-        const dsmc_forcing_inst *f = &sim->forcings[k];
-        if (!f->desc->max_dt) continue;
-        dsmc_forcing_job job = {.struct_size = sizeof job, .v = sim->store.v, .n = sim->n,
-                                .dim = sim->d, .log_scale = sim->store.log_scale, .rng = f->rng};
-        double m = f->desc->max_dt(f->state, &job);
-        if (m > 0 && m < dt) dt = m;
-      }
-      steps = (pl->by_collisions ? cpp / rate : pl->length) / dt;
-    }
-    c->forcing_substeps = (steps + c->rows) * 2 * (double)sim->nforcings;
-  }
+  if (sim->nforcings) forcing_cost(sim, cpp, c);
   double columns = 6 + pl->a2 + (double)pl->nmoments + 2 * (double)pl->npair_moments;
   double hist_bins = pl->histogram ? ceil(log10(pl->hist_max / pl->hist_min) * pl->hist_bins) : 0;
   c->bytes = c->rows * columns * BYTES_PER_NUMBER + hist_bins * 6 * BYTES_PER_NUMBER;
   double per_row = n * d * COST_PARTICLE * (1 + pl->a2 + (double)pl->nmoments + pl->histogram) +
                    (double)pl->pairs * (double)pl->npair_moments * COST_PAIR;
-  c->cpu_seconds = c->candidates * COST_CANDIDATE + c->forcing_substeps * n * d * COST_PARTICLE +
+  c->cpu_seconds = c->candidates * COST_CANDIDATE + c->forcing_updates * COST_UPDATE +
                    c->rows * per_row;
-  return 0;
+  return dsmc__copy_out(out, size, c, sizeof *c);
 }
 
 const char *dsmc_run_cost_format(const dsmc_run_cost *c, char *buf, size_t len) {
@@ -83,8 +108,9 @@ const char *dsmc_run_cost_format(const dsmc_run_cost *c, char *buf, size_t len) 
   else if (s < 172800) snprintf(t, sizeof t, "%.2g CPU hours", s / 3600);
   else snprintf(t, sizeof t, "%.2g CPU days", s / 86400);
   snprintf(buf, len,
-           "%s (%.3g collisions, %.3g candidate pairs, %.3g forcing sub-steps), "
-           "%.3g rows, %.3g bytes",
-           t, c->collisions, c->candidates, c->forcing_substeps, c->rows, c->bytes);
+           "%s (%.3g collisions, %.3g candidate pairs, %.3g forcing sub-steps making %.3g "
+           "particle updates), %.3g rows, %.3g bytes",
+           t, c->collisions, c->candidates, c->forcing_substeps, c->forcing_updates, c->rows,
+           c->bytes);
   return buf;
 }

@@ -255,14 +255,18 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
                           .log_scale = store->log_scale,
                           .dt = dt,
                           .rng = f->rng,
-                          .changed = 1};
+                          .changed = 1,
+                          .stop = sim->stop};
   char perr[DSMC_ERRLEN] = "";
   job.err = perr;
   job.errlen = sizeof perr;
   int st = f->desc->advance(f->state, &job);
   sim->work.forcing_calls++;
   if (job.changed) store->dirty = 1;
-  if (st)
+  /* a sub-step cut short at the host's request left a consistent state:
+   * keep it (below) and report the interruption */
+  int interrupted = st == DSMC_EINTERRUPTED && sim->stop && *sim->stop;
+  if (st && !interrupted)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC,
                       "forcing '%s' failed at t = %.6g, %.6g collisions per particle: %s", f->name,
                       exp(sim->log_time), 2 * sim->ncoll / sim->n,
@@ -277,6 +281,11 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
   store->log_scale = job.log_scale;
   store->u2 = (store->u2 * s_old2 + job.dv2) * exp(-2 * store->log_scale);
   sim->energy_injected += job.dv2;
+  if (interrupted)
+    return dsmc__fail(sim->err, DSMC_EINTERRUPTED,
+                      "interrupted after %.6g collisions per particle, inside a sub-step of "
+                      "forcing '%s'",
+                      2 * sim->ncoll / sim->n, f->name);
   return 0;
 }
 

@@ -57,12 +57,58 @@ static int source_init(const dsmc_plugin_ctx *ctx, void **state) {
   return 0;
 }
 
+/* Events between two looks at the host's stop flag (~10 ms). */
+#define SOURCE_EVENTS_PER_LOOK (1u << 20)
+/* gsl_ran_poisson returns an unsigned int (and converts 7/8 of its mean to
+ * one): a larger mean is drawn as a sum of independent Poisson(2^30) parts,
+ * exactly Poisson.  More than 2^53 events (CPU months) cannot be counted. */
+#define SOURCE_POISSON_PART 1073741824.0
+#define SOURCE_MAX_EVENTS 9007199254740992.0
+
+static int stopped(const dsmc_forcing_job *job) {
+  return DSMC_HAS_FIELD(job, dsmc_forcing_job, stop) && job->stop && *job->stop;
+}
+
+static int draw_events(const source_state *s, dsmc_forcing_job *job, uint64_t *K) {
+  double mu = s->rate * (double)job->n * job->dt;
+  if (!(mu <= SOURCE_MAX_EVENTS)) {
+    snprintf(job->err, job->errlen,
+             "rate x N x dt = %g events in one sub-step (dt = %g): more than can be counted; "
+             "make rate or run.dt smaller",
+             mu, job->dt);
+    return DSMC_ERANGE;
+  }
+  *K = 0;
+  for (; mu > SOURCE_POISSON_PART; mu -= SOURCE_POISSON_PART) {
+    *K += gsl_ran_poisson(job->rng, SOURCE_POISSON_PART);
+    if (stopped(job)) return DSMC_EINTERRUPTED; /* nothing changed yet */
+  }
+  *K += gsl_ran_poisson(job->rng, mu);
+  return 0;
+}
+
+/* Expected particle updates of a sub-step (the cost estimate's unit): the
+ * events, and when there is one (probability 1 - exp(-mu)) the passes for
+ * <v^2> and the momentum and the engine's renormalisation after them, about
+ * half an update per particle (measured: 16 ns an event, 8 ns a particle). */
+static double source_cost(void *state, const dsmc_forcing_job *job) {
+  const source_state *s = state;
+  double mu = s->rate * (double)job->n * job->dt;
+  return mu - expm1(-mu) * (double)job->n / 2;
+}
+
 static int source_advance(void *state, dsmc_forcing_job *job) {
   const source_state *s = state;
   const int d = job->dim;
   const size_t n = job->n;
   double *v = job->v;
-  unsigned int K = gsl_ran_poisson(job->rng, s->rate * (double)n * job->dt);
+  uint64_t K;
+  int st = draw_events(s, job, &K);
+  if (st == DSMC_EINTERRUPTED) {
+    job->dv2 = 0;
+    if (DSMC_HAS_FIELD(job, dsmc_forcing_job, changed)) job->changed = 0;
+  }
+  if (st) return st;
   if (K == 0) { /* most sub-steps: no event, no pass over v */
     job->dv2 = 0;
     if (DSMC_HAS_FIELD(job, dsmc_forcing_job, changed)) job->changed = 0;
@@ -79,7 +125,13 @@ static int source_advance(void *state, dsmc_forcing_job *job) {
              u0 * exp(job->log_scale), Vi * exp(job->log_scale));
     return DSMC_EINVAL;
   }
-  for (unsigned int e = 0; e < K; e++) {
+  for (uint64_t e = 0; e < K; e++) {
+    /* a long sub-step ends early, with the events so far, when the host
+     * asks to stop */
+    if (e % SOURCE_EVENTS_PER_LOOK == SOURCE_EVENTS_PER_LOOK - 1 && stopped(job)) {
+      st = DSMC_EINTERRUPTED;
+      break;
+    }
     size_t i = dsmc_rng_index(job->rng, n);
     double dir[DSMC_MAX_DIM];
     if (d == 1) dir[0] = (dsmc_rng_u64(job->rng) >> 63) ? 1.0 : -1.0;
@@ -88,7 +140,7 @@ static int source_advance(void *state, dsmc_forcing_job *job) {
   }
   double after = dsmc_remove_momentum(v, n, d);
   job->dv2 = (after - before) * exp(2 * job->log_scale);
-  return isfinite(job->dv2) ? 0 : DSMC_ENUMERIC;
+  return isfinite(job->dv2) ? st : DSMC_ENUMERIC;
 }
 
 DSMC_PLUGIN(source) = {DSMC_PLUGIN_HEADER,
@@ -98,4 +150,5 @@ DSMC_PLUGIN(source) = {DSMC_PLUGIN_HEADER,
                        .params = params,
                        .init = source_init,
                        .destroy = free,
-                       .advance = source_advance};
+                       .advance = source_advance,
+                       .cost = source_cost};

@@ -3,10 +3,12 @@
  * newer, longer descriptor loads when its extra fields are zero and is
  * refused, with a message naming plugin and cause, when one is set; both
  * running ones declare the hard-sphere law and must give exactly the run of
- * [kernel hard].  The public out-structs are written only as far as the
- * caller's size. */
+ * [kernel hard].  A forcing's appended `cost` callback is read when the
+ * descriptor has it and not from one built before it.  The public
+ * out-structs are written only as far as the caller's size. */
 #include <dsmc.h>
 #include <dsmc-plugin.h>
+#include <math.h>
 #include <string.h>
 
 #include "tap.h"
@@ -53,6 +55,50 @@ int main(void) {
              strstr(msg, "test:4"),
          "a longer descriptor with an extra field set is refused: %s", msg);
 
+  /* the appended `cost` field: read from a descriptor that has it, zero
+   * (the default, one pass over the N particles per sub-step) from one
+   * built before it, whatever lies beyond its struct_size */
+  const char *forced = "[system]\ndim = 2\nparticles = 500\n[kernel maxwell]\n"
+                       "[forcing %s]\n%s[run]\nduration = 3\ndt = 0.01\n";
+  char text[512];
+  dsmc_run_cost pre, src;
+  snprintf(text, sizeof text, forced, "precost", "");
+  dsmc_sim *fs = test_sim(text);
+  st = dsmc_sim_run_cost(fs, &pre);
+  tap_ok(st == 0 && pre.forcing_substeps > 600 && pre.forcing_updates == 500 * pre.forcing_substeps,
+         "a descriptor from before `cost` loads, its sub-steps cost the default N each "
+         "(%.4g updates in %.4g sub-steps, %.3g CPU s), not its stray callback",
+         pre.forcing_updates, pre.forcing_substeps, pre.cpu_seconds);
+  tap_ok(fs && dsmc_sim_step(fs, 0.05) == 0, "and it runs");
+  dsmc_sim_free(fs);
+  /* source's callback: a sub-step of dt has rate N dt events, so the run's
+   * events are rate N duration exactly, whatever the sub-steps; each
+   * sub-step with an event (probability 1 - exp(-mu)) adds N/2 */
+  snprintf(text, sizeof text, forced, "source", "rate = 2e4\nV = 1e6\n");
+  fs = test_sim(text);
+  st = dsmc_sim_run_cost(fs, &src);
+  double mu = 2e4 * 500 * 3 / src.forcing_substeps;
+  double passes = -expm1(-mu) * 250 * src.forcing_substeps;
+  double events = src.forcing_updates - passes;
+  tap_ok(st == 0 && fabs(events / (2e4 * 500 * 3) - 1) < 1e-12,
+         "source's cost callback is read: %.6g events = rate N duration = 3e7 (+ %.4g for the "
+         "passes)", events, passes);
+  /* same kernel, length, rows and sub-steps: the CPU times differ by the
+   * updates alone, at the documented ~20 ns each */
+  double price = (src.cpu_seconds - pre.cpu_seconds) / (src.forcing_updates - pre.forcing_updates);
+  tap_ok(price > 1e-8 && price < 4e-8, "and priced into the CPU time: %.3g s an update", price);
+  /* dsmc_run_cost is caller-sized: a caller from before forcing_updates */
+  dsmc_run_cost cut_cost;
+  memset(&cut_cost, 0xab, sizeof cut_cost);
+  st = dsmc_sim_run_cost_sized(fs, &cut_cost, offsetof(dsmc_run_cost, forcing_updates));
+  tap_ok(st == 0 && cut_cost.cpu_seconds == src.cpu_seconds &&
+             memcmp(&cut_cost.forcing_updates, "\xab\xab\xab\xab\xab\xab\xab\xab", 8) == 0,
+         "run cost: only the fields the caller has");
+  dsmc_sim_free(fs);
+  fs = test_sim("[system]\ndim = 2\nparticles = 10\n[kernel hard]\n");
+  tap_ok(dsmc_sim_run_cost(fs, &src) == DSMC_ESCENE, "no run length: no cost (DSMC_ESCENE)");
+  dsmc_sim_free(fs);
+
   /* out-structs: a caller with an older, shorter dsmc_state */
   dsmc_sim *sim = test_sim("[system]\ndim = 2\nparticles = 100\n[kernel hard]\n"
                            "[run]\ncollisions = 1\n");
@@ -78,7 +124,7 @@ int main(void) {
   memset(&w, 0xab, sizeof w);
   st = dsmc_sim_work_sized(sim, &w, offsetof(dsmc_work, forcing_calls));
   tap_ok(st == 0 && w.batches == wfull.batches && wfull.batches > 0 &&
-             w.forcing_calls == (uint64_t)0xabababababababababULL,
+             w.forcing_calls == (uint64_t)0xababababababababULL,
          "work: only the fields the caller has (%llu batches)", (unsigned long long)w.batches);
   dsmc_stability sb;
   memset(&sb, 0xab, sizeof sb);

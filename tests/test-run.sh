@@ -59,7 +59,10 @@ check "alpha = 0 over 1e4 collisions: stdout has no t = inf or T = 0" \
 refused() { # scene, overrides...
   s=$1
   shift
-  timeout 20 $dsmc run "$s" -o "$tmp/never" "$@" >"$tmp/out" 2>&1
+  # a refusal takes a fraction of a second; the timeout only keeps a run
+  # that is wrongly accepted from hanging the suite (generous: sanitizers,
+  # a loaded machine)
+  timeout 300 $dsmc run "$s" -o "$tmp/never" "$@" >"$tmp/out" 2>&1
   rc=$?
   show "$tmp/out"
   [ $rc -eq 1 ] && grep -q 'refusing a run over the limits' "$tmp/out" &&
@@ -72,8 +75,23 @@ check "observe.every = 1e-12 (a TSV of 1e14 bytes) is refused" \
   "refused '$base' run.collisions=10 observe.every=1e-12"
 printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\n[forcing wn]\n[run]\nduration = 1e300\ndt = 0.01\n' >"$tmp/wn300.ini"
 check "duration = 1e300 with wn is refused" "refused '$tmp/wn300.ini'"
+# a forcing's own work: source makes rate N dt events per sub-step
+printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\nalpha = 0.8\n[forcing source]\nrate = 1e12\n[run]\ncollisions = 2\ndt = 0.01\n' >"$tmp/src.ini"
+check "source rate = 1e12 is refused, its ~1e14 events in the estimate" \
+  "refused '$tmp/src.ini' && grep -qE 'sub-steps making [0-9.]+e\+14 particle updates' '$tmp/out'"
+check "and rate = 10 (a few thousand events) is not" \
+  "! refused '$tmp/src.ini' source.rate=10 && [ -s '$tmp/never/timeseries.tsv' ]"
 $dsmc check "$tmp/gcut.ini" >"$tmp/out" 2>&1
 check "dsmc check prints the cost estimate" "grep -q '^estimated cost: .* CPU days' '$tmp/out'"
+$dsmc check "$tmp/src.ini" >"$tmp/out" 2>&1
+check "dsmc check prints the source scene's estimate with its events" \
+  "grep -qE '^estimated cost: .* CPU days .*e\+14 particle updates' '$tmp/out'"
+printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\n' >"$tmp/nolen.ini"
+$dsmc check "$tmp/nolen.ini" >"$tmp/out" 2>&1
+rc=$?
+show "$tmp/out"
+check "dsmc check: a scene without a run length is not 'valid' (rc 1, says so)" \
+  "[ $rc -eq 1 ] && grep -q 'has no run length: set \[run\] collisions' '$tmp/out' && ! grep -q valid '$tmp/out'"
 
 printf '[system]\ndim = 2\nparticles = 10\n[kernel soft]\n[run]\ncollisions = 1\n' >"$tmp/soft.ini"
 $dsmc check "$tmp/soft.ini" >"$tmp/out" 2>&1
@@ -81,11 +99,12 @@ check "dsmc check reports a plugin init error too (rc 1), not 'valid'" \
   "[ $? -eq 1 ] && grep -q 'give exactly one of a' '$tmp/out' && ! grep -q valid '$tmp/out'"
 
 # ---- 4 and 8. --force runs it; SIGINT / SIGTERM end it cleanly
-interrupted() { # signal, outdir, extra args
+interrupted() { # signal, outdir, scene, extra args
   sig=$1
   out=$2
-  shift 2
-  $dsmc run "$base" -o "$out" run.collisions=1e15 "$@" >"$tmp/out" 2>&1 &
+  scene=$3
+  shift 3
+  $dsmc run "$scene" -o "$out" "$@" >"$tmp/out" 2>&1 &
   pid=$!
   # signal only once the run has opened its temporaries in OUT: the handler
   # is installed before that, so a slow start (sanitizers, a loaded machine)
@@ -106,16 +125,21 @@ interrupted() { # signal, outdir, extra args
   show "$tmp/out"
   echo "# rc $rc"
 }
-interrupted INT "$tmp/int" --force
+interrupted INT "$tmp/int" "$base" run.collisions=1e15 --force
 check "--force runs the refused scene; SIGINT stops it with rc 130" "[ $rc -eq 130 ]"
 check "and the message says interrupted and where the output is" \
   "grep -q 'interrupted after .* collisions per particle.*output in' '$tmp/out'"
 check "the complete rows are kept, run.tsv says interrupted" \
   "head -1 '$tmp/int/timeseries.tsv' | grep -q '^t	collisions' && grep -q '^status	interrupted' '$tmp/int/run.tsv'"
 check "no temporary file is left after SIGINT" "[ -z \"\$(hidden '$tmp/int')\" ]"
-interrupted TERM "$tmp/term" run.force=yes
+interrupted TERM "$tmp/term" "$base" run.collisions=1e15 run.force=yes
 check "run.force = yes runs it too; SIGTERM stops it with rc 143, no temporary left" \
   "[ $rc -eq 143 ] && [ -s '$tmp/term/timeseries.tsv' ] && [ -z \"\$(hidden '$tmp/term')\" ]"
+# the first source sub-step alone has 5e14 events (weeks): the signal must
+# reach inside it
+interrupted INT "$tmp/srcint" "$tmp/src.ini" --force
+check "SIGINT inside one long source sub-step stops it: rc 130, says where" \
+  "[ $rc -eq 130 ] && grep -q \"inside a sub-step of forcing 'source'\" '$tmp/out' && grep -q '^status	interrupted' '$tmp/srcint/run.tsv'"
 
 # ---- 6. a long override is not cut
 m=$(seq 1 251 | awk '{printf "%s%.3f", (NR > 1 ? " " : ""), 1 + $1 / 1000}')
