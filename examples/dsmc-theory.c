@@ -19,12 +19,15 @@ typedef struct model {
   double alpha, nu, sigma;
 } model;
 
-/* <c^k> for the Maxwellian pi^(-d/2) exp(-c^2): Gamma((d+k)/2) / Gamma(d/2). */
+/* The theory module's Maxwellian <c^k> and <<g^k>> (NaN where they diverge). */
 static double maxwell_c_moment(int d, double k) {
-  return exp(lgamma(0.5 * (d + k)) - lgamma(0.5 * d));
+  double m;
+  return dsmc_theory_maxwell_c_moment(d, k, &m) ? NAN : m;
 }
-/* For two independent Maxwellian speeds g = sqrt(2) |c| in distribution. */
-static double maxwell_g_moment(int d, double k) { return pow(2.0, 0.5 * k) * maxwell_c_moment(d, k); }
+static double maxwell_g_moment(int d, double k) {
+  double m;
+  return dsmc_theory_maxwell_g_moment(d, k, &m) ? NAN : m;
+}
 
 static int param(const dsmc_scene *sc, const char *kind, size_t i, const char *key, double def,
                  double *x) {

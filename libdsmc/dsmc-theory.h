@@ -201,6 +201,18 @@ int dsmc_theory_root_source(int d, double sigma, double alpha, double nu, dsmc_t
 /* A short English description of a dsmc_theory_root_why value. */
 const char *dsmc_theory_root_reason(dsmc_theory_root_why why);
 
+/* ---- Maxwellian moments ------------------------------------------------- */
+
+/* For the scaled Maxwellian pi^(-d/2) exp(-c^2) (thermal speed 1):
+ *   <c^s>   = Gamma((d+s)/2) / Gamma(d/2),
+ *   <<g^s>> = 2^(s/2) <c^s>  (g = |c1 - c2| of two independent particles,
+ *             sqrt 2 |c| in distribution),
+ * the stand-ins for measured moments before a run.  DSMC_EINVAL unless
+ * s > -d (finite), DSMC_ENUMERIC when the value overflows.  No GSL call:
+ * safe in threads. */
+int dsmc_theory_maxwell_c_moment(int d, double s, double *m);
+int dsmc_theory_maxwell_g_moment(int d, double s, double *m);
+
 /* ---- Maxwell kernels (nu = 0): exact stationary fourth moment ------------ */
 
 typedef struct dsmc_theory_maxwell {

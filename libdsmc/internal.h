@@ -158,6 +158,8 @@ struct dsmc_sim {
 double dsmc__log_add(double a, double b);
 /* Collisions per particle per unit time at ln v0 (Maxwellian estimate). */
 double dsmc__collision_rate(const dsmc_sim *sim, double log_v0);
+/* ln <<g^s>> of the Maxwellian at v0 = 1 (theory-maxwell.c); NaN for s <= -d */
+double dsmc__maxwell_log_g_moment(int d, double s);
 /* Public out-structs: writes min(size, full_size) bytes of full to out. */
 int dsmc__copy_out(void *out, size_t size, const void *full, size_t full_size);
 

@@ -316,15 +316,15 @@ static double forcing_dt_limit(dsmc_sim *sim) {
 }
 
 /* The collision frequency per particle at thermal speed v0 = exp(log_v0):
- * beta_sigma <<g^nu>> v0^nu, <<g^nu>> at its Maxwellian value
- * 2^(nu/2) Gamma((d+nu)/2) / Gamma(d/2).  It follows v0 exactly and the
- * shape of f only approximately: it sets run.dt_collisions steps, where a
- * run in collisions ends, and the cost estimate, never a result. */
+ * beta_sigma <<g^nu>> v0^nu, <<g^nu>> at its Maxwellian value (the theory
+ * module's).  For nu < 1 - d, where it diverges or nearly (the cut-off gcut
+ * keeps the real one finite), the Gamma-function part of nu = 1 - d stands
+ * in.  It follows v0 exactly and the shape of f only approximately: it sets
+ * run.dt_collisions steps, where a run in collisions ends, and the cost
+ * estimate, never a result. */
 double dsmc__collision_rate(const dsmc_sim *sim, double log_v0) {
-  const double d = sim->d, nu = sim->kinfo.nu;
-  int sign; /* lgamma_r: lgamma writes the process-wide signgam */
-  double log_g_nu = 0.5 * nu * M_LN2 + lgamma_r(0.5 * (d + fmax(nu, 1 - d)), &sign) -
-                    lgamma_r(0.5 * d, &sign);
+  const double nu = sim->kinfo.nu, s = fmax(nu, 1 - sim->d);
+  double log_g_nu = dsmc__maxwell_log_g_moment(sim->d, s) + 0.5 * (nu - s) * M_LN2;
   return exp(log(sim->beta_sigma) + log_g_nu + nu * log_v0);
 }
 

@@ -5,7 +5,30 @@
 #include <math.h>
 #include <gsl/gsl_math.h>
 
-#include "dsmc.h"
+#include "internal.h"
+
+/* ln <<g^s>> for the scaled Maxwellian pi^(-d/2) exp(-c^2): the relative
+ * speed of two independent particles is sqrt 2 |c| in distribution, so
+ * <<g^s>> = 2^(s/2) <c^s> = 2^(s/2) Gamma((d+s)/2) / Gamma(d/2), finite for
+ * s > -d (NaN otherwise).  By lgamma_r (lgamma writes the process-wide
+ * signgam): sims call it from several threads. */
+double dsmc__maxwell_log_g_moment(int d, double s) {
+  int sign;
+  if (!(s > -d)) return NAN;
+  return 0.5 * s * M_LN2 + lgamma_r(0.5 * (d + s), &sign) - lgamma_r(0.5 * d, &sign);
+}
+
+int dsmc_theory_maxwell_g_moment(int d, double s, double *m) {
+  if (!m || d < 1 || !(s > -d) || !isfinite(s)) return DSMC_EINVAL;
+  *m = exp(dsmc__maxwell_log_g_moment(d, s));
+  return isfinite(*m) ? 0 : DSMC_ENUMERIC;
+}
+
+int dsmc_theory_maxwell_c_moment(int d, double s, double *m) {
+  int st = dsmc_theory_maxwell_g_moment(d, s, m);
+  if (!st) *m *= exp(-0.5 * s * M_LN2);
+  return st;
+}
 
 int dsmc_theory_maxwell_moments(int d, double sigma, double alpha, dsmc_theory_maxwell *out) {
   if (!out || dsmc_theory_check_model(d, sigma, alpha)) return DSMC_EINVAL;

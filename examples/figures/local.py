@@ -24,6 +24,8 @@ and local-fits.tsv (fits with their window), and prints both."""
 import glob, math, os, sys
 import numpy as np
 
+from slopes import local_curve, loglog, slope
+
 W = sys.argv[1]
 HERE = os.path.dirname(os.path.abspath(__file__))
 R = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "..", "..", "doc", "results")
@@ -60,25 +62,6 @@ def time_mean(run, col, t0):
     return d[d[:, h.index("t")] >= t0, h.index(col)].mean()
 
 
-def slope(x, y, w):
-    """weighted least-squares slope of y on x and its error"""
-    sw = w.sum(); xm = (w * x).sum() / sw; ym = (w * y).sum() / sw
-    sxx = (w * (x - xm) ** 2).sum()
-    return (w * (x - xm) * (y - ym)).sum() / sxx, 1 / math.sqrt(sxx)
-
-
-def local_curve(c, f, fe, transform):
-    """(c_centre, local exponent, Poisson error) over sliding windows.
-    transform(c, f) -> (x, y) with exponent = -dy/dx."""
-    x, y = transform(c, f)
-    w = (f / fe) ** 2                      # 1 / var(ln f)
-    out = []
-    for i in range(len(c) - WIDTH + 1):
-        s, e = slope(x[i:i + WIDTH], y[i:i + WIDTH], w[i:i + WIDTH])
-        out.append((math.exp(np.log(c[i:i + WIDTH]).mean()), -s, e))
-    return out
-
-
 def replicas(pattern):
     return sorted(d for d in glob.glob(os.path.join(W, "rep", pattern)) if
                   os.path.exists(os.path.join(d, "histogram.tsv")))
@@ -89,7 +72,7 @@ def study(name, param, runs, transform, fits, theory):
     curves = {}
     for r in runs:
         c, f, fe, n = histogram(r)
-        for cc, v, e in local_curve(c, f, fe, transform):
+        for cc, v, e in local_curve(c, f, fe, transform, WIDTH):
             curves.setdefault(round(cc, 6), []).append((v, e))
     rows = []
     for cc in sorted(curves):
@@ -169,8 +152,7 @@ for d, pattern, prefix in ((2, "chi-hard-2d-r*", "chi"), (3, "chi-hard-3d-r*", "
 # Energy source, d = 1: h ~ c^-2 between bulk and source.
 runs = replicas("source-1d-r*")
 if runs:
-    tr = lambda c, f: (np.log(c), np.log(f))
-    r1, f1 = study("source_a", 0, runs, tr, [(0.3, 10), (1, 10), (0.3, 3)], 2.0)
+    r1, f1 = study("source_a", 0, runs, loglog, [(0.3, 10), (1, 10), (0.3, 3)], 2.0)
     rows += r1; frows += f1
 
 # Fig. 2 (WN at nu = -2, d = 2, gcut = 0.05): replicas if made, else the
@@ -188,8 +170,7 @@ for a in ("0.2", "0.5", "0.8"):
         [d for d in [os.path.join(W, f"fig2-alpha{a}")] if os.path.exists(os.path.join(d, "histogram.tsv"))] or \
         [k for k in ["tracked-fig2-" + a] if k in CURVES]
     if not runs: continue
-    tr = lambda c, f: (np.log(c), np.log(f))
-    r1, f1 = study("fig2_a", float(a), runs, tr, [(3, BIG), (5, BIG), (2, 7)], TE[a])
+    r1, f1 = study("fig2_a", float(a), runs, loglog, [(3, BIG), (5, BIG), (2, 7)], TE[a])
     rows += r1; frows += f1
 
 write("local-exponents.tsv", ["study", "param", "c", "local", "err_replicas", "err_poisson",

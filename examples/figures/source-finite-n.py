@@ -18,6 +18,8 @@ against epsilon as a straight line b0 + k epsilon), and prints the last two."""
 import glob, math, os, re, subprocess, sys
 import numpy as np
 
+from slopes import local_curve, loglog, slope
+
 DSMC, W = sys.argv[1], sys.argv[2]
 HERE = os.path.dirname(os.path.abspath(__file__))
 R = sys.argv[3] if len(sys.argv) > 3 else os.path.join(HERE, "..", "..", "doc", "results")
@@ -42,17 +44,11 @@ def read_tsv(path):
     return head, data
 
 
-def slope(x, y, w):
-    """weighted least-squares slope of y on x"""
-    sw = w.sum(); xm = (w * x).sum() / sw; ym = (w * y).sum() / sw
-    return (w * (x - xm) * (y - ym)).sum() / (w * (x - xm) ** 2).sum()
-
-
 def histogram(run):
     h, d = read_tsv(os.path.join(run, "histogram.tsv"))
     c, f, fe, n = (d[:, h.index(k)] for k in ("c", "f", "f_err", "count"))
     keep = (n >= MINCOUNT) & (f > 0)
-    return c[keep], f[keep], (f[keep] / fe[keep]) ** 2
+    return c[keep], f[keep], fe[keep]
 
 
 def theory(scene):
@@ -77,14 +73,14 @@ for case in CASES:
             ht, ts = read_tsv(os.path.join(r, "timeseries.tsv"))
             T = ts[ts[:, ht.index("t")] >= T_FROM, ht.index("T")]
             eps.append(V * V / (N * d * T.mean()))
-            c, f, w = histogram(r)
-            x, y = np.log(c), np.log(f)
+            c, f, fe = histogram(r)
+            x, y = loglog(c, f)
+            w = (f / fe) ** 2
             for lo, hi in WINDOWS:
                 m = (c >= lo) & (c <= hi)
-                fits[lo, hi].append(-slope(x[m], y[m], w[m]))
-            for i in range(len(c) - WIDTH + 1):
-                cc = round(math.exp(x[i:i + WIDTH].mean()), 6)
-                curves.setdefault(cc, []).append(-slope(x[i:i + WIDTH], y[i:i + WIDTH], w[i:i + WIDTH]))
+                fits[lo, hi].append(-slope(x[m], y[m], w[m])[0])
+            for cc, a, _ in local_curve(c, f, fe, loglog, WIDTH):
+                curves.setdefault(round(cc, 6), []).append(a)
         k = len(runs)
         se = lambda v: np.std(v, ddof=1) / math.sqrt(len(v))
         for cc in sorted(curves):
