@@ -364,8 +364,36 @@ static void test_maxwell(void) {
   tap_ok(st == DSMC_ENUMERIC, "d = 1, alpha = 1: nothing relaxes, reported");
 }
 
+/* The Maxwellian pi^(-d/2) exp(-c^2): <c^2> = d/2 (thermal speed 1), <c^4> =
+ * d(d+2)/4, <|c|> = 2/sqrt(pi) in d = 3 and sqrt(pi)/2 in d = 2; the
+ * relative speed of two particles is a Maxwellian of twice the variance, so
+ * <<g^2>> = d and <<g^s>> = 2^(s/2) <c^s>. */
+static void test_maxwellian_moments(void) {
+  double c, g;
+  int ok = 1;
+  for (int d = 1; d <= 4; d++) {
+    ok &= !dsmc_theory_maxwell_c_moment(d, 2, &c) && relerr(c, d / 2.0) < EXACT_TOL;
+    ok &= !dsmc_theory_maxwell_c_moment(d, 4, &c) && relerr(c, d * (d + 2) / 4.0) < EXACT_TOL;
+    ok &= !dsmc_theory_maxwell_g_moment(d, 2, &g) && relerr(g, d) < EXACT_TOL;
+    ok &= !dsmc_theory_maxwell_g_moment(d, 0, &g) && g == 1;
+  }
+  tap_ok(ok, "Maxwellian <c^2> = d/2, <c^4> = d(d+2)/4, <<g^2>> = d, <<g^0>> = 1 (d = 1..4)");
+  dsmc_theory_maxwell_c_moment(3, 1, &c);
+  tap_near(c, 2 / sqrt(M_PI), EXACT_TOL, "d = 3: <|c|> = 2/sqrt(pi)");
+  dsmc_theory_maxwell_c_moment(2, 1, &c);
+  dsmc_theory_maxwell_g_moment(2, 1, &g);
+  tap_near(g, M_SQRT2 * sqrt(M_PI) / 2, EXACT_TOL, "d = 2: <<g>> = sqrt(2) sqrt(pi)/2");
+  tap_ok(dsmc_theory_maxwell_g_moment(2, -2, &g) == DSMC_EINVAL &&
+             dsmc_theory_maxwell_c_moment(3, -3.5, &c) == DSMC_EINVAL &&
+             dsmc_theory_maxwell_g_moment(2, NAN, &g) == DSMC_EINVAL &&
+             dsmc_theory_maxwell_g_moment(2, 1, NULL) == DSMC_EINVAL,
+         "s <= -d (divergent), NaN and NULL are rejected");
+  tap_ok(dsmc_theory_maxwell_g_moment(2, 1e4, &g) == DSMC_ENUMERIC, "an overflow is reported");
+}
+
 int main(void) {
   test_arguments();
+  test_maxwellian_moments();
   test_gsl_handler();
   test_beta();
   test_closed_forms();
