@@ -139,8 +139,13 @@ rargs="--replicas 2 --sweep system.particles=200,20000,20000,20000 run.collision
 ensemble 1 "$tmp/wn.ini" -o "$tmp/ref" $rargs >/dev/null 2>&1
 $dsmc ensemble "$tmp/wn.ini" -o "$tmp/res" $rargs >"$tmp/res1.log" 2>&1 &
 pid=$!
+# kill it as soon as the first point is done (the next one takes seconds):
+# no fixed time, so a slow start (sanitizers, a loaded machine) only makes
+# the wait longer; the bound (about 10 minutes) only keeps a campaign that
+# never reports from hanging the suite, and a campaign that died ends it
 i=0
-while [ $i -lt 1200 ] && ! grep -q 'point 1 of 4 done' "$tmp/res1.log" 2>/dev/null; do
+while [ $i -lt 12000 ] && ! grep -q 'point 1 of 4 done' "$tmp/res1.log" 2>/dev/null &&
+  kill -0 $pid 2>/dev/null; do
   sleep 0.05
   i=$((i + 1))
 done

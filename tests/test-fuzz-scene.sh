@@ -22,13 +22,16 @@ tmp=$(mktemp -d "${TMPDIR:-/tmp}/dsmc-fuzz-XXXXXX") || exit 1
 trap 'rm -rf "$tmp"' EXIT
 corpus=$tmp/corpus
 mkdir "$corpus"
-"$fuzz" -seed=1 -runs="$runs" -max_total_time=120 -timeout=10 -rss_limit_mb=2048 \
+# -timeout is wall-clock per input (an input takes milliseconds: 60 s is a
+# hang even on a loaded machine); -max_total_time (wall-clock) only cuts a
+# slow run short, which then passes with the inputs it did (the stats say)
+"$fuzz" -seed=1 -runs="$runs" -max_total_time=300 -timeout=60 -rss_limit_mb=2048 \
   -dict="$srcdir/tests/fuzz-scene.dict" -artifact_prefix="$tmp/" \
   "$corpus" "$srcdir/examples/scenes" >"$tmp/log" 2>&1
 rc=$?
 stats=$(grep -E '^(#[0-9]+|Done)' "$tmp/log" | tail -1)
 if [ $rc -eq 0 ]; then
-  echo "ok 1 - scene parser fuzzed: $runs inputs from seed 1, no crash/leak/UB ($stats)"
+  echo "ok 1 - scene parser fuzzed: up to $runs inputs from seed 1, no crash/leak/UB ($stats)"
 else
   echo "not ok 1 - scene parser fuzzed: exit $rc"
   tail -40 "$tmp/log" | sed 's/^/# /'

@@ -108,16 +108,19 @@ interrupted() { # signal, outdir, scene, extra args
   pid=$!
   # signal only once the run has opened its temporaries in OUT: the handler
   # is installed before that, so a slow start (sanitizers, a loaded machine)
-  # cannot make the signal arrive first; then give it a moment to write rows
+  # cannot make the signal arrive first (the bound, about 10 minutes, only
+  # ends the wait for a run that never gets there); the checks need no row
+  # beyond the header, so the pause that lets it write some is no condition
   i=0
-  while [ $i -lt 1200 ] && [ -z "$(hidden "$out")" ] && kill -0 $pid 2>/dev/null; do
+  while [ $i -lt 6000 ] && [ -z "$(hidden "$out")" ] && kill -0 $pid 2>/dev/null; do
     sleep 0.1
     i=$((i + 1))
   done
   sleep 1
   kill -s "$sig" $pid
-  # a run that ignores the signal must not hang the suite
-  (sleep 120 && kill -s KILL $pid) >/dev/null 2>&1 &
+  # a run that ignores the signal must not hang the suite; one that obeys
+  # stops within a collision batch or ~2^20 source events (milliseconds)
+  (sleep 300 && kill -s KILL $pid) >/dev/null 2>&1 &
   watchdog=$!
   wait $pid
   rc=$?
