@@ -15,15 +15,18 @@
 #define COST_UPDATE 2e-8        /* one particle update of a forcing (a few draws) */
 #define BYTES_PER_NUMBER 16.0   /* a %.9g value and its tab */
 
-/* Collisions per particle a run of physical `duration` makes from v0 = 1.
+/* Collisions per particle a run of physical `duration` makes from the
+ * present v0 (1 for a new sim).
  * Free cooling: d ln v0 / d(collisions per particle) = -kappa with
  * kappa = (1 - alpha^2)(d + nu) / (4 d^2) (Maxwellian average of the loss
  * per collision), and the rate is f0 v0^nu, so
  * c(t) = ln(1 + nu kappa f0 t) / (nu kappa), infinite when nu kappa f0 t
- * <= -1 (nu < 0: the collision rate diverges at a finite time).  With
- * forcings v0 is not known in advance: the initial rate stands in. */
+ * <= -1 (nu < 0: the collision rate diverges at a finite time); the law
+ * does not depend on where it starts, so a resumed run uses its present
+ * rate.  With forcings v0 is not known in advance: the present rate stands
+ * in. */
 static double collisions_in(const dsmc_sim *sim, double duration) {
-  double f0 = dsmc__collision_rate(sim, 0);
+  double f0 = dsmc__collision_rate(sim, dsmc__store_log_v0(&sim->store));
   const double d = sim->d, nu = sim->kinfo.nu;
   double kappa = (1 - sim->alpha * sim->alpha) * (d + nu) / (4 * d * d);
   double x = nu * kappa;
@@ -41,14 +44,14 @@ static double collisions_in(const dsmc_sim *sim, double duration) {
  * are counted as two: an upper bound).  An exact flow has no sub-steps: a
  * Brownian increment for each particle a candidate touches, a catch-up
  * pass per observation. */
-static void forcing_cost(const dsmc_sim *sim, double cpp, dsmc_run_cost *c) {
+static void forcing_cost(const dsmc_sim *sim, double cpp, double length, dsmc_run_cost *c) {
   const dsmc_plan *pl = &sim->plan;
   if (sim->lazy.active || sim->scale_kind) {
     c->forcing_updates = (sim->lazy.active ? 2 * c->candidates : 0) + c->rows * (double)sim->n;
     return;
   }
-  double rate = dsmc__collision_rate(sim, 0);
-  double T = pl->by_collisions ? cpp / rate : pl->length;
+  double rate = dsmc__collision_rate(sim, dsmc__store_log_v0(&sim->store)); /* the present one */
+  double T = pl->by_collisions ? cpp / rate : length;
   double dt = pl->dt_collisions > 0 ? pl->dt_collisions / rate : pl->dt;
   dsmc_forcing_job job = {.struct_size = sizeof job, .v = sim->store.v, .n = sim->n,
                           .dim = sim->d, .log_scale = sim->store.log_scale};
@@ -76,9 +79,18 @@ int dsmc_sim_run_cost_sized(const dsmc_sim *sim, dsmc_run_cost *out, size_t size
   if (!sim || !out || !size) return DSMC_EINVAL;
   const dsmc_plan *pl = &sim->plan;
   if (!pl->has_length) return DSMC_ESCENE; /* no run, no cost */
+  dsmc_run_cost c;
+  int st = dsmc__run_cost_left(sim, pl->length, floor(pl->length / pl->every) + 2, &c);
+  return st ? st : dsmc__copy_out(out, size, &c, sizeof c);
+}
+
+/* What is left of a run: `length` more and `rows` more observations (a
+ * resumed run), into the library's own full struct. */
+int dsmc__run_cost_left(const dsmc_sim *sim, double length, double rows, dsmc_run_cost *c) {
+  const dsmc_plan *pl = &sim->plan;
   const double n = (double)sim->n, d = sim->d;
-  dsmc_run_cost cost = {0}, *c = &cost;
-  double cpp = pl->by_collisions ? pl->length : collisions_in(sim, pl->length);
+  memset(c, 0, sizeof *c);
+  double cpp = pl->by_collisions ? length : collisions_in(sim, length);
   c->collisions = cpp * n / 2;
   /* candidates per collision: the majorant over <<g^nu>> (internal v0 = 1) */
   /* the loop's majorant of g^nu: (2 vmax)^nu, 1, or gcut^nu for nu < 0 */
@@ -87,8 +99,8 @@ int dsmc_sim_run_cost_sized(const dsmc_sim *sim, dsmc_run_cost *out, size_t size
   /* the Maxwellian <<g^nu>> at v0 = 1 is the collision rate over beta_sigma */
   double g_nu = dsmc__collision_rate(sim, 0) / dsmc_beta_s(sim->d, sim->kinfo.sigma);
   c->candidates = c->collisions * exp(log_major) / g_nu;
-  c->rows = floor(pl->length / pl->every) + 2;
-  if (sim->nforcings) forcing_cost(sim, cpp, c);
+  c->rows = rows;
+  if (sim->nforcings) forcing_cost(sim, cpp, length, c);
   double columns = 6 + pl->a2 + (double)pl->nmoments + 2 * (double)pl->npair_moments;
   double hist_bins = pl->histogram ? ceil(log10(pl->hist_max / pl->hist_min) * pl->hist_bins) : 0;
   c->bytes = c->rows * columns * BYTES_PER_NUMBER + hist_bins * 6 * BYTES_PER_NUMBER;
@@ -96,7 +108,7 @@ int dsmc_sim_run_cost_sized(const dsmc_sim *sim, dsmc_run_cost *out, size_t size
                    (double)pl->pairs * (double)pl->npair_moments * COST_PAIR;
   c->cpu_seconds = c->candidates * COST_CANDIDATE + c->forcing_updates * COST_UPDATE +
                    c->rows * per_row;
-  return dsmc__copy_out(out, size, c, sizeof *c);
+  return 0;
 }
 
 const char *dsmc_run_cost_format(const dsmc_run_cost *c, char *buf, size_t len) {
