@@ -259,14 +259,18 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
                           .log_scale = store->log_scale,
                           .dt = dt,
                           .rng = f->rng,
-                          .changed = 1};
+                          .changed = 1,
+                          .stop = sim->stop};
   char perr[DSMC_ERRLEN] = "";
   job.err = perr;
   job.errlen = sizeof perr;
   int st = f->desc->advance(f->state, &job);
   sim->work.forcing_calls++;
   if (job.changed) store->dirty = 1;
-  if (st)
+  /* a sub-step cut short at the host's request left a consistent state:
+   * keep it (below) and report the interruption */
+  int interrupted = st == DSMC_EINTERRUPTED && sim->stop && *sim->stop;
+  if (st && !interrupted)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC,
                       "forcing '%s' failed at t = %.6g, %.6g collisions per particle: %s", f->name,
                       exp(sim->log_time), 2 * sim->ncoll / sim->n,
@@ -281,6 +285,11 @@ static int forcing_substep(dsmc_sim *sim, dsmc_forcing_inst *f, double dt) {
   store->log_scale = job.log_scale;
   store->u2 = (store->u2 * s_old2 + job.dv2) * exp(-2 * store->log_scale);
   sim->energy_injected += job.dv2;
+  if (interrupted)
+    return dsmc__fail(sim->err, DSMC_EINTERRUPTED,
+                      "interrupted after %.6g collisions per particle, inside a sub-step of "
+                      "forcing '%s'",
+                      2 * sim->ncoll / sim->n, f->name);
   return 0;
 }
 
@@ -311,15 +320,15 @@ static double forcing_dt_limit(dsmc_sim *sim) {
 }
 
 /* The collision frequency per particle at thermal speed v0 = exp(log_v0):
- * beta_sigma <<g^nu>> v0^nu, <<g^nu>> at its Maxwellian value
- * 2^(nu/2) Gamma((d+nu)/2) / Gamma(d/2).  It follows v0 exactly and the
- * shape of f only approximately: it sets run.dt_collisions steps, where a
- * run in collisions ends, and the cost estimate, never a result. */
+ * beta_sigma <<g^nu>> v0^nu, <<g^nu>> at its Maxwellian value (the theory
+ * module's).  For nu < 1 - d, where it diverges or nearly (the cut-off gcut
+ * keeps the real one finite), the Gamma-function part of nu = 1 - d stands
+ * in.  It follows v0 exactly and the shape of f only approximately: it sets
+ * run.dt_collisions steps, where a run in collisions ends, and the cost
+ * estimate, never a result. */
 double dsmc__collision_rate(const dsmc_sim *sim, double log_v0) {
-  const double d = sim->d, nu = sim->kinfo.nu;
-  int sign; /* lgamma_r: lgamma writes the process-wide signgam */
-  double log_g_nu = 0.5 * nu * M_LN2 + lgamma_r(0.5 * (d + fmax(nu, 1 - d)), &sign) -
-                    lgamma_r(0.5 * d, &sign);
+  const double nu = sim->kinfo.nu, s = fmax(nu, 1 - sim->d);
+  double log_g_nu = dsmc__maxwell_log_g_moment(sim->d, s) + 0.5 * (nu - s) * M_LN2;
   return exp(log(sim->beta_sigma) + log_g_nu + nu * log_v0);
 }
 
