@@ -65,6 +65,7 @@ static void put_scene(FILE *fp, const dsmc_scene *sc, const dsmc_plan *pl) {
   if (pl->dt_collisions > 0) put_number(fp, "dt_collisions", pl->dt_collisions);
   else if (pl->dt > 0) put_number(fp, "dt", pl->dt);
   fprintf(fp, "force = %d\n", pl->force);
+  fprintf(fp, "flows = %s\n", pl->split_flows ? "split" : "exact");
   fprintf(fp, "\n[observe]\n");
   if (!isnan(pl->every)) put_number(fp, "every", pl->every);
   put_list(fp, "moments", pl->moments, pl->nmoments);

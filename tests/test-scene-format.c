@@ -123,6 +123,17 @@ int main(void) {
                    "[forcing wn]\nD=0.05\n[run]\ncollisions=2\ndt_collisions=0.1\n",
                    1, dtc_keys);
 
+  /* run.flows is part of the scene: split flows evolve differently from exact ones */
+  static const char *const split_keys[] = {"force = 0\nflows = split\n", NULL};
+  check_round_trip("forced, split flows",
+                   "[system]\ndim=2\nparticles=300\n[kernel hard]\nalpha=0.5\n"
+                   "[forcing wn]\nD=0.05\n[run]\nduration=1.5\ndt=0.1\nflows=split\n",
+                   0, split_keys);
+  static const char *const exact_keys[] = {"force = 0\nflows = exact\n", NULL};
+  check_round_trip("forced, default flows", "[system]\ndim=2\nparticles=300\n[kernel hard]\n"
+                   "alpha=0.5\n[forcing wn]\nD=0.05\n[run]\nduration=1.5\ndt=0.1\n",
+                   0, exact_keys);
+
   /* the overrides are part of the effective scene */
   dsmc_scene *sc = scene_from("[system]\ndim=2\nparticles=100\n[kernel hard]\n[run]\n"
                               "collisions=2\n");

@@ -173,24 +173,120 @@ if runs:
     r1, f1 = study("source_a", 0, runs, tr, [(0.3, 10), (1, 10), (0.3, 3)], 2.0)
     rows += r1; frows += f1
 
-# Fig. 2 (WN at nu = -2, d = 2, gcut = 0.05): replicas if made, else the
-# single run of run.sh, else the tracked doc/results/fig2-curves.tsv (both
-# with Poisson errors only).
-TE = {"0.2": 4.148901946, "0.5": 4.646183825, "0.8": 6.557762121}
-tracked = os.path.join(HERE, "..", "..", "doc", "results", "fig2-curves.tsv")
-if os.path.exists(tracked):
-    h, d = read_tsv(tracked)
-    for a in TE:
-        m = (np.abs(d[:, 0] - float(a)) < 1e-9) & (np.abs(d[:, 1] - 0.05) < 1e-9) & (d[:, 3] > 0)
-        if m.any(): CURVES["tracked-fig2-" + a] = (d[m, 2], d[m, 3], d[m, 4])
-for a in ("0.2", "0.5", "0.8"):
-    runs = replicas(f"fig2-alpha{a}-r*") or \
-        [d for d in [os.path.join(W, f"fig2-alpha{a}")] if os.path.exists(os.path.join(d, "histogram.tsv"))] or \
-        [k for k in ["tracked-fig2-" + a] if k in CURVES]
-    if not runs: continue
-    tr = lambda c, f: (np.log(c), np.log(f))
-    r1, f1 = study("fig2_a", float(a), runs, tr, [(3, BIG), (5, BIG), (2, 7)], TE[a])
-    rows += r1; frows += f1
+# Fig. 2 (WN at nu = -2, d = 2): the ensembles of fig2-campaign.sh under
+# WORKDIR/fig2 (one folder per alpha, N, gcut and run length; each replica's
+# scene.ini says which), replica errors.  Without them, the single runs of
+# run.sh or the tracked doc/results/fig2-curves.tsv (Poisson errors only).
+TE_FALLBACK = {0.1: 4.063781489, 0.2: 4.148901946, 0.35: 4.335904726, 0.5: 4.646183825,
+               0.65: 5.221727407, 0.8: 6.557762121}
+MAIN = dict(particles=2000, gcut=0.05, duration=5000)   # fig2-campaign.sh's defaults
+FIG2_C = (2.8, 4.5, 7.1, 11.2)                            # local slopes quoted at these c
+FIG2_FITS = ((3, 8), (4, 11))
+
+
+def te_roots():
+    """alpha -> TE root a = s* (d = 2, nu = -2), from fig2-inset.tsv if there"""
+    te = dict(TE_FALLBACK)
+    for path in (os.path.join(R, "fig2-inset.tsv"),
+                 os.path.join(HERE, "..", "..", "doc", "results", "fig2-inset.tsv")):
+        if os.path.exists(path):
+            h, d = read_tsv(path)
+            te.update({round(a, 6): x for a, x in zip(d[:, h.index("alpha")], d[:, h.index("a")])})
+            break
+    return te
+
+
+def scene_keys(run):
+    """section.key -> value of a run's effective scene.ini"""
+    keys, sec = {}, ""
+    with open(os.path.join(run, "scene.ini")) as f:
+        for line in f:
+            line = line.split("#")[0].strip()
+            if line.startswith("["):          # [kernel custom] -> kernel, [forcing wn] -> wn
+                w = line.strip("[]").split()
+                sec = w[-1] if w[0] == "forcing" else w[0]
+            elif "=" in line:
+                k, v = (x.strip() for x in line.split("=", 1))
+                keys[sec + "." + k] = v
+    return keys
+
+
+def ensemble_replicas(folder):
+    """finished replicas of a one-point `dsmc ensemble` folder (also while it runs)"""
+    return sorted(r for p in ("point-0000", ".point-0000.part")
+                  for r in glob.glob(os.path.join(folder, p, "r[0-9]*"))
+                  if os.path.exists(os.path.join(r, "replica.tsv")) and
+                  os.path.exists(os.path.join(r, "histogram.tsv")))
+
+
+def run_cpu(run):
+    with open(os.path.join(run, "run.tsv")) as f:
+        return float(next(l.split("\t")[1] for l in f if l.startswith("cpu_seconds")))
+
+
+def cut_fraction(run, gcut):
+    """eps = P(g < gcut v0) over pairs = pi gcut^2 int f^2 d^2c (d = 2, small gcut):
+    the share of lambda_2/2 that the cut does not dissipate"""
+    h, d = read_tsv(os.path.join(run, "histogram.tsv"))
+    lo, hi, f = (d[:, h.index(k)] for k in ("c_lo", "c_hi", "f"))
+    return math.pi * gcut ** 2 * (f ** 2 * math.pi * (hi ** 2 - lo ** 2)).sum()
+
+
+def mean_se(x):
+    x = np.array(x)
+    return x.mean(), (x.std(ddof=1) / math.sqrt(len(x)) if len(x) > 1 else float("nan"))
+
+
+def fig2_campaigns():
+    """[(keys, replicas)] for every ensemble folder under WORKDIR/fig2"""
+    out = []
+    for folder in sorted(glob.glob(os.path.join(W, "fig2", "*", "fig2-*"))):
+        runs = ensemble_replicas(folder)
+        if len(runs) >= 2:
+            k = scene_keys(runs[0])
+            out.append((dict(alpha=float(k["kernel.alpha"]), particles=int(k["system.particles"]),
+                             gcut=float(k["kernel.gcut"]), duration=float(k["run.duration"]),
+                             D=float(k["wn.D"])), runs))
+    return out
+
+
+TE = te_roots()
+power = lambda c, f: (np.log(c), np.log(f))
+fig2_rows = []
+campaigns = fig2_campaigns()
+for keys, runs in campaigns:
+    te = TE[round(keys["alpha"], 6)]
+    r1, f1 = study("fig2_a", keys["alpha"], runs, power, FIG2_FITS, te)
+    if all(keys[k] == v for k, v in MAIN.items()):
+        rows += r1; frows += f1
+    eps = mean_se([cut_fraction(r, keys["gcut"]) for r in runs])
+    row = [keys["alpha"], keys["particles"], keys["gcut"], keys["duration"], len(runs),
+           sum(run_cpu(r) for r in runs), eps[0], eps[1], te]
+    for c0 in FIG2_C:                    # the window centre nearest c0, if within 10 %
+        near = [r for r in r1 if abs(math.log(r[2] / c0)) < 0.1]
+        row += [near[0][3], near[0][4]] if near else [float("nan")] * 2
+    for cmin, cmax in FIG2_FITS:
+        fit = [r for r in f1 if r[2] == cmin]
+        row += [fit[0][4], fit[0][5]] if fit else [float("nan")] * 2
+    fig2_rows.append(row)
+if campaigns:
+    write("fig2-exponents.tsv", ["alpha", "N", "gcut", "duration", "replicas", "cpu_s", "eps_cut",
+                                 "eps_cut_err", "a_TE"] +
+          [f"{w}_c{c0:g}" for c0 in FIG2_C for w in ("local", "local_err")] +
+          [f"{w}_{a:g}_{b:g}" for a, b in FIG2_FITS for w in ("fit", "fit_err")], fig2_rows)
+else:
+    tracked = os.path.join(HERE, "..", "..", "doc", "results", "fig2-curves.tsv")
+    if os.path.exists(tracked):
+        h, d = read_tsv(tracked)
+        for a in (0.2, 0.5, 0.8):
+            m = (np.abs(d[:, 0] - a) < 1e-9) & (np.abs(d[:, 1] - 0.05) < 1e-9) & (d[:, 3] > 0)
+            if m.any(): CURVES[f"tracked-fig2-{a:g}"] = (d[m, 2], d[m, 3], d[m, 4])
+    for a in (0.2, 0.5, 0.8):
+        runs = [d for d in [os.path.join(W, f"fig2-alpha{a:g}")] if os.path.exists(os.path.join(d, "histogram.tsv"))] or \
+            [k for k in [f"tracked-fig2-{a:g}"] if k in CURVES]
+        if not runs: continue
+        r1, f1 = study("fig2_a", a, runs, power, [(3, BIG), (5, BIG), (2, 7)], TE[a])
+        rows += r1; frows += f1
 
 write("local-exponents.tsv", ["study", "param", "c", "local", "err_replicas", "err_poisson",
                               "replicas", "theory"], rows)
