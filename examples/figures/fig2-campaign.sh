@@ -24,11 +24,11 @@ one() { # alpha
   l2=$("$DSMC" theory "$SC" kernel.alpha=$1 |
        sed -n 's/.*lambda_2 = 2 p q beta_(sigma+2) = \([0-9.e+-]*\).*/\1/p')
   D=$(echo "(1 - $eps) * $l2 / 8" | bc -l)
-  "$DSMC" ensemble "$SC" -o "$W/fig2-a$1-N$N-g$G" --replicas "$R" kernel.alpha=$1 kernel.gcut=$G \
+  "$DSMC" ensemble "$SC" -o "$W/fig2-a$1-N$N-g$G-T$T" --replicas "$R" kernel.alpha=$1 kernel.gcut=$G \
       wn.D=$D system.particles=$N run.duration=$T run.flows=split observe.every=2 \
       observe.hist_from=$(echo "$T / 2" | bc -l) --average-from $(echo "$T / 2" | bc -l) \
-      > "$W/fig2-a$1-N$N-g$G.log" 2>&1 || { echo "alpha $1: failed, see $W/fig2-a$1-N$N-g$G.log" >&2; return 1; }
-  echo "alpha $1 (D = $D): $(tail -1 "$W/fig2-a$1-N$N-g$G/summary.tsv" | awk -F'\t' '{print "cpu_s", $(NF-1)}')"
+      > "$W/fig2-a$1-N$N-g$G-T$T.log" 2>&1 || { echo "alpha $1: failed, see $W/fig2-a$1-N$N-g$G-T$T.log" >&2; return 1; }
+  echo "alpha $1 (D = $D): $(tail -1 "$W/fig2-a$1-N$N-g$G-T$T/summary.tsv" | awk -F'\t' '{print "cpu_s", $(NF-1)}')"
 }
 pids=""
 for a in $ALPHAS; do

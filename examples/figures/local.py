@@ -148,16 +148,20 @@ for th in (0.0, 0.5, 1.0):
     r1, f1 = study("fig1r_beta", th, runs, tr, [(1.7, BIG), (3, BIG), (5, BIG)], beta)
     rows += r1; frows += f1
 
-# chi_WN runs (hard disks d = 2 and hard spheres d = 3, alpha = 0, WN):
-# local beta with the predicted chi = -1/4 + (d-1)/6 and with the seed's
-# -1/4 - (d-1)/6; local chi with beta at its theory value
-# (beta b)_WN = sqrt(d(d+1)/(pq <<g^3>>)), pq = 1/4.
-for d, pattern, prefix in ((2, "chi-hard-2d-r*", "chi"), (3, "chi-hard-3d-r*", "chi3d")):
+# chi_WN runs (hard disks d = 2 and hard spheres d = 3, WN, alpha = 0 and
+# 0.5): local beta with the predicted chi = -1/4 + (d-1) q^2/(2(1-q^2)) and
+# with the seed's -1/4 - (d-1) q^2/(2(1-q^2)); local chi with beta at its
+# theory value (beta b)_WN = sqrt(d(d+1)/(pq <<g^3>>)).
+for d, alpha, pattern, prefix in ((2, 0, "chi-hard-2d-r*", "chi"), (3, 0, "chi-hard-3d-r*", "chi3d"),
+                                  (2, 0.5, "chi-hard-2d-a0.5-r*", "chi05"),
+                                  (3, 0.5, "chi-hard-3d-a0.5-r*", "chi3d05")):
     runs = replicas(pattern)
     if not runs: continue
+    p = (1 + alpha) / 2; q = 1 - p
     gm = np.mean([time_mean(r, "g^3", 60) for r in runs])
-    beta = math.sqrt(d * (d + 1) / (0.25 * gm)) / 1.5
-    pred, seed = -0.25 + (d - 1) / 6, -0.25 - (d - 1) / 6
+    beta = math.sqrt(d * (d + 1) / (p * q * gm)) / 1.5
+    qterm = (d - 1) * q * q / (2 * (1 - q * q))
+    pred, seed = -0.25 + qterm, -0.25 - qterm
     for chi, label in ((pred, "_beta_pred"), (seed, "_beta_seed")):
         tr = lambda c, f, chi=chi: (c ** 1.5, np.log(f) - chi * np.log(c))
         r1, f1 = study(prefix + label, chi, runs, tr, [(2, BIG), (2.5, BIG), (3, BIG)], beta)
