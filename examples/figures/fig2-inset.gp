@@ -1,7 +1,10 @@
 # The seed's Fig. 2 inset: tail exponent a(alpha) at the WN threshold
-# (d = 2, nu = -2, sigma = 1), TE roots against DSMC fits.
+# (d = 2, nu = -2, sigma = 1), TE roots against DSMC (fig2-campaign.sh, 4
+# replicas per alpha, N = 2000, gcut = 0.05 compensated, 5000 time units;
+# local.py -> fig2-exponents.tsv): a fit over c = 3-8 and the local slope of
+# the window centred at c = 3.5, errors from the replica spread.
 # usage (source tree top): gnuplot examples/figures/fig2-inset.gp
-#   reads out/figures/results (fig2-inset.sh, analyze.py), PNG into out/figures.
+#   reads out/figures/results (fig2-inset.sh, local.py), PNG into out/figures.
 #   The tracked one:
 #   gnuplot -e "res='doc/results'; out='doc/figures'" examples/figures/fig2-inset.gp
 if (!exists("res")) res = "out/figures/results"
@@ -15,8 +18,10 @@ set title "WN at threshold, d = 2, {/Symbol n} = -2, {/Symbol s} = 1"
 set key top left
 set xrange [0:1]
 set yrange [3.5:10]
+main(x) = (column("N") == 2000 && column("gcut") == 0.05 && column("duration") == 5000) ? x : 1/0
+e = res."/fig2-exponents.tsv"
 plot res."/fig2-inset.tsv" using 1:3 skip 1 with lines lw 2 lc rgb "#2c3e50" title "TE root s* + d + {/Symbol n} (theory)", \
-     res."/fig2-wn-threshold.tsv" using ($2 == 0.05 ? $1 : 1/0):4:5 skip 1 with yerrorbars pt 7 ps 1 lc rgb "#c0392b" title "DSMC fit c > 3, gcut = 0.05", \
-     "-" using 1:2:3 with yerrorbars pt 5 ps 1 lc rgb "#2980b9" title "DSMC, gcut -> 0 (linear extrapolation)"
-0.5	4.60	0.23
-e
+     e using (main(column("alpha")) - 0.008):"fit_3_8":"fit_err_3_8" with yerrorbars pt 7 ps 1 lc rgb "#c0392b" \
+       title "DSMC, fit over c = 3-8", \
+     e using (main(column("alpha")) + 0.008):"local_c3.5":"local_err_c3.5" with yerrorbars pt 5 ps 1 lc rgb "#2980b9" \
+       title "DSMC, local slope at c = 3.5"

@@ -48,12 +48,13 @@ plot f using (strcol(1) eq "chi3d_beta_pred" ? $3 : 1/0):($4/$8):(err(0)) with y
      1 with lines lc rgb "black" dt 2 notitle, 1./12 with lines lc rgb "#27ae60" dt 2 title "{/Symbol c} = +1/12", \
      -7./12 with lines lc rgb "#8e44ad" dt 2 title "{/Symbol c} = -7/12"
 
-set title "Fig. 2 (WN, d = 2, {/Symbol n} = -2, gcut = 0.05): local slope / TE root"
+set title "Fig. 2 (WN, d = 2, {/Symbol n} = -2, gcut = 0.05 compensated, N = 2000, 4 replicas): local slope / TE root"
 set ylabel "local a(c) / a_{TE}"
 set xrange [1:20]
-set yrange [0.7:1.4]
-plot for [al in "0.2 0.5 0.8"] f using (strcol(1) eq "fig2_a" && column(2) == real(al) ? $3 : 1/0):($4/$8):(err(0)) \
-       with yerrorlines pt 7 ps 0.6 title "{/Symbol a} = ".al, 1 with lines lc rgb "black" dt 2 notitle
+set yrange [0.7:1.3]
+plot for [al in "0.1 0.2 0.35 0.5 0.65 0.8"] f using (strcol(1) eq "fig2_a" && column(2) == real(al) ? $3 : 1/0):($4/$8):(err(0)) \
+       with yerrorlines pt 7 ps 0.6 title "{/Symbol a} = ".al, 1 with lines lc rgb "black" dt 2 notitle, \
+     0.98 with lines lc rgb "gray" dt 3 notitle, 1.02 with lines lc rgb "gray" dt 3 notitle
 
 set title "Energy source, d = 1 Maxwell: local slope / 2"
 set ylabel "local a(c) / 2"

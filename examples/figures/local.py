@@ -19,8 +19,11 @@ correlation and is optimistic, and is labelled so.
 Window fits c >= c_min use the replicas' pooled histogram; their error is
 the replica spread of the per-replica fits.
 
-Writes local-exponents.tsv (one row per study, parameter and window centre)
-and local-fits.tsv (fits with their window), and prints both."""
+Writes local-exponents.tsv (one row per study, parameter and window centre),
+local-fits.tsv (fits with their window) and fig2-exponents.tsv (one row per
+Fig. 2 campaign), and prints them.  A (study, parameter) that has no runs in
+WORKDIR keeps its rows from the RESULTSDIR file it replaces, so a campaign
+can be added without rerunning the others (say which in the commit)."""
 import glob, math, os, sys
 import numpy as np
 
@@ -122,6 +125,20 @@ def fmt(x):
     return x if isinstance(x, str) else f"{x:.6g}"
 
 
+def keep_old(fname, rows):
+    """rows of the existing RESULTSDIR/fname whose (study, param) is not in rows"""
+    path = os.path.join(R, fname)
+    if not os.path.exists(path): return []
+    have = {(r[0], float(r[1])) for r in rows}
+    with open(path) as f:
+        f.readline()
+        old = [l.rstrip("\n").split("\t") for l in f if l.strip()]
+    kept = [r for r in old if (r[0], float(r[1])) not in have]
+    if kept: print(f"{fname}: kept {len(kept)} rows of studies without runs here: "
+                   f"{sorted({(r[0], r[1]) for r in kept})}")
+    return kept
+
+
 def write(fname, header, rows):
     with open(os.path.join(R, fname), "w") as f:
         f.write("\t".join(header) + "\n")
@@ -184,7 +201,7 @@ if runs:
 TE_FALLBACK = {0.1: 4.063781489, 0.2: 4.148901946, 0.35: 4.335904726, 0.5: 4.646183825,
                0.65: 5.221727407, 0.8: 6.557762121}
 MAIN = dict(particles=2000, gcut=0.05, duration=5000)   # fig2-campaign.sh's defaults
-FIG2_C = (2.8, 4.5, 7.1, 11.2)                            # local slopes quoted at these c
+FIG2_C = (2.8, 3.5, 4.5, 7.1)                                # local slopes quoted at these c
 FIG2_FITS = ((3, 8), (4, 11))
 
 
@@ -236,6 +253,17 @@ def cut_fraction(run, gcut):
     return math.pi * gcut ** 2 * (f ** 2 * math.pi * (hi ** 2 - lo ** 2)).sum()
 
 
+def drift(run, t0):
+    """(1 - lost/injected, d ln v0/dt) over t >= t0: the share of the injected
+    energy that the collisions did not take back, and the heating rate the
+    scaled tail feels (a friction r c on c)"""
+    h, d = read_tsv(os.path.join(run, "timeseries.tsv"))
+    d = d[d[:, h.index("t")] >= t0]
+    dt = d[-1, h.index("t")] - d[0, h.index("t")]
+    inj, lost, lv = (d[-1, h.index(k)] - d[0, h.index(k)] for k in ("energy_injected", "energy_lost", "log_v0"))
+    return 1 - lost / inj, lv / dt
+
+
 def mean_se(x):
     x = np.array(x)
     return x.mean(), (x.std(ddof=1) / math.sqrt(len(x)) if len(x) > 1 else float("nan"))
@@ -264,8 +292,10 @@ for keys, runs in campaigns:
     if all(keys[k] == v for k, v in MAIN.items()):
         rows += r1; frows += f1
     eps = mean_se([cut_fraction(r, keys["gcut"]) for r in runs])
+    dr = [drift(r, keys["duration"] / 2) for r in runs]
+    heat, rate = mean_se([x for x, _ in dr]), mean_se([y for _, y in dr])
     row = [keys["alpha"], keys["particles"], keys["gcut"], keys["duration"], len(runs),
-           sum(run_cpu(r) for r in runs), eps[0], eps[1], te]
+           sum(run_cpu(r) for r in runs), eps[0], eps[1], heat[0], heat[1], rate[0], rate[1], te]
     for c0 in FIG2_C:                    # the window centre nearest c0, if within 10 %
         near = [r for r in r1 if abs(math.log(r[2] / c0)) < 0.1]
         row += [near[0][3], near[0][4]] if near else [float("nan")] * 2
@@ -275,7 +305,7 @@ for keys, runs in campaigns:
     fig2_rows.append(row)
 if campaigns:
     write("fig2-exponents.tsv", ["alpha", "N", "gcut", "duration", "replicas", "cpu_s", "eps_cut",
-                                 "eps_cut_err", "a_TE"] +
+                                 "eps_cut_err", "net_heating", "net_heating_err", "dlnv0_dt", "dlnv0_dt_err", "a_TE"] +
           [f"{w}_c{c0:g}" for c0 in FIG2_C for w in ("local", "local_err")] +
           [f"{w}_{a:g}_{b:g}" for a, b in FIG2_FITS for w in ("fit", "fit_err")], fig2_rows)
 else:
@@ -292,6 +322,8 @@ else:
         r1, f1 = study("fig2_a", a, runs, power, [(3, BIG), (5, BIG), (2, 7)], TE[a])
         rows += r1; frows += f1
 
+rows += keep_old("local-exponents.tsv", rows)
+frows += keep_old("local-fits.tsv", frows)
 write("local-exponents.tsv", ["study", "param", "c", "local", "err_replicas", "err_poisson",
                               "replicas", "theory"], rows)
 write("local-fits.tsv", ["study", "param", "fit_cmin", "fit_cmax", "exponent", "err_replicas",

@@ -2,9 +2,11 @@
 # Regenerates every number and plot of doc/results.md into OUTDIR (results/
 # for the TSVs, figures/ for the PNGs, work/ for the raw runs), never over the
 # tracked doc/ unless OUTDIR is the doc folder itself.  `make figures` runs it
-# with OUTDIR = BUILD/figures.  About 15 CPU minutes (source: 5).
+# with OUTDIR = BUILD/figures.  About 30 CPU minutes (fig2: 9, source: 5,
+# replicas: 5, figures: 4, hard: 2.5).
 # Usage: examples/figures/regenerate.sh BUILD_DIR OUTDIR [STAGE ...]
-#   stages: demo accuracy figures inset replicas local source (default: all)
+#   stages: demo accuracy hard figures inset replicas fig2 local source
+#   (default: all, in this order; local reads what replicas and fig2 made)
 set -e
 B=${1:?usage: regenerate.sh build_dir outdir [stage ...]}
 O=${2:?usage: regenerate.sh build_dir outdir [stage ...]}
@@ -19,7 +21,7 @@ PY=/usr/bin/python3              # Debian's, which has numpy
 mkdir -p "$O/work" "$O/results" "$O/figures"
 O=$(cd "$O" && pwd)
 cd "$TOP"
-for st in ${*:-demo accuracy figures inset replicas local source}; do
+for st in ${*:-demo accuracy hard figures inset replicas fig2 local source}; do
   echo "== $st"
   case $st in
   demo)     "$DSMC" run examples/scenes/demo-hcs-disks.ini -o "$O/work/demo" >"$O/work/demo.log"
@@ -28,14 +30,19 @@ for st in ${*:-demo accuracy figures inset replicas local source}; do
   accuracy) sh examples/accuracy-cost/run.sh "$DSMC" "$O/work/accuracy-cost" "$O/results" >/dev/null
             python3 examples/accuracy-cost/summarize.py "$O/results/accuracy-cost.tsv"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/accuracy-cost/plot.gp ;;
+  hard)     sh examples/accuracy-cost/hard-run.sh "$DSMC" "$O/work/accuracy-cost-hard"
+            "$PY" examples/accuracy-cost/hard-analyze.py "$O/work/accuracy-cost-hard" "$O/results"
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/accuracy-cost/hard-plot.gp ;;
   figures)  sh examples/figures/run.sh "$DSMC" "$O/work/figures"
             python3 examples/figures/analyze.py "$O/work/figures" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/plots.gp ;;
-  inset)    sh examples/figures/fig2-inset.sh "$B" "$O/results/fig2-inset.tsv"
-            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2-inset.gp ;;
+  inset)    sh examples/figures/fig2-inset.sh "$B" "$O/results/fig2-inset.tsv" ;;
   replicas) sh examples/figures/replicas.sh "$DSMC" "$O/work/figures" 4 ;;
+  fig2)     sh examples/figures/fig2-campaign.sh "$DSMC" "$O/work/figures/fig2/main"
+            sh examples/figures/fig2-cost.sh "$DSMC" "$O/work/figures/fig2/cost" ;;
   local)    "$PY" examples/figures/local.py "$O/work/figures" "$O/results"
-            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/local.gp ;;
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/local.gp
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2-inset.gp ;;
   source)   sh examples/figures/source-finite-n.sh "$DSMC" "$O/work/source" 4
             "$PY" examples/figures/source-finite-n.py "$DSMC" "$O/work/source" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/source-finite-n.gp ;;
