@@ -3,13 +3,15 @@
 # sigma = 1) at six values of alpha, one `dsmc ensemble` per alpha (D depends
 # on alpha, so alpha cannot be a sweep), two ensembles at a time.
 # The cut-off drops the dissipation of pairs with g < gcut v0, a fraction
-# eps = pi gcut^2 int f^2 d^2c of lambda_2/2 (about 1.05 gcut^2 for this
-# bulk); D = (1 - eps) lambda_2 / (4d) puts it back, so v0 does not drift.
-# examples/figures/fig2-local.py measures eps from each histogram and the
-# exponent shift it leaves (0.7 eps relative).
+# eps = pi gcut^2 int f^2 d^2c of lambda_2/2; D = (1 - eps) lambda_2 / (4d)
+# puts it back, so v0 does not drift.  eps at gcut = 0.05 per alpha is the
+# one local.py measured from the histograms of a first campaign that used
+# 1.05 gcut^2 for every alpha (doc/results.md, section 4); it scales as gcut^2.
+# The compensated steady state has the TE root with lambda_2 (1 - eps): a
+# relative shift of +0.7 eps (+0.1 to +0.4 % here).
 # Usage: examples/figures/fig2-campaign.sh DSMC WORKDIR [REPLICAS [DURATION [N [GCUT [ALPHAS]]]]]
 #   defaults: 4 replicas, 5000 time units (histogram over the later half),
-#   N = 2000, gcut = 0.05, alphas 0.1 0.2 0.35 0.5 0.65 0.8: about 6 CPU minutes.
+#   N = 2000, gcut = 0.05, alphas 0.1 0.2 0.35 0.5 0.65 0.8: about 7 CPU minutes.
 set -e
 DSMC=${1:?usage: fig2-campaign.sh path/to/dsmc workdir [replicas [duration [N [gcut [alphas]]]]]}
 W=${2:?usage: fig2-campaign.sh path/to/dsmc workdir [replicas [duration [N [gcut [alphas]]]]]}
@@ -19,8 +21,12 @@ HERE=$(cd "$(dirname "$0")" && pwd)
 SC=$HERE/fig2-wn-threshold-2d.ini
 command -v bc >/dev/null || { echo "fig2-campaign.sh: needs bc" >&2; exit 1; }
 mkdir -p "$W"
-eps=$(echo "1.05 * $G * $G" | bc -l)
 one() { # alpha
+  case $1 in      # eps measured at gcut = 0.05 (fig2-exponents.tsv, eps_cut)
+    0.1) e5=0.00529 ;; 0.2) e5=0.00427 ;; 0.35) e5=0.00375 ;; 0.5) e5=0.00304 ;;
+    0.65) e5=0.00227 ;; 0.8) e5=0.00170 ;; *) e5=0.00262 ;;
+  esac
+  eps=$(echo "$e5 * ($G / 0.05)^2" | bc -l)
   l2=$("$DSMC" theory "$SC" kernel.alpha=$1 |
        sed -n 's/.*lambda_2 = 2 p q beta_(sigma+2) = \([0-9.e+-]*\).*/\1/p')
   D=$(echo "(1 - $eps) * $l2 / 8" | bc -l)

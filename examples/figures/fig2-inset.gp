@@ -18,7 +18,7 @@ set title "WN at threshold, d = 2, {/Symbol n} = -2, {/Symbol s} = 1"
 set key top left
 set xrange [0:1]
 set yrange [3.5:10]
-main(x) = (column("N") == 2000 && column("gcut") == 0.05 && column("duration") == 5000) ? x : 1/0
+main(x) = (strcol("set") eq "main" && column("N") == 2000 && column("gcut") == 0.05 && column("duration") == 5000) ? x : 1/0
 e = res."/fig2-exponents.tsv"
 plot res."/fig2-inset.tsv" using 1:3 skip 1 with lines lw 2 lc rgb "#2c3e50" title "TE root s* + d + {/Symbol n} (theory)", \
      e using (main(column("alpha")) - 0.008):"fit_3_8":"fit_err_3_8" with yerrorbars pt 7 ps 1 lc rgb "#c0392b" \

@@ -270,13 +270,15 @@ def mean_se(x):
 
 
 def fig2_campaigns():
-    """[(keys, replicas)] for every ensemble folder under WORKDIR/fig2"""
+    """[(keys, replicas)] for every ensemble folder under WORKDIR/fig2/SET
+    (SET main: the campaign of the figures; others: cost knobs, checks)"""
     out = []
     for folder in sorted(glob.glob(os.path.join(W, "fig2", "*", "fig2-*"))):
         runs = ensemble_replicas(folder)
         if len(runs) >= 2:
             k = scene_keys(runs[0])
-            out.append((dict(alpha=float(k["kernel.alpha"]), particles=int(k["system.particles"]),
+            out.append((dict(set=os.path.basename(os.path.dirname(folder)),
+                             alpha=float(k["kernel.alpha"]), particles=int(k["system.particles"]),
                              gcut=float(k["kernel.gcut"]), duration=float(k["run.duration"]),
                              D=float(k["wn.D"])), runs))
     return out
@@ -289,12 +291,12 @@ campaigns = fig2_campaigns()
 for keys, runs in campaigns:
     te = TE[round(keys["alpha"], 6)]
     r1, f1 = study("fig2_a", keys["alpha"], runs, power, FIG2_FITS, te)
-    if all(keys[k] == v for k, v in MAIN.items()):
+    if keys["set"] == "main" and all(keys[k] == v for k, v in MAIN.items()):
         rows += r1; frows += f1
     eps = mean_se([cut_fraction(r, keys["gcut"]) for r in runs])
     dr = [drift(r, keys["duration"] / 2) for r in runs]
     heat, rate = mean_se([x for x, _ in dr]), mean_se([y for _, y in dr])
-    row = [keys["alpha"], keys["particles"], keys["gcut"], keys["duration"], len(runs),
+    row = [keys["set"], keys["alpha"], keys["particles"], keys["gcut"], keys["duration"], len(runs),
            sum(run_cpu(r) for r in runs), eps[0], eps[1], heat[0], heat[1], rate[0], rate[1], te]
     for c0 in FIG2_C:                    # the window centre nearest c0, if within 10 %
         near = [r for r in r1 if abs(math.log(r[2] / c0)) < 0.1]
@@ -304,7 +306,7 @@ for keys, runs in campaigns:
         row += [fit[0][4], fit[0][5]] if fit else [float("nan")] * 2
     fig2_rows.append(row)
 if campaigns:
-    write("fig2-exponents.tsv", ["alpha", "N", "gcut", "duration", "replicas", "cpu_s", "eps_cut",
+    write("fig2-exponents.tsv", ["set", "alpha", "N", "gcut", "duration", "replicas", "cpu_s", "eps_cut",
                                  "eps_cut_err", "net_heating", "net_heating_err", "dlnv0_dt", "dlnv0_dt_err", "a_TE"] +
           [f"{w}_c{c0:g}" for c0 in FIG2_C for w in ("local", "local_err")] +
           [f"{w}_{a:g}_{b:g}" for a, b in FIG2_FITS for w in ("fit", "fit_err")], fig2_rows)
