@@ -238,7 +238,7 @@ bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
 CLEANFILES += $(EXTRA_PROGRAMS) python/dsmc/_config.py
 .PHONY: bench
 
-# ---- every number and plot of doc/results.md (make figures; ~15 CPU minutes) ----
+# ---- every number and plot of doc/results.md (make figures; ~30 CPU minutes) ----
 # Into $(FIGURES_DIR) (default: figures/ in the build folder); the tracked
 # doc/results and doc/figures are rewritten only with FIGURES_DIR=$(abs_top_srcdir)/doc.
 FIGURES_DIR = $(abs_top_builddir)/figures
