@@ -118,9 +118,10 @@ const char *dsmc_sim_errmsg(const dsmc_sim *sim);
 
 /* Advance by a physical duration, or by a number of collisions per particle
  * (2 x accepted collisions / N; an increment, not a target), which is met
- * to the nearest collision also with forcings: the last splitting step's
- * collision phase stops at the count and its forcings run for the time that
- * took (one Lie step C(tau) F(tau)), so forcing time equals collision time;
+ * to the nearest collision also with forcings: the last splitting step is
+ * F(h) C(tau) F(tau - h), h half its predicted length and its collisions
+ * stopping at the count, so it stays symmetric (second order) and forcing
+ * time equals collision time;
  * a full step stops there too, and then (only if the count is reached in
  * its first half, a many-sigma fluctuation of a few collisions) the
  * forcings have run ahead of the collisions by less than half a step. */

@@ -368,16 +368,25 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
                         exp(sim->log_time));
     if (dt > lim) dt = lim;
     double used = dt;
-    if (isfinite(until_cpp) &&
-        dsmc__collision_rate(sim, log_v0) * dt >= 0.5 * (until_cpp - 2 * sim->ncoll / sim->n)) {
-      /* the last step of a run in collisions: C(tau) up to the target
-       * count, then the forcings for the same tau (a Lie step: one O(dt^2)
-       * error keeps the run second order), so it ends exactly on the count
-       * and forcing time equals collision time */
-      st = collide_run(sim, fmin(2 * dt, lim), until_cpp, &used);
-      if (!st) st = forcings_half(sim, used, 0, pending);
+    const double rate = dsmc__collision_rate(sim, log_v0);
+    const double left = isfinite(until_cpp) ? until_cpp - 2 * sim->ncoll / sim->n : INFINITY;
+    if (rate * dt >= left) {
+      /* the last step of a run in collisions, still symmetric: F(h) C(tau)
+       * F(tau - h) with h half the predicted tau, C(tau) ending exactly on
+       * the count, so forcing time equals collision time.  Ending it on a
+       * whole F(tau) instead (a Lie step) left every observation just after
+       * an unanswered heating: a run observed every step is then first
+       * order, and white-noise hard spheres came out 12 % too hot. */
+      const double h = 0.5 * fmin(left / rate, lim);
+      st = forcings_half(sim, h, 0, pending);
       pending = 0;
+      if (!st) st = collide_run(sim, fmin(2 * dt, lim), until_cpp, &used);
+      /* the count reached before h (a many-sigma fluctuation): the
+       * forcings have run ahead by h - used */
+      if (!st) st = forcings_half(sim, fmax(used - h, 0), 1, 0);
     } else {
+      /* two steps left: make them equal rather than a full and a sliver */
+      if (2 * rate * dt > left) dt = used = 0.5 * left / rate;
       st = forcings_half(sim, 0.5 * dt, 0, pending);
       pending = 0;
       /* a full step stops at the target count too; only if the count is

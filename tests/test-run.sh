@@ -144,6 +144,29 @@ interrupted INT "$tmp/srcint" "$tmp/src.ini" --force
 check "SIGINT inside one long source sub-step stops it: rc 130, says where" \
   "[ $rc -eq 130 ] && grep -q \"inside a sub-step of forcing 'source'\" '$tmp/out' && grep -q '^status	interrupted' '$tmp/srcint/run.tsv'"
 
+# ---- 17b. a run in collisions with split forcings is as accurate as the
+# exact flow: its last step was a Lie step C(tau) F(tau), so with a row every
+# step each row came just after an unanswered heating and white-noise hard
+# spheres ran 12 % hot (T 0.889 against 0.791).  Means of the rows after 60
+# collisions per particle, standard errors from blocks of 20 rows; the split
+# and exact runs must agree within 4 sigma (the old bias is ~40 sigma).
+printf '[system]\ndim = 3\nparticles = 2000\nseed = 21\n[kernel hard]\nalpha = 0.5\n[forcing wn]\nD = 0.1\n[run]\ncollisions = 300\ndt_collisions = 0.5\n[observe]\nevery = 1\n' >"$tmp/lie.ini"
+block_mean() { # timeseries -> "mean se" of T over rows after collisions 60
+  awk -F'\t' 'NR == 1 { for (i = 1; i <= NF; i++) if ($i == "T") c = i; next }
+    $2 > 60 { s += $c; k++; if (k == 20) { b[nb++] = s / k; s = 0; k = 0 } }
+    END { for (i = 0; i < nb; i++) m += b[i]; m /= nb
+          for (i = 0; i < nb; i++) v += (b[i] - m) ^ 2
+          printf "%.6f %.6f\n", m, sqrt(v / (nb - 1) / nb) }' "$1"
+}
+for fl in split exact; do
+  $dsmc run "$tmp/lie.ini" -o "$tmp/lie-$fl" run.flows=$fl >"$tmp/out" 2>&1
+done
+ms=$(block_mean "$tmp/lie-split/timeseries.tsv")
+me=$(block_mean "$tmp/lie-exact/timeseries.tsv")
+echo "# T split (collisions): $ms; exact: $me"
+check "split forcings in a run by collisions: mean T equals the exact flow's within 4 sigma" \
+  "echo '$ms $me' | awk '{ d = \$1 - \$3; s = sqrt(\$2 ^ 2 + \$4 ^ 2); exit !(s > 0 && d * d < 16 * s * s) }'"
+
 # ---- 6. a long override is not cut
 m=$(seq 1 251 | awk '{printf "%s%.3f", (NR > 1 ? " " : ""), 1 + $1 / 1000}')
 $dsmc run "$base" -o "$tmp/long" "observe.moments=$m" >"$tmp/out" 2>&1
