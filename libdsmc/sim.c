@@ -332,11 +332,6 @@ double dsmc__collision_rate(const dsmc_sim *sim, double log_v0) {
   return exp(log(sim->beta_sigma) + log_g_nu + nu * log_v0);
 }
 
-/* run.dt_collisions: the step in mean free times. */
-static double step_in_free_times(const dsmc_sim *sim, double log_v0) {
-  return sim->dt_collisions / dsmc__collision_rate(sim, log_v0);
-}
-
 /* Strang splitting: F(dt/2) C(dt) F(dt/2), steps of the scene's dt, shortened
  * to the forcings' stability limit and to land exactly on `duration`. */
 static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
@@ -357,7 +352,10 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
                       2 * sim->ncoll / sim->n);
       break;
     }
-    double dt = sim->dt_collisions > 0 ? step_in_free_times(sim, log_v0) : sim->dt;
+    /* per particle at the present v0: sets run.dt_collisions steps (in mean
+     * free times) and where a run in collisions takes its last step */
+    const double rate = dsmc__collision_rate(sim, log_v0);
+    double dt = sim->dt_collisions > 0 ? sim->dt_collisions / rate : sim->dt;
     /* the last step takes up a rounding sliver (1 - 10 x 0.1 != 0) instead
      * of leaving it for an extra step of ~1e-16 */
     if (dt > duration || duration - dt < 1e-9 * dt) dt = duration;
@@ -368,7 +366,6 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp) {
                         exp(sim->log_time));
     if (dt > lim) dt = lim;
     double used = dt;
-    const double rate = dsmc__collision_rate(sim, log_v0);
     const double left = isfinite(until_cpp) ? until_cpp - 2 * sim->ncoll / sim->n : INFINITY;
     if (rate * dt >= left) {
       /* the last step of a run in collisions, still symmetric: F(h) C(tau)
