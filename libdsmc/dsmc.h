@@ -165,7 +165,18 @@ typedef struct dsmc_work {
                            * with (pair selection that follows the kernel): a defect if > 0 */
   uint64_t flow_touches;  /* exact Brownian flow: rows brought up to date by the loop */
   uint64_t flow_flushes;  /* exact Brownian flow: passes that brought everyone up to date */
+  /* velocity cells (nu < 0 with a small cut-off, doc/design.md); like
+   * over_bound these count from the sim's creation or restore */
+  uint64_t cell_fallbacks; /* batches the uniform loop ran instead: cell_fallback says why */
+  uint64_t cell_updates;   /* table refilings by collisions (a particle out of a cell, into another) */
+  uint64_t cell_bytes;     /* bytes the tables took when last built (0: none now) */
+  int cell_fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT or _NO_MEMORY (below) */
 } dsmc_work;
+/* dsmc_work.cell_fallback: the cells run when the kernel asks for them
+ * (or it does not); their tables' estimate exceeds run.cell_memory; or
+ * allocating them failed (then the uniform loop runs for the rest of the
+ * sim's life).  The uniform loop is exact too: only the speed differs. */
+enum { DSMC_CELLS_USED = 0, DSMC_CELLS_OVER_LIMIT = 1, DSMC_CELLS_NO_MEMORY = 2 };
 int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *w, size_t size);
 #define dsmc_sim_work(sim, w) dsmc_sim_work_sized((sim), (w), sizeof *(w))
 
@@ -348,7 +359,14 @@ typedef struct dsmc_run_cost {
   double cpu_seconds;      /* CPU time, from the above */
   /* ---- appended (the struct is caller-sized since) ---- */
   double forcing_updates;  /* particle updates the forcings' sub-steps make */
+  double cell_bytes;       /* velocity cells: their tables' estimated size (0: not wanted) */
+  double cell_updates;     /* velocity cells: table refilings (dsmc_work.cell_updates) */
+  int pair_selection;      /* DSMC_LOOP_*: the collision loop the run takes */
 } dsmc_run_cost;
+/* dsmc_run_cost.pair_selection: the library's uniform candidate loop, its
+ * speed classes (nu > 1), its velocity cells (nu < 0, small cut-off), or
+ * the kernel plugin's own collide. */
+enum { DSMC_LOOP_UNIFORM = 0, DSMC_LOOP_SPEED_CLASSES = 1, DSMC_LOOP_CELLS = 2, DSMC_LOOP_KERNEL = 3 };
 #define DSMC_RUN_MAX_CPU_SECONDS (3 * 3600.0)
 #define DSMC_RUN_MAX_BYTES 2e9
 #define DSMC_RUN_MAX_ROWS 9007199254740992.0 /* 2^53: refused even with force */

@@ -102,6 +102,7 @@ typedef struct dsmc_plan {
   int split_flows;          /* run.flows = split: no exact flows, always splitting */
   int force;                /* run.force: run even over the cost limits */
   uint64_t checkpoint_every; /* run.checkpoint_every: observations between checkpoints (0: none) */
+  double cell_memory;       /* run.cell_memory: bytes the nu < 0 cell tables may take */
 } dsmc_plan;
 /* Reads and checks [run] and [observe]; the defaults live only here. */
 int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err);
@@ -178,6 +179,8 @@ int dsmc__read_whole_file(const char *path, unsigned char **buf, size_t *len, ch
 /* What a run of `length` more (the run's unit) and `rows` more rows costs
  * from the sim's present state (run-cost.c). */
 int dsmc__run_cost_left(const dsmc_sim *sim, double length, double rows, dsmc_run_cost *c);
+/* The collision loop the sim runs, and why (run.tsv's pair_selection). */
+void dsmc__pairsel_describe(const dsmc_sim *sim, char *buf, size_t len);
 
 /* ---- closed-form flows (flows.c) ---- */
 /* Chooses exact flows when every forcing states one that can be applied so

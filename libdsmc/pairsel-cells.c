@@ -232,6 +232,7 @@ static int refile(dsmc_cells *c, uint32_t i, const uint64_t *uo, const uint64_t 
       if (!(changed[l] >> G & 1)) continue;
       st = file_out(c, lv, G, i, dsmc__cells_key(c, l, G, uo));
       if (!st) st = file_in(c, lv, G, i, dsmc__cells_key(c, l, G, un));
+      c->updates++;
     }
     level_rate(c, l);
   }
@@ -290,6 +291,21 @@ static int level_arrays(dsmc_cells *c, dsmc_cell_level *lv, dsmc_cell_level *old
   return lv->cell ? 0 : rehash(lv, size);
 }
 
+/* r_l = 2^-l; L is the smallest level with r_(L+1) <= gcut_lo */
+static int levels_for(double gcut_lo) {
+  int L = (int)ceil(-log2(gcut_lo)) - 1;
+  return L < 0 ? 1 : L + 1;
+}
+
+int dsmc__cells_levels(double gcut) { return levels_for(0.9 * gcut); }
+
+/* Hash-table entries for `cells` cells: the build's size rule. */
+static size_t table_size(double cells) {
+  size_t size = 64;
+  while (3 * (double)size < 4 * (cells + 1)) size *= 2;
+  return size;
+}
+
 static int build(dsmc_cells *c, dsmc_cells *old, const double *v, size_t n, int d, double nu,
                  double gcut, double v0) {
   memset(c, 0, sizeof *c);
@@ -303,9 +319,7 @@ static int build(dsmc_cells *c, dsmc_cells *old, const double *v, size_t n, int 
   c->gcut = gcut;
   /* the internal v0 drifts by up to a few per cent between rebuilds */
   c->gcut_lo = 0.9 * gcut * v0;
-  /* r_l = 2^-l; L is the smallest level with r_(L+1) <= gcut_lo */
-  int L = (int)ceil(-log2(c->gcut_lo)) - 1;
-  if (L < 0) L = 0;
+  int L = levels_for(c->gcut_lo) - 1;
   c->bits = d == 1 ? 52 : d == 2 ? 31 : 20;
   if (L + 1 > DSMC_CELLS_MAX_LEVELS || L > c->bits - 3) return DSMC_ERANGE;
   c->levels = L + 1;
@@ -336,8 +350,7 @@ static int build(dsmc_cells *c, dsmc_cells *old, const double *v, size_t n, int 
     double cells = 1;
     for (int x = 0; x < d; x++) cells *= ldexp((double)(hi[x] - lo[x]), -lv->shift) + 2;
     if (cells > (double)n) cells = (double)n;
-    size_t size = 64;
-    while (3 * size < 4 * (cells * c->grids + 1)) size *= 2;
+    size_t size = table_size(cells * c->grids);
     st = level_arrays(c, lv, old && l < old->levels ? &old->lv[l] : NULL, old ? old->n : 0,
                       old ? old->grids : 0, size);
     for (int G = 0; G < c->grids && !st; G++)
@@ -351,6 +364,7 @@ static int build(dsmc_cells *c, dsmc_cells *old, const double *v, size_t n, int 
     return st;
   }
   total_rate(c);
+  c->bytes = dsmc__cells_bytes(c);
   return 0;
 }
 
@@ -365,6 +379,41 @@ int dsmc__cells_rebuild(dsmc_cells *c, const double *v, size_t n, int d, double 
   int st = build(c, &old, v, n, d, nu, gcut, v0);
   dsmc__cells_free(&old); /* what was not taken over */
   return st;
+}
+
+double dsmc__cells_bytes(const dsmc_cells *c) {
+  double b = sizeof *c;
+  for (int l = 0; l < c->levels; l++) {
+    const dsmc_cell_level *lv = &c->lv[l];
+    if (lv->pos) b += (double)c->n * c->grids * sizeof *lv->pos;
+    if (lv->cell) b += (double)(lv->mask + 1) * sizeof *lv->cell;
+    b += (double)lv->nshared * sizeof *lv->shared;
+    for (uint32_t r = 0; r < lv->nshared; r++)
+      if (lv->shared[r].cap > DSMC_CELL_INLINE) b += lv->shared[r].cap * sizeof(uint32_t);
+    for (int k = 0; k < DSMC_CELLS_BUCKETS; k++) b += lv->bucket[k].alloc * sizeof(uint32_t);
+  }
+  return b;
+}
+
+/* Measured on Maxwellian velocities (tests/test-pairsel): the shared-cell
+ * records, their member arrays and the buckets together take at most about
+ * 3.6 x 4 bytes per (particle, grid) at a level (most at the levels whose
+ * cells hold a few particles each); 16 bytes per (particle, grid) bound
+ * them.  The velocity box is a Maxwellian's largest component, about
+ * sqrt(ln n) for internal v0 = 1, with one unit to spare each side. */
+double dsmc__cells_bytes_estimate(int d, size_t n, double gcut) {
+  const double grids = (double)(1 << d), slots = (double)n * grids;
+  const double box = 2 * sqrt(log((double)n)) + 2;
+  const int levels = dsmc__cells_levels(gcut);
+  double b = sizeof(dsmc_cells) + (double)n * d * sizeof(uint64_t); /* + the build's scratch */
+  for (int l = 0; l < levels; l++) {
+    double cells = 1, h = ldexp(1, 1 - l);
+    for (int x = 0; x < d; x++) cells *= box / h + 2;
+    if (cells > (double)n) cells = (double)n;
+    b += slots * sizeof(uint32_t) + (double)table_size(cells * grids) * sizeof(dsmc_cell) +
+         16 * slots;
+  }
+  return b;
 }
 
 void dsmc__cells_free(dsmc_cells *c) {

@@ -102,8 +102,22 @@ typedef struct dsmc_cells {
   double rate_all;      /* level -1's rate / beta */
   double rate[DSMC_CELLS_MAX_LEVELS]; /* level l's rate / beta */
   double total;         /* sum of the rates / beta */
+  uint64_t updates;     /* refilings (one particle out of a cell, into another) */
+  double bytes;         /* what the tables took when built (dsmc__cells_bytes) */
   dsmc_cell_level lv[DSMC_CELLS_MAX_LEVELS];
 } dsmc_cells;
+
+/* Levels L + 1 for cut-off gcut at internal v0 = 1 (the build's rule). */
+int dsmc__cells_levels(double gcut);
+/* The bytes the tables take for n velocities in d dimensions at cut-off
+ * gcut, estimated before building them, from (d, n, gcut) alone: per level,
+ * the member slots (4 n 2^d), the hash table at its build size for the
+ * cells of a Maxwellian's velocity box (at most n per grid), and the
+ * shared-cell records of its crowded cells (pairsel-cells.c).  Measured
+ * against dsmc__cells_bytes in tests/test-pairsel. */
+double dsmc__cells_bytes_estimate(int d, size_t n, double gcut);
+/* The bytes the tables of c hold now. */
+double dsmc__cells_bytes(const dsmc_cells *c);
 
 /* Builds the levels for the velocities v (n x d, d <= 3, 2 <= n < 2^31),
  * for cut-off gcut (units of v0, > 0) at internal thermal speed v0.  Returns 0, DSMC_ENOMEM or

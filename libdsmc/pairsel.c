@@ -2,7 +2,7 @@
  * across batches (pairsel.h). */
 #include "pairsel.h"
 
-int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut) {
+int dsmc__pairsel_wanted(int d, size_t n, double nu, double gcut) {
   if (n < DSMC_PAIRSEL_MIN_N || n >= UINT32_MAX) return DSMC_PAIRSEL_UNIFORM;
   if (nu > DSMC_PAIRSEL_SPEEDCLASS_NU) return DSMC_PAIRSEL_SPEEDCLASS;
   if (nu < 0 && gcut > 0 && gcut <= DSMC_PAIRSEL_CELLS_GCUT && d <= DSMC_CELLS_MAX_DIM)
@@ -10,16 +10,50 @@ int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut) {
   return DSMC_PAIRSEL_UNIFORM;
 }
 
+int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut, double max_bytes,
+                         double *bytes, int *fallback) {
+  int kind = dsmc__pairsel_wanted(d, n, nu, gcut);
+  double b = kind == DSMC_PAIRSEL_CELLS ? dsmc__cells_bytes_estimate(d, n, gcut) : 0;
+  int why = DSMC_CELLS_USED;
+  if (kind == DSMC_PAIRSEL_CELLS && !(b <= max_bytes)) {
+    kind = DSMC_PAIRSEL_UNIFORM;
+    why = DSMC_CELLS_OVER_LIMIT;
+  }
+  if (bytes) *bytes = b;
+  if (fallback) *fallback = why;
+  return kind;
+}
+
 static void release(dsmc_pairsel *ps) {
   if (ps->kind == DSMC_PAIRSEL_SPEEDCLASS) dsmc__sc_free(&ps->sc);
-  if (ps->kind == DSMC_PAIRSEL_CELLS) dsmc__cells_free(&ps->cells);
+  if (ps->kind == DSMC_PAIRSEL_CELLS) {
+    ps->cell_updates += ps->cells.updates;
+    dsmc__cells_free(&ps->cells);
+  }
   ps->valid = 0;
+}
+
+/* The cells' tables could not be allocated: the uniform loop from now on
+ * (trying again each batch would fault in and free gigabytes each time). */
+static void give_up_cells(dsmc_pairsel *ps) {
+  release(ps);
+  ps->kind = DSMC_PAIRSEL_UNIFORM;
+  ps->fallback = DSMC_CELLS_NO_MEMORY;
+  ps->fallback_batches++;
 }
 
 int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, double sigma,
                           double gcut, double beta_sigma, int *used) {
-  int kind = dsmc__pairsel_choose(job->dim, job->n, nu, gcut);
+  int why, kind = dsmc__pairsel_choose(job->dim, job->n, nu, gcut, ps->max_bytes, NULL, &why);
   *used = 0;
+  if (kind == DSMC_PAIRSEL_CELLS && ps->fallback == DSMC_CELLS_NO_MEMORY) {
+    ps->fallback_batches++;
+    return 0;
+  }
+  if (why != DSMC_CELLS_USED) {
+    ps->fallback = why;
+    ps->fallback_batches++;
+  }
   if (kind == DSMC_PAIRSEL_UNIFORM) return 0;
   /* the deepest cell bound holds down to gcut_lo only (cooling lowers v0) */
   if (ps->valid && kind == DSMC_PAIRSEL_CELLS && gcut * job->v0 < ps->cells.gcut_lo) ps->valid = 0;
@@ -27,6 +61,7 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
     int st;
     if (kind == DSMC_PAIRSEL_CELLS && ps->kind == kind && ps->cells.n) {
       /* rebuilt at every renormalisation: in the memory it already has */
+      ps->cell_updates += ps->cells.updates;
       st = dsmc__cells_rebuild(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
     } else {
       release(ps);
@@ -34,6 +69,10 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
       st = kind == DSMC_PAIRSEL_SPEEDCLASS
                ? dsmc__sc_init(&ps->sc, job->v, job->n, job->dim, nu)
                : dsmc__cells_init(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
+    }
+    if (st == DSMC_ENOMEM && kind == DSMC_PAIRSEL_CELLS) {
+      give_up_cells(ps);
+      return 0;
     }
     if (st) {
       ps->kind = DSMC_PAIRSEL_UNIFORM;
@@ -46,6 +85,12 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
   int st = kind == DSMC_PAIRSEL_SPEEDCLASS
                ? dsmc__collide_speedclass(&ps->sc, job, nu, sigma, beta_sigma, &ps->overbound)
                : dsmc__collide_cells(&ps->cells, job, nu, sigma, beta_sigma, &ps->overbound);
+  /* a table that could not grow ends the batch where it stood (the
+   * velocities and the clock are consistent); the uniform loop goes on */
+  if (st == DSMC_ENOMEM && kind == DSMC_PAIRSEL_CELLS) {
+    give_up_cells(ps);
+    return 0;
+  }
   if (st) release(ps);
   /* a collision left a speed beyond the cell keys: the batch ends there,
    * and the next one rebuilds */

@@ -2,7 +2,9 @@
  * candidate scheme a power-law kernel uses, and the state it keeps between
  * collision batches.
  *   nu > 1:                  speed classes (pairsel-speedclass.h);
- *   nu < 0, gcut <= 0.012:   a hierarchy of shifted velocity grids (pairsel-cells.h);
+ *   nu < 0, gcut <= 0.012:   a hierarchy of shifted velocity grids (pairsel-cells.h),
+ *                            when its tables' estimated size (dsmc__cells_bytes_estimate)
+ *                            fits in the scene's run.cell_memory and can be allocated;
  *   otherwise, and N < 64:   the uniform candidate loop (nu = 0 accepts every
  *                            candidate already; for 0 < nu <= 1 and for
  *                            gcut > 0.012 it measured faster, doc/results/pairsel.tsv).
@@ -20,6 +22,8 @@
 #define DSMC_PAIRSEL_MIN_N 64
 #define DSMC_PAIRSEL_SPEEDCLASS_NU 1.0
 #define DSMC_PAIRSEL_CELLS_GCUT 0.012
+/* run.cell_memory's default: the cells' tables may take up to 4 GB */
+#define DSMC_PAIRSEL_CELL_MEMORY 4e9
 
 typedef enum { DSMC_PAIRSEL_UNIFORM = 0, DSMC_PAIRSEL_SPEEDCLASS, DSMC_PAIRSEL_CELLS } dsmc_pairsel_kind;
 
@@ -30,13 +34,25 @@ typedef struct dsmc_pairsel {
   dsmc_cells cells;
   uint64_t overbound; /* candidates whose rate exceeded their bound: stays 0 */
   uint64_t epoch;     /* the store's normalisation count the state was built at */
+  double max_bytes;   /* run.cell_memory */
+  int fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT or _NO_MEMORY (dsmc.h) */
+  uint64_t fallback_batches; /* batches the uniform loop ran in place of the cells */
+  uint64_t cell_updates;     /* table refilings by collisions, over all builds */
 } dsmc_pairsel;
 
-/* The scheme for a kernel and N. */
-int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut);
+/* The scheme a kernel and N ask for, before any size check. */
+int dsmc__pairsel_wanted(int d, size_t n, double nu, double gcut);
+/* The scheme a batch uses: the wanted one, unless the cells' estimated
+ * tables exceed max_bytes (then *fallback = DSMC_CELLS_OVER_LIMIT and
+ * the uniform loop); *bytes gets that estimate (0 without cells).  Both
+ * outputs may be NULL. */
+int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut, double max_bytes,
+                         double *bytes, int *fallback);
 
 /* One batch through the scheme chosen for (nu, gcut): returns 0 or a
- * negative status; *used is 0 when the uniform loop must run instead. */
+ * negative status; *used is 0 when the uniform loop must run instead (also
+ * when the cells' tables cannot be allocated: ps->fallback says so, and
+ * the cells are not tried again). */
 int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, double sigma,
                           double gcut, double beta_sigma, int *used);
 static inline void dsmc__pairsel_invalidate(dsmc_pairsel *ps) { ps->valid = 0; }

@@ -6,14 +6,82 @@
  * the per-item costs are round numbers measured on a 2020s x86 core. */
 #include "internal.h"
 
+#include <gsl/gsl_integration.h>
 #include <string.h>
 
-/* CPU seconds per item (measured, order of magnitude) */
-#define COST_CANDIDATE 1.5e-8   /* one candidate pair of the collision loop */
+/* CPU seconds per item (measured, order of magnitude; doc/design.md,
+ * "What a run costs") */
+#define COST_CANDIDATE 1.5e-8   /* one candidate pair of the uniform loop */
+#define COST_SC_CANDIDATE 2e-8  /* one candidate of the speed classes */
+#define COST_CELL_CANDIDATE 3e-8 /* one candidate of the velocity cells */
+#define COST_CELL_UPDATE 5e-7   /* one cell-table refiling (out and in: cache misses) */
+/* accepted / modelled acceptance of the cells (the count buckets' rounding
+ * the model leaves out): measured 0.88-0.99 */
+#define CELL_ACCEPT_FACTOR 0.94
 #define COST_PARTICLE 3e-9      /* one particle-component in a pass (forcing, moment) */
 #define COST_PAIR 3e-8          /* one pair of a pair-moment estimate */
 #define COST_UPDATE 2e-8        /* one particle update of a forcing (a few draws) */
 #define BYTES_PER_NUMBER 16.0   /* a %.9g value and its tab */
+
+/* E[(chi / c)^nu f(chi); chi >= c] for chi the length of a standard
+ * normal vector in d dimensions (f = 1 when NULL): with f = 1 the
+ * Maxwellian <<g^nu>> with the cut-off c, in units of c^nu (at most 1 for
+ * nu < 0, so it never overflows).  Gauss-Legendre in ln chi, piecewise
+ * from c to 12 (the rest is below 1e-30). */
+typedef struct cell_walk {
+  int d, levels;
+  double p;
+} cell_walk;
+static double cell_refilings(double g, const cell_walk *w);
+
+static double cut_integral(int d, double nu, double c, const cell_walk *f) {
+  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(20);
+  if (!t) return NAN;
+  const int pieces = 48;
+  double lo = log(c), hi = log(12.0), sum = 0, norm;
+  if (!(hi > lo)) {
+    gsl_integration_glfixed_table_free(t);
+    return 0;
+  }
+  int sign;
+  norm = (1 - 0.5 * d) * M_LN2 - lgamma_r(0.5 * d, &sign);
+  for (int k = 0; k < pieces; k++) {
+    double a = lo + (hi - lo) * k / pieces, b = lo + (hi - lo) * (k + 1) / pieces;
+    for (size_t i = 0; i < t->n; i++) {
+      double u, w;
+      gsl_integration_glfixed_point(a, b, i, &u, &w, t);
+      double chi = exp(u);
+      sum += w * exp(nu * (u - lo) + d * u - 0.5 * chi * chi + norm) *
+             (f ? cell_refilings(chi, f) : 1);
+    }
+  }
+  gsl_integration_glfixed_table_free(t);
+  return sum;
+}
+
+static double cut_moment(int d, double nu, double c) { return cut_integral(d, nu, c, NULL); }
+
+/* Refilings a collision of relative speed g makes: each of its two
+ * particles moves by p (g.n) n, about p g / d in each coordinate (measured:
+ * this gives the counts within 2 %, doc/design.md); a grid of cell side h
+ * refiles it when some coordinate crosses one of its boundaries, with
+ * probability 1 - (1 - min(1, p g / (d h)))^d. */
+static double cell_refilings(double g, const cell_walk *w) {
+  double n = 0, step = w->p * g / w->d;
+  for (int l = 0; l < w->levels; l++) {
+    double cross = fmin(1, step / ldexp(1, 1 - l));
+    n += 1 - pow(1 - cross, w->d);
+  }
+  return 2 * (double)(1 << w->d) * n;
+}
+
+/* The collision rate per particle at log v0: beta_sigma <<g^nu>> v0^nu
+ * with the Maxwellian <<g^nu>>, the pairs under the cut-off left out. */
+static double rate_at(const dsmc_sim *sim, double log_v0) {
+  const double nu = sim->kinfo.nu, gcut = sim->kinfo.gcut;
+  if (!(nu < 0 && gcut > 0)) return dsmc__collision_rate(sim, log_v0);
+  return sim->beta_sigma * exp(nu * log(gcut) + nu * log_v0) * cut_moment(sim->d, nu, gcut);
+}
 
 /* Collisions per particle a run of physical `duration` makes from the
  * present v0 (1 for a new sim).
@@ -26,7 +94,7 @@
  * rate.  With forcings v0 is not known in advance: the present rate stands
  * in. */
 static double collisions_in(const dsmc_sim *sim, double duration) {
-  double f0 = dsmc__collision_rate(sim, dsmc__store_log_v0(&sim->store));
+  double f0 = rate_at(sim, dsmc__store_log_v0(&sim->store));
   const double d = sim->d, nu = sim->kinfo.nu;
   double kappa = (1 - sim->alpha * sim->alpha) * (d + nu) / (4 * d * d);
   double x = nu * kappa;
@@ -50,7 +118,7 @@ static void forcing_cost(const dsmc_sim *sim, double cpp, double length, dsmc_ru
     c->forcing_updates = (sim->lazy.active ? 2 * c->candidates : 0) + c->rows * (double)sim->n;
     return;
   }
-  double rate = dsmc__collision_rate(sim, dsmc__store_log_v0(&sim->store)); /* the present one */
+  double rate = rate_at(sim, dsmc__store_log_v0(&sim->store)); /* the present one */
   double T = pl->by_collisions ? cpp / rate : length;
   double dt = pl->dt_collisions > 0 ? pl->dt_collisions / rate : pl->dt;
   dsmc_forcing_job job = {.struct_size = sizeof job, .v = sim->store.v, .n = sim->n,
@@ -75,6 +143,65 @@ static void forcing_cost(const dsmc_sim *sim, double cpp, double length, dsmc_ru
   }
 }
 
+/* Expected cell-table bound over a pair, in units of gcut^nu, for the
+ * Maxwellian at internal v0 = 1 (pairsel-cells.h): sum over levels of w_l
+ * E[mult_l], where a coordinate difference z ~ N(0, 1) puts the pair in one
+ * cell of side h in E[2 (1 - |z| / h)+] of the 2 grids on average (the
+ * pair's place among the cells uniform), and the coordinates multiply. */
+static double cell_bound(int d, double nu, double gcut) {
+  const int levels = dsmc__cells_levels(gcut);
+  const double lo = 0.9 * gcut;
+  double W = exp(-nu * log(gcut)); /* w_-1 = 1 */
+  for (int l = 0; l < levels; l++) {
+    double h = ldexp(1, 1 - l), r = l == levels - 1 ? lo : ldexp(1, -(l + 1));
+    double per_axis = 2 * (erf(h * M_SQRT1_2) - (2 / h) * (1 - exp(-0.5 * h * h)) / sqrt(2 * M_PI));
+    W += exp(nu * (log(r) - log(gcut))) * pow(per_axis, d);
+  }
+  return W;
+}
+
+/* The collision loop's candidates and CPU time for c->collisions, through
+ * the scheme the library's loop takes (pairsel.h): candidates per
+ * collision are the scheme's bound over <<g^nu>> for the Maxwellian. */
+static double loop_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
+  const double nu = sim->kinfo.nu, gcut = sim->kinfo.gcut;
+  const int d = sim->d;
+  int kind = DSMC_PAIRSEL_UNIFORM;
+  if (!sim->kernel->collide && !sim->lazy.active)
+    kind = dsmc__pairsel_choose(d, sim->n, nu, gcut, sim->pairsel.max_bytes, &c->cell_bytes,
+                                NULL);
+  if (sim->pairsel.fallback == DSMC_CELLS_NO_MEMORY) kind = DSMC_PAIRSEL_UNIFORM;
+  c->pair_selection = kind == DSMC_PAIRSEL_CELLS        ? DSMC_LOOP_CELLS
+                      : kind == DSMC_PAIRSEL_SPEEDCLASS ? DSMC_LOOP_SPEED_CLASSES
+                                                        : DSMC_LOOP_UNIFORM;
+  if (sim->kernel->collide) c->pair_selection = DSMC_LOOP_KERNEL;
+  if (kind == DSMC_PAIRSEL_SPEEDCLASS) {
+    /* the bound c_nu (A_i + A_j) over g^nu: <|v|^nu> = 2^(-nu/2) <<g^nu>>
+     * for the Maxwellian; A_i the top of a class, 2^(nu/8) wide (its mean
+     * over a class, v^2 log-uniform in it), capacities 17/16 of counts */
+    double c_nu = fmax(1, exp2(nu - 1)), top = (exp2(nu / 8) - 1) / (nu / 8 * M_LN2);
+    c->candidates = c->collisions * 2 * c_nu * exp2(-nu / 2) * top * 17.0 / 16;
+    return c->candidates * COST_SC_CANDIDATE;
+  }
+  if (kind == DSMC_PAIRSEL_CELLS) {
+    c->candidates = c->collisions * cell_bound(d, nu, gcut) / cut_moment(d, nu, gcut) /
+                    CELL_ACCEPT_FACTOR;
+    /* collisions follow g^nu: the mean refilings over that law */
+    cell_walk w = {.d = d, .levels = dsmc__cells_levels(gcut), .p = sim->p};
+    c->cell_updates = c->collisions * cut_integral(d, nu, gcut, &w) / cut_moment(d, nu, gcut);
+    return c->candidates * COST_CELL_CANDIDATE + c->cell_updates * COST_CELL_UPDATE;
+  }
+  /* the uniform loop's majorant of g^nu: (2 vmax)^nu, 1, or gcut^nu */
+  if (nu < 0) c->candidates = c->collisions / cut_moment(d, nu, gcut);
+  else {
+    const double vmax = sim->store.vmax > 0 ? sim->store.vmax : 1;
+    /* the Maxwellian <<g^nu>> at v0 = 1 is the collision rate over beta_sigma */
+    double g_nu = dsmc__collision_rate(sim, 0) / dsmc_beta_s(d, sim->kinfo.sigma);
+    c->candidates = c->collisions * exp(nu * log(2 * vmax)) / g_nu;
+  }
+  return c->candidates * COST_CANDIDATE;
+}
+
 int dsmc_sim_run_cost_sized(const dsmc_sim *sim, dsmc_run_cost *out, size_t size) {
   if (!sim || !out || !size) return DSMC_EINVAL;
   const dsmc_plan *pl = &sim->plan;
@@ -92,13 +219,7 @@ int dsmc__run_cost_left(const dsmc_sim *sim, double length, double rows, dsmc_ru
   memset(c, 0, sizeof *c);
   double cpp = pl->by_collisions ? length : collisions_in(sim, length);
   c->collisions = cpp * n / 2;
-  /* candidates per collision: the majorant over <<g^nu>> (internal v0 = 1) */
-  /* the loop's majorant of g^nu: (2 vmax)^nu, 1, or gcut^nu for nu < 0 */
-  const double nu = sim->kinfo.nu, vmax = sim->store.vmax > 0 ? sim->store.vmax : 1;
-  double log_major = nu > 0 ? nu * log(2 * vmax) : nu < 0 ? nu * log(sim->kinfo.gcut) : 0;
-  /* the Maxwellian <<g^nu>> at v0 = 1 is the collision rate over beta_sigma */
-  double g_nu = dsmc__collision_rate(sim, 0) / dsmc_beta_s(sim->d, sim->kinfo.sigma);
-  c->candidates = c->collisions * exp(log_major) / g_nu;
+  double loop_seconds = loop_cost(sim, c);
   c->rows = rows;
   if (sim->nforcings) forcing_cost(sim, cpp, length, c);
   double columns = 6 + pl->a2 + (double)pl->nmoments + 2 * (double)pl->npair_moments;
@@ -106,9 +227,31 @@ int dsmc__run_cost_left(const dsmc_sim *sim, double length, double rows, dsmc_ru
   c->bytes = c->rows * columns * BYTES_PER_NUMBER + hist_bins * 6 * BYTES_PER_NUMBER;
   double per_row = n * d * COST_PARTICLE * (1 + pl->a2 + (double)pl->nmoments + pl->histogram) +
                    (double)pl->pairs * (double)pl->npair_moments * COST_PAIR;
-  c->cpu_seconds = c->candidates * COST_CANDIDATE + c->forcing_updates * COST_UPDATE +
-                   c->rows * per_row;
+  c->cpu_seconds = loop_seconds + c->forcing_updates * COST_UPDATE + c->rows * per_row;
   return 0;
+}
+
+void dsmc__pairsel_describe(const dsmc_sim *sim, char *buf, size_t len) {
+  const dsmc_pairsel *ps = &sim->pairsel;
+  double bytes;
+  int kind = dsmc__pairsel_choose(sim->d, sim->n, sim->kinfo.nu, sim->kinfo.gcut, ps->max_bytes,
+                                  &bytes, NULL);
+  if (sim->kernel->collide) snprintf(buf, len, "the kernel's own collide");
+  else if (sim->lazy.active) snprintf(buf, len, "uniform candidate loop (exact forcing flow)");
+  else if (ps->fallback == DSMC_CELLS_NO_MEMORY)
+    snprintf(buf, len,
+             "uniform candidate loop: allocating the velocity cells' tables (about %.3g bytes) "
+             "failed",
+             bytes);
+  else if (bytes > 0 && kind == DSMC_PAIRSEL_UNIFORM)
+    snprintf(buf, len,
+             "uniform candidate loop: the velocity cells' tables would take about %.3g bytes, "
+             "over run.cell_memory = %.3g",
+             bytes, ps->max_bytes);
+  else if (kind == DSMC_PAIRSEL_CELLS)
+    snprintf(buf, len, "velocity cells (tables estimated at %.3g bytes, run.cell_memory = %.3g)",
+             bytes, ps->max_bytes);
+  else snprintf(buf, len, kind == DSMC_PAIRSEL_SPEEDCLASS ? "speed classes" : "uniform candidate loop");
 }
 
 const char *dsmc_run_cost_format(const dsmc_run_cost *c, char *buf, size_t len) {
@@ -119,10 +262,24 @@ const char *dsmc_run_cost_format(const dsmc_run_cost *c, char *buf, size_t len) 
   else if (s < 7200) snprintf(t, sizeof t, "%.2g CPU minutes", s / 60);
   else if (s < 172800) snprintf(t, sizeof t, "%.2g CPU hours", s / 3600);
   else snprintf(t, sizeof t, "%.2g CPU days", s / 86400);
+  char loop[160];
+  if (c->pair_selection == DSMC_LOOP_CELLS)
+    snprintf(loop, sizeof loop, "velocity cells, %.3g table updates, tables about %.3g bytes",
+             c->cell_updates, c->cell_bytes);
+  else if (c->pair_selection == DSMC_LOOP_UNIFORM && c->cell_bytes > 0)
+    snprintf(loop, sizeof loop,
+             "uniform loop: the velocity cells' tables would take about %.3g bytes, over "
+             "run.cell_memory",
+             c->cell_bytes);
+  else
+    snprintf(loop, sizeof loop, "%s",
+             c->pair_selection == DSMC_LOOP_SPEED_CLASSES ? "speed classes"
+             : c->pair_selection == DSMC_LOOP_KERNEL      ? "the kernel's own loop"
+                                                          : "uniform loop");
   snprintf(buf, len,
-           "%s (%.3g collisions, %.3g candidate pairs, %.3g forcing sub-steps making %.3g "
+           "%s (%.3g collisions, %.3g candidate pairs (%s), %.3g forcing sub-steps making %.3g "
            "particle updates), %.3g rows, %.3g bytes",
-           t, c->collisions, c->candidates, c->forcing_substeps, c->forcing_updates, c->rows,
-           c->bytes);
+           t, c->collisions, c->candidates, loop, c->forcing_substeps, c->forcing_updates,
+           c->rows, c->bytes);
   return buf;
 }

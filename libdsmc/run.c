@@ -221,6 +221,9 @@ static void write_record(const dsmc_sim *sim, const run_record *r, const char *s
   put_field(fp, "cpu_seconds", b);
   snprintf(b, sizeof b, "%.3g", r->estimate);
   put_field(fp, "estimated_cpu_seconds", b);
+  char loop[256];
+  dsmc__pairsel_describe(sim, loop, sizeof loop);
+  put_field(fp, "pair_selection", loop);
   if (r->resumes) {
     char line[4400];
     snprintf(line, sizeof line, "%u time%s; last from observation %" PRIu64

@@ -67,6 +67,7 @@ static void put_scene(FILE *fp, const dsmc_scene *sc, const dsmc_plan *pl) {
   fprintf(fp, "flows = %s\n", pl->split_flows ? "split" : "exact");
   fprintf(fp, "force = %d\n", pl->force);
   fprintf(fp, "checkpoint_every = %" PRIu64 "\n", pl->checkpoint_every);
+  put_number(fp, "cell_memory", pl->cell_memory);
   fprintf(fp, "\n[observe]\n");
   if (!isnan(pl->every)) put_number(fp, "every", pl->every);
   put_list(fp, "moments", pl->moments, pl->nmoments);

@@ -36,6 +36,9 @@ static const key_spec ENGINE_KEYS[] = {
      "exact (default: forcings with a closed-form flow are applied exactly) or split (always "
      "Strang splitting)"},
     {"run", "force", "yes/no: run even when the cost estimate is over the limits, default no"},
+    {"run", "cell_memory",
+     "bytes the velocity-cell tables of a nu < 0 kernel may take (estimated before they are "
+     "built); over it the uniform candidate loop runs instead, default 4e9"},
     {"run", "checkpoint_every",
      "write a checkpoint into the output folder every K observations (dsmc resume continues "
      "it), default 0: none"},
@@ -686,6 +689,9 @@ int dsmc__scene_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
     st = dsmc__fail(err, DSMC_ERANGE, "%s: run.checkpoint_every = %g must be a whole number of "
                     "observations", dsmc__scene_find(sc, "run", "checkpoint_every")->where, x);
   if (!st) pl->checkpoint_every = (uint64_t)x;
+  if (!st)
+    st = dsmc__scene_double(sc, "run", "cell_memory", DSMC_PAIRSEL_CELL_MEMORY, 0, 1e18,
+                            &pl->cell_memory, err);
   if (!st) st = scene_yesno(sc, "observe", "a2", &pl->a2, err);
   if (!st) st = scene_yesno(sc, "observe", "histogram", &pl->histogram, err);
   if (!st) st = dsmc__scene_double(sc, "observe", "hist_from", 0, 0, 1e300, &pl->hist_from, err);

@@ -529,6 +529,7 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   if ((st = dsmc_scene_format(sc, &sim->scene_text)))
     return dsmc__fail(sim->err, st, "cannot keep the scene's text for snapshots and run records");
   sim->dt = sim->plan.dt;
+  sim->pairsel.max_bytes = sim->plan.cell_memory;
   sim->dt_collisions = sim->plan.dt_collisions;
   if (dsmc__store_init(&sim->store, sim->d, sim->n))
     return dsmc__fail(sim->err, DSMC_ENOMEM, "cannot allocate %zu particles in d = %d", sim->n,
@@ -649,5 +650,11 @@ int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *out, size_t size) {
   w.over_bound += sim->lazy.over_bound; /* the lazy flow's margin (flows.c) */
   w.flow_touches = sim->lazy.touches;
   w.flow_flushes = sim->lazy.flushes;
+  const dsmc_pairsel *ps = &sim->pairsel;
+  w.cell_fallbacks = ps->fallback_batches;
+  w.cell_fallback = ps->fallback;
+  int cells = ps->kind == DSMC_PAIRSEL_CELLS && ps->cells.n;
+  w.cell_updates = ps->cell_updates + (cells ? ps->cells.updates : 0);
+  w.cell_bytes = cells ? (uint64_t)ps->cells.bytes : 0;
   return dsmc__copy_out(out, size, &w, sizeof w);
 }

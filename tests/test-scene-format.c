@@ -85,7 +85,8 @@ int main(void) {
   static const char *const free_keys[] = {
       "[system]\ndim = 2\nparticles = 300\nseed = 1\nstream = 0\ninit = maxwell\n",
       "[kernel hard]\nalpha = 0.8\n",
-      "[run]\ncollisions = 3\nflows = exact\nforce = 0\ncheckpoint_every = 0\n",
+      "[run]\ncollisions = 3\nflows = exact\nforce = 0\ncheckpoint_every = 0\n"
+      "cell_memory = 4000000000\n",
       "[observe]\nevery = 0.03\nmoments =\npair_moments =\npairs = 100000\n"
       "a2 = no\nhistogram = no\nhist_from = 0\nhist_min = 0.001\nhist_max = 100\n"
       "hist_bins = 20\n",
@@ -103,7 +104,8 @@ int main(void) {
       "gcut = 0.05\n",
       "\n[forcing wn]\nD = 0.30000000000000004\n",
       "[forcing gaussian]\nv0 = 0\n",
-      "[run]\nduration = 1.5\ndt = 0.01\nflows = exact\nforce = 0\ncheckpoint_every = 0\n",
+      "[run]\nduration = 1.5\ndt = 0.01\nflows = exact\nforce = 0\ncheckpoint_every = 0\n"
+      "cell_memory = 4000000000\n",
       "moments = 4 0.5 -1\n",
       "pair_moments = 3\n",
       "a2 = yes\nhistogram = yes\nhist_from = 0.5\n",
@@ -121,12 +123,12 @@ int main(void) {
    * the text then ran the exact flow instead of splitting */
   static const char *const dtc_keys[] = {
       "[run]\ncollisions = 2\ndt_collisions = 0.1\nflows = split\nforce = 0\n"
-      "checkpoint_every = 5\n",
+      "checkpoint_every = 5\ncell_memory = 1000000\n",
       NULL};
   check_round_trip("forced, dt in mean free times, split flows, checkpoints",
                    "[system]\ndim=2\nparticles=400\n[kernel maxwell]\nalpha=0.5\n"
                    "[forcing wn]\nD=0.05\n[run]\ncollisions=2\ndt_collisions=0.1\n"
-                   "flows=split\ncheckpoint_every=5\n",
+                   "flows=split\ncheckpoint_every=5\ncell_memory=1e6\n",
                    1, dtc_keys);
 
   /* the overrides are part of the effective scene */
