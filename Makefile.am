@@ -149,7 +149,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-scene-format tests/test-step-collisions tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
 	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
-	tests/test-pairsel
+	tests/test-pairsel tests/test-pairsel-cost
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \

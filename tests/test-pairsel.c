@@ -20,7 +20,11 @@
  *    counts, buckets, level weights and rates).
  * 4. The inlined alias lookup is GSL's: same class from the same uniform.
  * 5. Through the engine (nu = 2 and nu = -2 at gcut = 0.01, inelastic): the
- *    over_bound counter of dsmc_work stays 0. */
+ *    over_bound counter of dsmc_work stays 0.
+ * 6. The cells' size estimate, from (d, N, gcut) alone, against the bytes
+ *    the tables take when built on Maxwellian velocities: never below, at
+ *    most 2.5x (measured 1.3-2.2x up to N = 1e6); the scheme falls back to
+ *    the uniform loop exactly when the estimate is over the limit. */
 #include <dsmc.h>
 #include <gsl/gsl_cdf.h>
 #include <string.h>
@@ -253,6 +257,28 @@ static void engine_over_bound(const char *kernel, const char *label, int d) {
   dsmc_sim_free(sim);
 }
 
+static void size_estimate(int d, size_t n, double gcut) {
+  double *v = malloc(n * d * sizeof *v);
+  gsl_rng *r = dsmc_rng_stream(23, 0);
+  for (size_t i = 0; i < n * (size_t)d; i++) v[i] = gsl_ran_gaussian(r, M_SQRT1_2);
+  dsmc_cells c;
+  int st = dsmc__cells_init(&c, v, n, d, -2, gcut, 1.0);
+  double built = st ? 0 : dsmc__cells_bytes(&c), est = dsmc__cells_bytes_estimate(d, n, gcut);
+  double b_in, b_over;
+  int why_in, why_over;
+  int in = dsmc__pairsel_choose(d, n, -2, gcut, est, &b_in, &why_in);
+  int over = dsmc__pairsel_choose(d, n, -2, gcut, 0.999 * est, &b_over, &why_over);
+  tap_ok(!st && built <= est && est <= 2.5 * built && built == c.bytes && in == DSMC_PAIRSEL_CELLS &&
+             why_in == DSMC_CELLS_USED && over == DSMC_PAIRSEL_UNIFORM &&
+             why_over == DSMC_CELLS_OVER_LIMIT && b_in == est && b_over == est,
+         "cells d=%d N=%zu gcut=%g: tables %.3g bytes, estimated %.3g (%.2fx); limit at the "
+         "estimate keeps the cells, just below it falls back",
+         d, n, gcut, built, est, est / built);
+  if (!st) dsmc__cells_free(&c);
+  gsl_rng_free(r);
+  free(v);
+}
+
 int main(void) {
   const double v[NP] = {-1.7, -1.1, -0.62, -0.55, 0.07, 0.10, 0.41, 0.52};
   const double nus[] = {-2, -0.5, 0.5, 1, 2};
@@ -268,5 +294,9 @@ int main(void) {
   alias_matches_gsl();
   engine_over_bound("nu = 2", "nu=2", 3);
   engine_over_bound("nu = -2\ngcut = 0.01", "nu=-2 gcut=0.01", 2);
+  for (int d = 1; d <= 3; d++) {
+    size_estimate(d, 1000, 0.01);
+    size_estimate(d, 20000, 0.001);
+  }
   return tap_done();
 }
