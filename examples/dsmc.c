@@ -196,6 +196,22 @@ static dsmc_run_options driver_options(progress_ctx *pc, int force, const char *
                             .command = cmd};
 }
 
+/* One line on stderr when the library's loop cannot take the velocity
+ * cells the kernel asks for (the run is exact either way, only slower). */
+static void cells_notice(dsmc_sim *sim, int before) {
+  dsmc_run_cost c;
+  dsmc_work w;
+  if (before && !dsmc_sim_run_cost(sim, &c) && c.pair_selection == DSMC_LOOP_UNIFORM &&
+      c.cell_bytes > 0)
+    fprintf(stderr,
+            "dsmc: note: the velocity cells' tables would take about %.2g GB, over "
+            "run.cell_memory: the uniform candidate loop runs instead (exact, slower)\n",
+            c.cell_bytes / 1e9);
+  if (!before && !dsmc_sim_work(sim, &w) && w.cell_fallback == DSMC_CELLS_NO_MEMORY)
+    fprintf(stderr, "dsmc: note: the velocity cells' tables could not be allocated: the "
+                    "uniform candidate loop ran instead (exact, slower)\n");
+}
+
 /* The run's last words and rc; frees sim. */
 static int report(const char *what, const char *outdir, dsmc_sim *sim, int st, const char *msg,
                   const char *predicted) {
@@ -243,7 +259,9 @@ static int cmd_run(const char *path, int argc, char **argv, int full_argc, char 
   progress_ctx pc;
   char *cmd = command_line(full_argc, full_argv);
   dsmc_run_options opt = driver_options(&pc, ra.force, cmd);
+  cells_notice(sim, 1);
   st = dsmc_sim_run_with(sim, ra.outdir, &opt);
+  cells_notice(sim, 0);
   free(cmd);
   return report(path, ra.outdir, sim, st, dsmc_sim_errmsg(sim), predicted);
 }

@@ -171,6 +171,7 @@ typedef struct dsmc_work {
   uint64_t cell_updates;   /* table refilings by collisions (a particle out of a cell, into another) */
   uint64_t cell_bytes;     /* bytes the tables took when last built (0: none now) */
   int cell_fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT or _NO_MEMORY (below) */
+  uint64_t cell_builds;    /* times the tables were built (each renormalisation rebuilds) */
 } dsmc_work;
 /* dsmc_work.cell_fallback: the cells run when the kernel asks for them
  * (or it does not); their tables' estimate exceeds run.cell_memory; or

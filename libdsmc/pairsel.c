@@ -80,6 +80,7 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
       return st == DSMC_ERANGE ? 0 : st;
     }
     ps->valid = 1;
+    ps->cell_builds += kind == DSMC_PAIRSEL_CELLS;
   }
   *used = 1;
   int st = kind == DSMC_PAIRSEL_SPEEDCLASS

@@ -38,6 +38,7 @@ typedef struct dsmc_pairsel {
   int fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT or _NO_MEMORY (dsmc.h) */
   uint64_t fallback_batches; /* batches the uniform loop ran in place of the cells */
   uint64_t cell_updates;     /* table refilings by collisions, over all builds */
+  uint64_t cell_builds;      /* times the cells' tables were built */
 } dsmc_pairsel;
 
 /* The scheme a kernel and N ask for, before any size check. */

@@ -15,6 +15,7 @@
 #define COST_SC_CANDIDATE 2e-8  /* one candidate of the speed classes */
 #define COST_CELL_CANDIDATE 3e-8 /* one candidate of the velocity cells */
 #define COST_CELL_UPDATE 5e-7   /* one cell-table refiling (out and in: cache misses) */
+#define COST_CELL_FILING 3e-8   /* one (particle, grid, level) of a table build */
 /* accepted / modelled acceptance of the cells (the count buckets' rounding
  * the model leaves out): measured 0.88-0.99 */
 #define CELL_ACCEPT_FACTOR 0.94
@@ -189,7 +190,11 @@ static double loop_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
     /* collisions follow g^nu: the mean refilings over that law */
     cell_walk w = {.d = d, .levels = dsmc__cells_levels(gcut), .p = sim->p};
     c->cell_updates = c->collisions * cut_integral(d, nu, gcut, &w) / cut_moment(d, nu, gcut);
-    return c->candidates * COST_CELL_CANDIDATE + c->cell_updates * COST_CELL_UPDATE;
+    /* the tables are built anew at every step (each observation: a snapshot
+     * between steps must continue exactly) */
+    double builds = c->rows + 1, filings = (double)sim->n * (1 << d) * w.levels;
+    return c->candidates * COST_CELL_CANDIDATE + c->cell_updates * COST_CELL_UPDATE +
+           builds * filings * COST_CELL_FILING;
   }
   /* the uniform loop's majorant of g^nu: (2 vmax)^nu, 1, or gcut^nu */
   if (nu < 0) c->candidates = c->collisions / cut_moment(d, nu, gcut);
@@ -219,8 +224,8 @@ int dsmc__run_cost_left(const dsmc_sim *sim, double length, double rows, dsmc_ru
   memset(c, 0, sizeof *c);
   double cpp = pl->by_collisions ? length : collisions_in(sim, length);
   c->collisions = cpp * n / 2;
-  double loop_seconds = loop_cost(sim, c);
   c->rows = rows;
+  double loop_seconds = loop_cost(sim, c);
   if (sim->nforcings) forcing_cost(sim, cpp, length, c);
   double columns = 6 + pl->a2 + (double)pl->nmoments + 2 * (double)pl->npair_moments;
   double hist_bins = pl->histogram ? ceil(log10(pl->hist_max / pl->hist_min) * pl->hist_bins) : 0;

@@ -653,6 +653,7 @@ int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *out, size_t size) {
   const dsmc_pairsel *ps = &sim->pairsel;
   w.cell_fallbacks = ps->fallback_batches;
   w.cell_fallback = ps->fallback;
+  w.cell_builds = ps->cell_builds;
   int cells = ps->kind == DSMC_PAIRSEL_CELLS && ps->cells.n;
   w.cell_updates = ps->cell_updates + (cells ? ps->cells.updates : 0);
   w.cell_bytes = cells ? (uint64_t)ps->cells.bytes : 0;
