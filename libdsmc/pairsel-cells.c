@@ -297,7 +297,7 @@ static int levels_for(double gcut_lo) {
   return L < 0 ? 1 : L + 1;
 }
 
-int dsmc__cells_levels(double gcut) { return levels_for(0.9 * gcut); }
+int dsmc__cells_levels(double gcut) { return levels_for(DSMC_CELLS_MARGIN * gcut); }
 
 /* Hash-table entries for `cells` cells: the build's size rule. */
 static size_t table_size(double cells) {
@@ -318,7 +318,7 @@ static int build(dsmc_cells *c, dsmc_cells *old, const double *v, size_t n, int 
   c->nu = nu;
   c->gcut = gcut;
   /* the internal v0 drifts by up to a few per cent between rebuilds */
-  c->gcut_lo = 0.9 * gcut * v0;
+  c->gcut_lo = DSMC_CELLS_MARGIN * gcut * v0;
   int L = levels_for(c->gcut_lo) - 1;
   c->bits = d == 1 ? 52 : d == 2 ? 31 : 20;
   if (L + 1 > DSMC_CELLS_MAX_LEVELS || L > c->bits - 3) return DSMC_ERANGE;

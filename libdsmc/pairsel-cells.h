@@ -45,6 +45,12 @@
 #define DSMC_CELLS_BUCKETS 270 /* counts 2 .. 2^32 - 1 */
 #define DSMC_CELL_FREE UINT64_MAX /* key of an unused table entry */
 #define DSMC_CELL_INLINE 4        /* members kept in the cell itself up to this many */
+/* The deepest bound is built for the cut-off at DSMC_CELLS_MARGIN x v0:
+ * it holds while v0 stays above that fraction of its value at the build,
+ * so the sim renormalises (and rebuilds) before the internal energy falls
+ * below DSMC_CELLS_RENORMALISE > DSMC_CELLS_MARGIN^2 of it. */
+#define DSMC_CELLS_MARGIN 0.9
+#define DSMC_CELLS_RENORMALISE 0.82
 
 /* A table entry: 16 bytes, so that the many singleton cells of the deep
  * levels stay compact.  A cell with one member names it; a cell with more

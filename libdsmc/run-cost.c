@@ -151,7 +151,7 @@ static void forcing_cost(const dsmc_sim *sim, double cpp, double length, dsmc_ru
  * pair's place among the cells uniform), and the coordinates multiply. */
 static double cell_bound(int d, double nu, double gcut) {
   const int levels = dsmc__cells_levels(gcut);
-  const double lo = 0.9 * gcut;
+  const double lo = DSMC_CELLS_MARGIN * gcut;
   double W = exp(-nu * log(gcut)); /* w_-1 = 1 */
   for (int l = 0; l < levels; l++) {
     double h = ldexp(1, 1 - l), r = l == levels - 1 ? lo : ldexp(1, -(l + 1));

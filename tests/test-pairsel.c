@@ -21,7 +21,9 @@
  * 4. The inlined alias lookup is GSL's: same class from the same uniform.
  * 5. Through the engine (nu = 2 and nu = -2 at gcut = 0.01, inelastic): the
  *    over_bound counter of dsmc_work stays 0.
- * 6. The cells' size estimate, from (d, N, gcut) alone, against the bytes
+ * 6. Free cooling renormalises (and rebuilds the cells) at 82 % of the
+ *    energy, where their bound still holds: over_bound stays 0.
+ * 7. The cells' size estimate, from (d, N, gcut) alone, against the bytes
  *    the tables take when built on Maxwellian velocities: never below, at
  *    most 2.5x (measured 1.3-2.2x up to N = 1e6); the scheme falls back to
  *    the uniform loop exactly when the estimate is over the limit. */
@@ -257,6 +259,29 @@ static void engine_over_bound(const char *kernel, const char *label, int d) {
   dsmc_sim_free(sim);
 }
 
+/* Free cooling at nu = -2, alpha = 0.5, d = 3 in one long step: the sim
+ * renormalises (and rebuilds the cells) only when the internal energy fell
+ * to DSMC_CELLS_RENORMALISE of its value, where the cells' bound still
+ * holds (over_bound = 0).  The Maxwellian cooling law d ln v0 / d(cpp) =
+ * -(1 - alpha^2)(d + nu) / (4 d^2) predicts the count: 1 + 2 kappa cpp /
+ * ln(1 / 0.82) builds; at the old 95 % there were 20 for 30 batches. */
+static void renormalisation_rebuilds(void) {
+  const double alpha = 0.5, cpp = 30, d = 3, nu = -2;
+  dsmc_sim *sim = test_sim("[system]\ndim = 3\nparticles = 4000\nseed = 8\n[kernel custom]\n"
+                           "nu = -2\ngcut = 0.01\nalpha = 0.5\n[run]\ncollisions = 1\n");
+  int st = dsmc_sim_step_collisions(sim, cpp);
+  dsmc_work w;
+  dsmc_sim_work(sim, &w);
+  double kappa = (1 - alpha * alpha) * (d + nu) / (4 * d * d);
+  double want = 1 + 2 * kappa * cpp / log(1 / DSMC_CELLS_RENORMALISE);
+  tap_ok(st == 0 && w.over_bound == 0 && w.cell_builds >= 2 && w.cell_builds <= 1.5 * want,
+         "free cooling nu=-2 alpha=0.5 d=3, %g collisions per particle in %llu batches: %llu "
+         "cell builds (Maxwellian estimate %.1f), over_bound %llu",
+         cpp, (unsigned long long)w.batches, (unsigned long long)w.cell_builds, want,
+         (unsigned long long)w.over_bound);
+  dsmc_sim_free(sim);
+}
+
 static void size_estimate(int d, size_t n, double gcut) {
   double *v = malloc(n * d * sizeof *v);
   gsl_rng *r = dsmc_rng_stream(23, 0);
@@ -294,6 +319,7 @@ int main(void) {
   alias_matches_gsl();
   engine_over_bound("nu = 2", "nu=2", 3);
   engine_over_bound("nu = -2\ngcut = 0.01", "nu=-2 gcut=0.01", 2);
+  renormalisation_rebuilds();
   for (int d = 1; d <= 3; d++) {
     size_estimate(d, 1000, 0.01);
     size_estimate(d, 20000, 0.001);
