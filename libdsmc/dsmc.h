@@ -347,7 +347,9 @@ int dsmc_run_resume(const char *outdir, const dsmc_run_options *options, dsmc_si
 /* The estimate, from the sim's present state (as created, for a new sim):
  * free cooling by duration follows the Maxwellian cooling law from the
  * present v0, forced runs the present collision rate; the
- * candidates come from the kernel's majorant over the Maxwellian <<g^nu>>.
+ * candidates come from the bound of the pair selection the loop will take
+ * (pair_selection: uniform loop, speed classes or velocity cells, chosen as
+ * the run chooses them) over the Maxwellian <<g^nu>>.
  * A forcing's own work per sub-step comes from its descriptor's cost
  * callback (dsmc-plugin.h; without one, a pass over the particles).  An
  * order of magnitude, not a promise. */

@@ -68,8 +68,13 @@ refused() { # scene, overrides...
   [ $rc -eq 1 ] && grep -q 'refusing a run over the limits' "$tmp/out" &&
     grep -q 'estimated .* CPU' "$tmp/out" && grep -q 'run.force' "$tmp/out" && [ ! -e "$tmp/never" ]
 }
-printf '[system]\ndim = 2\nparticles = 1000\n[kernel custom]\nalpha = 0.5\nnu = -2\ngcut = 1e-6\n[run]\ncollisions = 5\n' >"$tmp/gcut.ini"
-check "nu = -2, gcut = 1e-6 (weeks) is refused with its estimate" "refused '$tmp/gcut.ini'"
+# the uniform loop (cell_memory = 0 keeps the velocity cells out) needs weeks
+printf '[system]\ndim = 2\nparticles = 1000\n[kernel custom]\nalpha = 0.5\nnu = -2\ngcut = 1e-6\n[run]\ncollisions = 5\ncell_memory = 0\n' >"$tmp/gcut.ini"
+check "nu = -2, gcut = 1e-6 on the uniform loop (weeks) is refused with its estimate" \
+  "refused '$tmp/gcut.ini' && grep -q 'over run.cell_memory' '$tmp/out'"
+$dsmc check "$tmp/gcut.ini" run.cell_memory=4e9 >"$tmp/out" 2>&1
+check "with the velocity cells the same scene is estimated in CPU seconds" \
+  "grep -qE '^estimated cost: .* CPU seconds .*velocity cells' '$tmp/out'"
 check "collisions = 1e15 is refused" "refused '$base' run.collisions=1e15"
 check "observe.every = 1e-12 (a TSV of 1e14 bytes) is refused" \
   "refused '$base' run.collisions=10 observe.every=1e-12"
