@@ -212,7 +212,7 @@ tests_test_loader_paths_LDADD = $(LDADD) -ldl
 # ---- the scene-parser fuzzer (clang + libFuzzer; see tests/fuzz-scene.c) ----
 # The library's sources are compiled into it with FUZZ_CC so that libFuzzer's
 # coverage reaches the parser; plugins are loaded from the build's plugins/.
-EXTRA_DIST += tests/fuzz-scene.c tests/fuzz-scene.dict tests/tap-progress.sh
+EXTRA_DIST += tests/fuzz-scene.c tests/fuzz-scene.dict tests/tap-progress.sh tests/tap.sh
 FUZZ_SECONDS = 600
 if HAVE_FUZZER
 check_SCRIPTS = tests/fuzz-scene

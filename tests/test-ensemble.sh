@@ -17,11 +17,7 @@
 dsmc=./examples/dsmc
 mpirun=${MPIRUN:-}
 tmp=${TMPDIR:-/tmp}/dsmc-ensemble-$$
-n=0
-ok() { n=$((n + 1)); echo "ok $n - $1"; }
-notok() { n=$((n + 1)); echo "not ok $n - $1"; }
-skip() { n=$((n + 1)); echo "ok $n - # SKIP $1"; }
-check() { if eval "$2"; then ok "$1"; else notok "$1"; fi; }
+. "$(dirname "$0")/tap.sh"
 mkdir -p "$tmp"
 trap 'rm -rf "$tmp"' EXIT
 OMPI_ALLOW_RUN_AS_ROOT=1

@@ -8,10 +8,7 @@
 # Run by `make check` from the top build directory ($srcdir is the source).
 srcdir=${srcdir:-.}
 src=$(cd "$srcdir" && pwd)
-n=0
-ok() { n=$((n + 1)); echo "ok $n - $1"; }
-notok() { n=$((n + 1)); echo "not ok $n - $1"; }
-check() { if eval "$2"; then ok "$1"; else notok "$1"; fi; }
+. "$(dirname "$0")/tap.sh"
 case "${DSMC_SANITIZE_CFLAGS:-}" in
   *sanitize*) echo "1..0 # SKIP sanitizer build: hosts would need the sanitizer runtime"; exit 0 ;;
 esac

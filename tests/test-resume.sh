@@ -12,12 +12,7 @@
 dsmc=./examples/dsmc
 scenes=${DSMC_SCENES:-examples/scenes}
 tmp=${TMPDIR:-/tmp}/dsmc-resume-$$
-n=0
-ok() { n=$((n + 1)); echo "ok $n - $1"; }
-notok() { n=$((n + 1)); echo "not ok $n - $1"; }
-check() { if eval "$2"; then ok "$1"; else notok "$1"; fi; }
-show() { sed 's/^/# /' "$1"; }
-hidden() { ls -A "$1" 2>/dev/null | grep '^\.'; }
+. "$(dirname "$0")/tap.sh"
 mkdir -p "$tmp"
 trap 'rm -rf "$tmp"' EXIT
 
