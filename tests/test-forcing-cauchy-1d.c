@@ -14,28 +14,14 @@
  * measured at N = 2e4 over 12 runs (both paths, seeds 1-6) are added to the
  * exact ratios, and their standard errors to each run's. */
 #include "tap.h"
-#include "test-forcing-util.h"
+#include "cauchy-1d.h"
 #include "testutil.h"
 
 #include <gsl/gsl_cdf.h>
-#include <gsl/gsl_sort.h>
-
-static double cdf(double x) { return (2 / M_PI) * (atan(x) + x / (1 + x * x)); }
-static double quant(double P) {
-  double lo = 0, hi = 1e6;
-  for (int k = 0; k < 200; k++) {
-    double mid = 0.5 * (lo + hi);
-    if (cdf(mid) < P) lo = mid;
-    else hi = mid;
-  }
-  return 0.5 * (lo + hi);
-}
 
 int main(void) {
-  const double P[4] = {0.25, 0.5, 0.75, 0.9};
-  double q[4];
-  for (int k = 0; k < 4; k++) q[k] = quant(P[k]);
-  double want[3] = {q[1] / q[0], q[2] / q[1], q[3] / q[1]};
+  double want[3];
+  cauchy_exact_ratios(want);
   tap_near(want[0], 2.1903, 1e-4, "exact q50/q25");
   tap_near(want[2], 3.0767, 1e-4, "exact q90/q50");
   /* the finite-N shifts at N = 2e4 and their standard errors (see above) */
@@ -44,20 +30,8 @@ int main(void) {
   dsmc_sim *sim = test_sim("[system]\ndim = 1\nparticles = 20000\nseed = 3\n"
                            "[kernel maxwell]\nalpha = 0.5\n[forcing gaussian]\n"
                            "[run]\nduration = 1\ndt = 0.5\n");
-  int st = dsmc_sim_step(sim, 100); /* the c^-4 tail builds up from the Maxwellian */
-  double *c = malloc(N * sizeof *c);
   tf_series r[3] = {{0}};
-  for (int m = 0; !st && m < 2000; m++) {
-    st = dsmc_sim_step(sim, 1);
-    dsmc_sim_scaled_velocities(sim, c, N);
-    for (size_t i = 0; i < N; i++) c[i] = fabs(c[i]);
-    gsl_sort(c, 1, N);
-    double x[4];
-    for (int k = 0; k < 4; k++) x[k] = c[(size_t)(P[k] * (N - 1))];
-    tf_push(&r[0], x[1] / x[0]);
-    tf_push(&r[1], x[2] / x[1]);
-    tf_push(&r[2], x[3] / x[1]);
-  }
+  int st = cauchy_sample_ratios(sim, N, 2000, r);
   tap_ok(st == 0, "run: %s", st ? dsmc_sim_errmsg(sim) : "ok");
   const char *names[3] = {"q50/q25", "q75/q50", "q90/q50"};
   const double gauss[3] = {2.1168, 1.7058, 2.4387};
@@ -77,7 +51,6 @@ int main(void) {
   tap_ok(pval > 1e-3, "goodness of fit to 2/(pi(1+c^2)^2): p = %.3g", pval);
   tap_ok(gsl_cdf_chisq_Q(chi2g, 3) < 1e-10, "the Gaussian is rejected");
   for (int k = 0; k < 3; k++) tf_free(&r[k]);
-  free(c);
   dsmc_sim_free(sim);
   return tap_done();
 }
