@@ -27,8 +27,13 @@ static int needs_normalise(const dsmc_sim *sim) {
   double low = sim->kinfo.nu > 0 ? 0.8 : sim->kinfo.nu < 0 ? 0.95 : 1e-6;
   /* the velocity cells' deepest bound holds while v0 >= 0.9 v0 at their
    * build (pairsel-cells.h: gcut_lo), i.e. down to 81 % of the energy, and
-   * each renormalisation rebuilds them: renormalise at 82 % (doc/design.md) */
-  if (sim->pairsel.kind == DSMC_PAIRSEL_CELLS) low = DSMC_CELLS_RENORMALISE;
+   * each renormalisation rebuilds them: renormalise at 82 % (doc/design.md).
+   * Decided from the scene, not from the state built so far, so that a
+   * restored snapshot (which has none yet) renormalises as the saved sim */
+  if (!sim->kernel->collide && !sim->lazy.active && sim->pairsel.fallback != DSMC_CELLS_NO_MEMORY &&
+      dsmc__pairsel_choose(sim->d, sim->n, sim->kinfo.nu, sim->kinfo.gcut, sim->pairsel.max_bytes,
+                           NULL, NULL) == DSMC_PAIRSEL_CELLS)
+    low = DSMC_CELLS_RENORMALISE;
   /* nu > 0, uniform loop: vmax only grows between passes, and a stale record
    * lowers the acceptance; a pass every 8 batches costs ~2% and keeps it
    * fresh.  Speed classes need no vmax (and each pass costs a rebuild). */
