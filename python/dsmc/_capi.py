@@ -61,7 +61,10 @@ class dsmc_work(Structure):
     _fields_ = [("batches", c_uint64), ("forcing_calls", c_uint64),
                 ("moment_evals", c_uint64), ("pair_evals", c_uint64),
                 ("hist_evals", c_uint64), ("over_bound", c_uint64),
-                ("flow_touches", c_uint64), ("flow_flushes", c_uint64)]
+                ("flow_touches", c_uint64), ("flow_flushes", c_uint64),
+                ("cell_fallbacks", c_uint64), ("cell_updates", c_uint64),
+                ("cell_bytes", c_uint64), ("cell_fallback", c_int),
+                ("cell_builds", c_uint64)]
 
 
 class dsmc_stability(Structure):

@@ -70,6 +70,11 @@ class Work:
     over_bound: int    # candidates whose rate exceeded their bound (0 unless a defect)
     flow_touches: int  # exact Brownian flow: rows brought up to date by the loop
     flow_flushes: int  # exact Brownian flow: passes that brought everyone up to date
+    cell_fallbacks: int  # velocity cells: batches the uniform loop ran instead
+    cell_updates: int    # velocity cells: table refilings by collisions
+    cell_bytes: int      # velocity cells: bytes of the tables when last built
+    cell_fallback: int   # 0 cells used (or not wanted), 1 over run.cell_memory, 2 no memory
+    cell_builds: int     # velocity cells: times the tables were built
 
 
 @dataclasses.dataclass(frozen=True)

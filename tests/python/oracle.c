@@ -21,6 +21,8 @@ static void layout(void) {
   FIELD(dsmc_work, batches); FIELD(dsmc_work, forcing_calls); FIELD(dsmc_work, moment_evals);
   FIELD(dsmc_work, pair_evals); FIELD(dsmc_work, hist_evals); FIELD(dsmc_work, over_bound);
   FIELD(dsmc_work, flow_touches); FIELD(dsmc_work, flow_flushes);
+  FIELD(dsmc_work, cell_fallbacks); FIELD(dsmc_work, cell_updates); FIELD(dsmc_work, cell_bytes);
+  FIELD(dsmc_work, cell_fallback); FIELD(dsmc_work, cell_builds);
   printf("\ndsmc_stability %zu", sizeof(dsmc_stability));
   FIELD(dsmc_stability, verdict); FIELD(dsmc_stability, runaway);
   FIELD(dsmc_stability, samples); FIELD(dsmc_stability, window);
