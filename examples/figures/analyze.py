@@ -145,38 +145,6 @@ if exists("fig1l-gcut0.05"):
           "cpu_s"], out)
     curve("fig1l-curves.tsv", ["gcut", "c", "x", "f_over_A", "f_exp_mbpcbp_over_A", "f_err_over_A", "exp_mx"], cur)
 
-# ---- Fig. 2: WN at threshold, d = 2, nu = -2, sigma = 1 ----------------------
-def powfit(H, cmin, cmax):
-    T = [r for r in H if cmin <= r[2] <= cmax]
-    if len(T) < 3: return float("nan"), float("nan"), 0
-    (C, a), (Ce, ae), rc = lsq([[1.0, -math.log(r[2])] for r in T], [math.log(r[3]) for r in T],
-                               [(r[3]/r[4])**2 for r in T])
-    return a, ae, rc, C
-
-theory_a = {"0.2": 4.148901946, "0.5": 4.646183825, "0.8": 6.557762121}
-runs2 = [(a, f"fig2-alpha{a}", "0.05") for a in ("0.2", "0.5", "0.8")] + \
-        [("0.5", f"fig2-alpha0.5-gcut{g}", g) for g in ("0.1", "0.025")]
-if any(exists(r) for _, r, _ in runs2):
-    out = []; cur = []
-    for a, run, gc in runs2:
-        if not exists(run): continue
-        H = hist(run, 30)
-        cmax = H[-1][2]
-        res = []
-        for cmin in (3.0, 5.0):
-            fa = powfit(H, cmin, cmax)
-            res += [fa[0], fa[1]]
-        h, rows = table(os.path.join(W, run, "timeseries.tsv"))
-        lv = [r[h.index("log_v0")] for r in rows]
-        out.append([float(a), float(gc), theory_a[a], res[0], res[1], res[2], res[3], cmax,
-                    lv[len(lv)//5], lv[-1], rows[-1][h.index("collisions")], cpu(run)])
-        T3 = [r for r in H if 3.0 <= r[2] <= cmax]; w3 = [(r[3]/r[4])**2 for r in T3]
-        C = sum(wi*(math.log(r[3]) + theory_a[a]*math.log(r[2])) for wi, r in zip(w3, T3)) / sum(w3)
-        for r in H: cur.append([float(a), float(gc), r[2], r[3], r[4], math.exp(C)*r[2]**(-theory_a[a])])
-    write("fig2-wn-threshold.tsv", ["alpha", "gcut", "a_theory", "a_fit_c3", "a_fit_c3_err", "a_fit_c5",
-          "a_fit_c5_err", "fit_cmax", "ln_v0_at_20pct", "ln_v0_end", "collisions_pp", "cpu_s"], out)
-    curve("fig2-curves.tsv", ["alpha", "gcut", "c", "f", "f_err", "theory_c_minus_a"], cur)
-
 # ---- chi_WN: hard disks, d = 2, alpha = 0 ------------------------------------
 chi_runs = [r for r in ("chi-hard-2d", "chi-hard-2d-long") if exists(r)]
 if chi_runs:
@@ -208,6 +176,15 @@ if chi_runs:
             y0 + seed*math.log(r[2]/3.0), y0 + alt*math.log(r[2]/3.0)] for r in Href])
 
 # ---- energy source, d = 1 ----------------------------------------------------
+def powfit(H, cmin, cmax):
+    """a, its error, chi2/dof and ln A of f = A c^-a over cmin <= c <= cmax"""
+    T = [r for r in H if cmin <= r[2] <= cmax]
+    if len(T) < 3: return float("nan"), float("nan"), float("nan"), float("nan")
+    (C, a), (Ce, ae), rc = lsq([[1.0, -math.log(r[2])] for r in T], [math.log(r[3]) for r in T],
+                               [(r[3]/r[4])**2 for r in T])
+    return a, ae, rc, C
+
+
 if exists("source-1d"):
     H = hist("source-1d")
     out = []

@@ -1,8 +1,9 @@
 # The seed's Fig. 2 inset: tail exponent a(alpha) at the WN threshold
-# (d = 2, nu = -2, sigma = 1), TE roots against DSMC (fig2-campaign.sh, 4
-# replicas per alpha, N = 2000, gcut = 0.05 compensated, 5000 time units;
-# local.py -> fig2-exponents.tsv): a fit over c = 3-8 and the local slope of
-# the window centred at c = 3.5, errors from the replica spread.
+# (d = 2, nu = -2, sigma = 1), TE roots against DSMC (local.py ->
+# fig2-exponents.tsv, errors from the replica spread): the six-alpha campaign
+# (fig2-campaign.sh: 4 replicas per alpha, N = 2000, gcut = 0.05 compensated,
+# 5000 time units), fit over c = 3-8; the deep campaign at alpha = 0.2, 0.5,
+# 0.8 (fig2-deep.sh), fit over c = 5-12.
 # usage (source tree top): gnuplot examples/figures/fig2-inset.gp
 #   reads out/figures/results (fig2-inset.sh, local.py), PNG into out/figures.
 #   The tracked one:
@@ -19,9 +20,10 @@ set key top left
 set xrange [0:1]
 set yrange [3.5:10]
 main(x) = (strcol("set") eq "main" && column("N") == 2000 && column("gcut") == 0.05 && column("duration") == 5000) ? x : 1/0
+deep(x) = strcol("set") eq "deep" ? x : 1/0
 e = res."/fig2-exponents.tsv"
 plot res."/fig2-inset.tsv" using 1:3 skip 1 with lines lw 2 lc rgb "#2c3e50" title "TE root s* + d + {/Symbol n} (theory)", \
      e using (main(column("alpha")) - 0.008):"fit_3_8":"fit_err_3_8" with yerrorbars pt 7 ps 1 lc rgb "#c0392b" \
-       title "DSMC, fit over c = 3-8", \
-     e using (main(column("alpha")) + 0.008):"local_c3.5":"local_err_c3.5" with yerrorbars pt 5 ps 1 lc rgb "#2980b9" \
-       title "DSMC, local slope at c = 3.5"
+       title "DSMC, N = 2000, 5000 time units: fit over c = 3-8", \
+     e using (deep(column("alpha")) + 0.008):"fit_5_12":"fit_err_5_12" with yerrorbars pt 5 ps 1 lc rgb "#2980b9" \
+       title "DSMC, N = 4000, 20000-30000 time units: fit over c = 5-12"

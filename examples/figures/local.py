@@ -13,15 +13,16 @@ window of WIDTH adjacent histogram bins:
 each a weighted least-squares slope over the window (weights from the
 binned counts).  Error bands: the standard error of the mean over
 independent replicas (examples/figures/replicas.sh, WORKDIR/rep/NAME-rI/),
-which includes the correlation of snapshots within a run; for runs without
-replicas (fig. 2) the Poisson error of the binned counts, which ignores that
-correlation and is optimistic, and is labelled so.
-Window fits c >= c_min use the replicas' pooled histogram; their error is
-the replica spread of the per-replica fits.
+which includes the correlation of snapshots within a run (the Poisson error
+of the binned counts, which ignores it, is written beside it).  Fig. 2: the
+`dsmc ensemble` campaigns of fig2-campaign.sh under WORKDIR/fig2/.
+Window fits (c_min to c_max, bins with 20 or more counts): the mean of the
+per-replica fits, with the standard error of their spread.
 
 Writes local-exponents.tsv (one row per study, parameter and window centre),
-local-fits.tsv (fits with their window) and fig2-exponents.tsv (one row per
-Fig. 2 campaign), and prints them.  A (study, parameter) that has no runs in
+local-fits.tsv (fits with their window), fig2-exponents.tsv (one row per
+Fig. 2 campaign and alpha) and fig2-curves.tsv (the replicas' mean f(c) of the
+main and deep Fig. 2 campaigns, with its standard error), and prints them.  A (study, parameter) that has no runs in
 WORKDIR keeps its rows from the RESULTSDIR file it replaces, so a campaign
 can be added without rerunning the others (say which in the commit)."""
 import glob, math, os, sys
@@ -44,16 +45,8 @@ def read_tsv(path):
     return head, data
 
 
-CURVES = {}   # pseudo-runs read from a curves TSV of analyze.py: name -> (c, f, f_err)
-
-
 def histogram(run):
     """c, f, f_err, count of one run (bins with count >= MINCOUNT)."""
-    if run in CURVES:
-        c, f, fe = CURVES[run]
-        n = (f / fe) ** 2               # Poisson: f_err / f = 1/sqrt(count)
-        keep = n >= MINCOUNT
-        return c[keep], f[keep], fe[keep], n[keep]
     h, d = read_tsv(os.path.join(run, "histogram.tsv"))
     c, f, fe, n = (d[:, h.index(k)] for k in ("c", "f", "f_err", "count"))
     keep = (n >= MINCOUNT) & (f > 0)
@@ -177,14 +170,19 @@ if runs:
     rows += r1; frows += f1
 
 # Fig. 2 (WN at nu = -2, d = 2): the ensembles of fig2-campaign.sh under
-# WORKDIR/fig2 (one folder per alpha, N, gcut and run length; each replica's
-# scene.ini says which), replica errors.  Without them, the single runs of
-# run.sh or the tracked doc/results/fig2-curves.tsv (Poisson errors only).
+# WORKDIR/fig2/SET (one folder per alpha, N, gcut and run length; each
+# replica's scene.ini says which), replica errors.  SET main: the six-alpha
+# campaign with the script's defaults (rows fig2_a); SET deep: the long
+# campaign at alpha = 0.2, 0.5, 0.8 (rows fig2deep_a); SET cost: the knobs.
 TE_FALLBACK = {0.1: 4.063781489, 0.2: 4.148901946, 0.35: 4.335904726, 0.5: 4.646183825,
                0.65: 5.221727407, 0.8: 6.557762121}
 MAIN = dict(particles=2000, gcut=0.05, duration=5000)   # fig2-campaign.sh's defaults
-FIG2_C = (2.8, 3.5, 4.5, 7.1)                                # local slopes quoted at these c
-FIG2_FITS = ((3, 8), (4, 11))
+STUDY = {"main": "fig2_a", "deep": "fig2deep_a"}         # sets that feed the local-slope rows
+FIG2_C = (2.8, 3.5, 4.5, 5.6, 7.1, 8.9, 11.2, 14.1)      # local slopes quoted at these c
+# Fit windows.  5-12 is the primary one, fixed before the deep campaign ran
+# (session 3's local slopes are within 2 % of the root from c ~ 5 on at alpha
+# 0.5 and 0.8); the others show the window's effect.
+FIG2_FITS = ((3, 8), (4, 11), (5, 12), (8, 20))
 
 
 def te_roots():
@@ -251,9 +249,18 @@ def mean_se(x):
     return x.mean(), (x.std(ddof=1) / math.sqrt(len(x)) if len(x) > 1 else float("nan"))
 
 
+def pooled_curve(runs):
+    """c, mean f over the replicas and its standard error, bins every replica has"""
+    hs = [read_tsv(os.path.join(r, "histogram.tsv")) for r in runs]
+    c = hs[0][1][:, hs[0][0].index("c")]
+    f = np.array([d[:, h.index("f")] for h, d in hs])
+    n = np.array([d[:, h.index("count")] for h, d in hs])
+    keep = (n >= MINCOUNT).all(axis=0)
+    return c[keep], f[:, keep].mean(axis=0), f[:, keep].std(axis=0, ddof=1) / math.sqrt(len(runs))
+
+
 def fig2_campaigns():
-    """[(keys, replicas)] for every ensemble folder under WORKDIR/fig2/SET
-    (SET main: the campaign of the figures; others: cost knobs, checks)"""
+    """[(keys, replicas)] for every ensemble folder under WORKDIR/fig2/SET"""
     out = []
     for folder in sorted(glob.glob(os.path.join(W, "fig2", "*", "fig2-*"))):
         runs = ensemble_replicas(folder)
@@ -267,13 +274,19 @@ def fig2_campaigns():
 
 
 TE = te_roots()
-fig2_rows = []
+fig2_rows, curve_rows = [], []
 campaigns = fig2_campaigns()
 for keys, runs in campaigns:
     te = TE[round(keys["alpha"], 6)]
-    r1, f1 = study("fig2_a", keys["alpha"], runs, loglog, FIG2_FITS, te)
-    if keys["set"] == "main" and all(keys[k] == v for k, v in MAIN.items()):
+    study_name = STUDY.get(keys["set"])
+    if keys["set"] == "main" and not all(keys[k] == v for k, v in MAIN.items()):
+        study_name = None
+    r1, f1 = study(study_name or "fig2_a", keys["alpha"], runs, loglog, FIG2_FITS, te)
+    if study_name:
         rows += r1; frows += f1
+        c, f, fse = pooled_curve(runs)
+        curve_rows += [[keys["set"], keys["alpha"], keys["particles"], keys["duration"], len(runs), te,
+                        cc, ff, ee, ff * cc ** te] for cc, ff, ee in zip(c, f, fse)]
     eps = mean_se([cut_fraction(r, keys["gcut"]) for r in runs])
     dr = [drift(r, keys["duration"] / 2) for r in runs]
     heat, rate = mean_se([x for x, _ in dr]), mean_se([y for _, y in dr])
@@ -284,26 +297,16 @@ for keys, runs in campaigns:
         row += [near[0][3], near[0][4]] if near else [float("nan")] * 2
     for cmin, cmax in FIG2_FITS:
         fit = [r for r in f1 if r[2] == cmin]
-        row += [fit[0][4], fit[0][5]] if fit else [float("nan")] * 2
+        row += [fit[0][3], fit[0][4], fit[0][5]] if fit else [float("nan")] * 3
     fig2_rows.append(row)
 if campaigns:
     write("fig2-exponents.tsv", ["set", "alpha", "N", "gcut", "duration", "replicas", "cpu_s", "eps_cut",
                                  "eps_cut_err", "net_heating", "net_heating_err", "dlnv0_dt", "dlnv0_dt_err", "a_TE"] +
           [f"{w}_c{c0:g}" for c0 in FIG2_C for w in ("local", "local_err")] +
-          [f"{w}_{a:g}_{b:g}" for a, b in FIG2_FITS for w in ("fit", "fit_err")], fig2_rows)
-else:
-    tracked = os.path.join(HERE, "..", "..", "doc", "results", "fig2-curves.tsv")
-    if os.path.exists(tracked):
-        h, d = read_tsv(tracked)
-        for a in (0.2, 0.5, 0.8):
-            m = (np.abs(d[:, 0] - a) < 1e-9) & (np.abs(d[:, 1] - 0.05) < 1e-9) & (d[:, 3] > 0)
-            if m.any(): CURVES[f"tracked-fig2-{a:g}"] = (d[m, 2], d[m, 3], d[m, 4])
-    for a in (0.2, 0.5, 0.8):
-        runs = [d for d in [os.path.join(W, f"fig2-alpha{a:g}")] if os.path.exists(os.path.join(d, "histogram.tsv"))] or \
-            [k for k in [f"tracked-fig2-{a:g}"] if k in CURVES]
-        if not runs: continue
-        r1, f1 = study("fig2_a", a, runs, loglog, [(3, BIG), (5, BIG), (2, 7)], TE[a])
-        rows += r1; frows += f1
+          [f"{w}_{a:g}_{b:g}" for a, b in FIG2_FITS for w in ("fit_cmax", "fit", "fit_err")], fig2_rows)
+if curve_rows:
+    write("fig2-curves.tsv", ["set", "alpha", "N", "duration", "replicas", "a_TE", "c", "f", "f_err",
+                              "f_c_to_a_TE"], curve_rows)
 
 rows += keep_old("local-exponents.tsv", rows)
 frows += keep_old("local-fits.tsv", frows)

@@ -39,37 +39,6 @@ plot f2 using ($1==0.05 ? $3 : 1/0):4 skip 1 with linespoints pt 6 ps 0.5 dt 4 l
      f2 using ($1==0.02 ? $3 : 1/0):5 skip 1 with points pt 4 ps 0.7 lc rgb "#2980b9" title "exp(-{/Symbol b}'c^{b'}) f/A, gcut = 0.02", \
      exp(-x) with lines dt 2 lw 2 lc rgb "black" title "e^{-x}"
 
-# ---- Fig. 2: WN at threshold, d = 2, nu = -2, sigma = 1 ----
-set output out."/fig2-wn-threshold.png"
-set multiplot layout 1,2
-set logscale xy
-set format x "10^{%L}"
-set xlabel "c"
-set ylabel "f(c)"
-set title "WN, d = 2, {/Symbol n} = -2, {/Symbol s} = 1 (gcut = 0.05)" font ",10"
-set xrange [0.1:50]
-set yrange [1e-14:10]
-f3 = res."/fig2-curves.tsv"
-set key bottom left font ",9"
-plot f3 using ($1==0.2 && $2==0.05 ? $3 : 1/0):4 skip 1 with points pt 7 ps 0.5 lc rgb "#c0392b" title "{/Symbol a} = 0.2", \
-     f3 using ($1==0.2 && $2==0.05 ? $3 : 1/0):6 skip 1 with lines dt 2 lc rgb "#c0392b" title "c^{-4.149}", \
-     f3 using ($1==0.5 && $2==0.05 ? $3 : 1/0):($4*1e-2) skip 1 with points pt 5 ps 0.5 lc rgb "#2980b9" title "{/Symbol a} = 0.5 (x 10^{-2})", \
-     f3 using ($1==0.5 && $2==0.05 ? $3 : 1/0):($6*1e-2) skip 1 with lines dt 2 lc rgb "#2980b9" title "c^{-4.646}", \
-     f3 using ($1==0.8 && $2==0.05 ? $3 : 1/0):($4*1e-4) skip 1 with points pt 9 ps 0.5 lc rgb "#27ae60" title "{/Symbol a} = 0.8 (x 10^{-4})", \
-     f3 using ($1==0.8 && $2==0.05 ? $3 : 1/0):($6*1e-4) skip 1 with lines dt 2 lc rgb "#27ae60" title "c^{-6.558}"
-set title "compensated: f(c) c^{a_{TE}} (flat = TE exponent)" font ",10"
-set ylabel "f(c) c^{a}"
-set yrange [1e-3:1]
-set key top left font ",9"
-plot f3 using ($1==0.2 && $2==0.05 ? $3 : 1/0):($4*$3**4.148901946) skip 1 with linespoints pt 7 ps 0.5 lc rgb "#c0392b" title "{/Symbol a} = 0.2", \
-     f3 using ($1==0.5 && $2==0.05 ? $3 : 1/0):($4*$3**4.646183825) skip 1 with linespoints pt 5 ps 0.5 lc rgb "#2980b9" title "{/Symbol a} = 0.5", \
-     f3 using ($1==0.5 && $2==0.1 ? $3 : 1/0):($4*$3**4.646183825) skip 1 with linespoints pt 4 ps 0.5 dt 2 lc rgb "#5dade2" title "{/Symbol a} = 0.5, gcut 0.1, N = 4000", \
-     f3 using ($1==0.5 && $2==0.025 ? $3 : 1/0):($4*$3**4.646183825) skip 1 with linespoints pt 6 ps 0.5 dt 3 lc rgb "#1b4f72" title "{/Symbol a} = 0.5, gcut 0.025, N = 4000", \
-     f3 using ($1==0.8 && $2==0.05 ? $3 : 1/0):($4*$3**6.557762121) skip 1 with linespoints pt 9 ps 0.5 lc rgb "#27ae60" title "{/Symbol a} = 0.8"
-unset multiplot
-unset logscale x
-set format x "% g"
-
 # ---- chi_WN: hard disks, WN, d = 2, alpha = 0 ----
 set output out."/chi-wn-hard-2d.png"
 unset logscale y

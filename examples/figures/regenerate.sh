@@ -2,8 +2,11 @@
 # Regenerates every number and plot of doc/results.md into OUTDIR (results/
 # for the TSVs, figures/ for the PNGs, work/ for the raw runs), never over the
 # tracked doc/ unless OUTDIR is the doc folder itself.  `make figures` runs it
-# with OUTDIR = BUILD/figures.  About 30 CPU minutes (fig2: 9, source: 5,
-# replicas: 5, figures: 4, hard: 2.5).
+# with OUTDIR = BUILD/figures.  About 75 CPU minutes: fig2 55 (its deep
+# campaign 45 of them; FIG2_DEEP=no in the environment skips it), replicas 6,
+# source 5, figures 2, hard 2.5, accuracy 0.5.  The `dsmc ensemble` campaigns
+# (fig2, hard, source) resume: rerun into the same OUTDIR, finished ones cost
+# nothing, so a stage cut off is continued by running it again.
 # Usage: examples/figures/regenerate.sh BUILD_DIR OUTDIR [STAGE ...]
 #   stages: demo accuracy hard figures inset replicas fig2 local source
 #   (default: all, in this order; local reads what replicas and fig2 made)
@@ -39,10 +42,12 @@ for st in ${*:-demo accuracy hard figures inset replicas fig2 local source}; do
   inset)    sh examples/figures/fig2-inset.sh "$B" "$O/results/fig2-inset.tsv" ;;
   replicas) sh examples/figures/replicas.sh "$DSMC" "$O/work/figures" 4 ;;
   fig2)     sh examples/figures/fig2-campaign.sh "$DSMC" "$O/work/figures/fig2/main"
+            [ "${FIG2_DEEP:-yes}" = no ] || sh examples/figures/fig2-deep.sh "$DSMC" "$O/work/figures/fig2/deep"
             sh examples/figures/fig2-cost.sh "$DSMC" "$O/work/figures/fig2/cost" ;;
   local)    "$PY" examples/figures/local.py "$O/work/figures" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/local.gp
-            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2-inset.gp ;;
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2-inset.gp
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2.gp ;;
   source)   sh examples/figures/source-finite-n.sh "$DSMC" "$O/work/source" 4
             "$PY" examples/figures/source-finite-n.py "$DSMC" "$O/work/source" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/source-finite-n.gp ;;

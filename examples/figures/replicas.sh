@@ -4,9 +4,9 @@
 # replicas is the error band, which the correlated snapshots of one run
 # cannot give.
 # Usage: examples/figures/replicas.sh DSMC_BINARY WORKDIR [NREP] [STAGE ...]
-#   stages: fig1r chi chi3d chi05 chi3d05 source fig2 (default: all but fig2;
-#   chi05 and chi3d05 are the chi scenes at alpha = 0.5; fig2 costs ~25 CPU s
-#   per replica, the others ~2-15 s)
+#   stages: fig1r chi chi3d chi05 chi3d05 source (default: all; chi05 and
+#   chi3d05 are the chi scenes at alpha = 0.5; ~2-15 CPU s per replica each).
+#   Fig. 2's replicas are `dsmc ensemble` campaigns: fig2-campaign.sh.
 set -e
 DSMC=${1:?usage: replicas.sh path/to/dsmc workdir [nrep] [stage ...]}
 W=${2:?usage: replicas.sh path/to/dsmc workdir [nrep] [stage ...]}
@@ -32,8 +32,6 @@ while [ "$i" -le "$NREP" ]; do
   chi05)  run chi-hard-2d-a0.5-r$i chi-wn-hard-2d.ini kernel.alpha=0.5 system.seed=$seed ;;
   chi3d05) run chi-hard-3d-a0.5-r$i chi-wn-hard-3d.ini kernel.alpha=0.5 system.seed=$seed ;;
   source) run source-1d-r$i source-1d.ini system.seed=$seed ;;
-  fig2)   run fig2-alpha0.5-r$i fig2-wn-threshold-2d.ini kernel.alpha=0.5 wn.D=0.0198943679 \
-              system.particles=10000 run.duration=2000 system.seed=$seed ;;
   *) echo "replicas.sh: unknown stage '$st'" >&2; exit 2 ;;
   esac; done
   i=$((i + 1))
