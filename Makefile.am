@@ -167,10 +167,10 @@ tests_test_pairsel_SOURCES = tests/test-pairsel.c $(PAIRSEL_SOURCES)
 tests_test_forcing_exact_flows_SOURCES = tests/test-forcing-exact-flows.c libdsmc/lazy-forcing.c
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh tests/test-resume.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh tests/test-figures.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh tests/test-resume.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh tests/test-figures.sh
 noinst_HEADERS = tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.

@@ -22,7 +22,8 @@ per-replica fits, with the standard error of their spread.
 Writes local-exponents.tsv (one row per study, parameter and window centre),
 local-fits.tsv (fits with their window), fig2-exponents.tsv (one row per
 Fig. 2 campaign and alpha) and fig2-curves.tsv (the replicas' mean f(c) of the
-main and deep Fig. 2 campaigns, with its standard error), and prints them.  A (study, parameter) that has no runs in
+main and deep Fig. 2 campaigns, with its standard error, and f c^a_TE divided
+by its mean over c = 5-12), and prints them.  A (study, parameter) that has no runs in
 WORKDIR keeps its rows from the RESULTSDIR file it replaces, so a campaign
 can be added without rerunning the others (say which in the commit)."""
 import glob, math, os, sys
@@ -285,8 +286,11 @@ for keys, runs in campaigns:
     if study_name:
         rows += r1; frows += f1
         c, f, fse = pooled_curve(runs)
+        fc = f * c ** te                 # flat where the tail has the TE exponent
+        win = (c >= 5) & (c <= 12)
+        norm = fc[win].mean() if win.any() else float("nan")
         curve_rows += [[keys["set"], keys["alpha"], keys["particles"], keys["duration"], len(runs), te,
-                        cc, ff, ee, ff * cc ** te] for cc, ff, ee in zip(c, f, fse)]
+                        cc, ff, ee, x, x / norm, ee * cc ** te / norm] for cc, ff, ee, x in zip(c, f, fse, fc)]
     eps = mean_se([cut_fraction(r, keys["gcut"]) for r in runs])
     dr = [drift(r, keys["duration"] / 2) for r in runs]
     heat, rate = mean_se([x for x, _ in dr]), mean_se([y for _, y in dr])
@@ -306,7 +310,7 @@ if campaigns:
           [f"{w}_{a:g}_{b:g}" for a, b in FIG2_FITS for w in ("fit_cmax", "fit", "fit_err")], fig2_rows)
 if curve_rows:
     write("fig2-curves.tsv", ["set", "alpha", "N", "duration", "replicas", "a_TE", "c", "f", "f_err",
-                              "f_c_to_a_TE"], curve_rows)
+                              "f_c_to_a_TE", "plateau_5_12", "plateau_5_12_err"], curve_rows)
 
 rows += keep_old("local-exponents.tsv", rows)
 frows += keep_old("local-fits.tsv", frows)

@@ -21,10 +21,17 @@ DSMC=$B/examples/dsmc
 PY=/usr/bin/python3              # Debian's, which has numpy
 [ -x "$PY" ] || PY=python3
 [ -x "$DSMC" ] || { echo "regenerate.sh: $DSMC not found: build first" >&2; exit 1; }
+STAGES=${*:-demo accuracy hard figures inset replicas fig2 local source}
+for st in $STAGES; do        # all known before anything is written
+  case $st in demo|accuracy|hard|figures|inset|replicas|fig2|local|source) ;;
+  *) echo "regenerate.sh: unknown stage '$st' (stages: demo accuracy hard figures inset replicas fig2 local source)" >&2
+     exit 2 ;;
+  esac
+done
 mkdir -p "$O/work" "$O/results" "$O/figures"
 O=$(cd "$O" && pwd)
 cd "$TOP"
-for st in ${*:-demo accuracy hard figures inset replicas fig2 local source}; do
+for st in $STAGES; do
   echo "== $st"
   case $st in
   demo)     "$DSMC" run examples/scenes/demo-hcs-disks.ini -o "$O/work/demo" >"$O/work/demo.log"
@@ -51,7 +58,6 @@ for st in ${*:-demo accuracy hard figures inset replicas fig2 local source}; do
   source)   sh examples/figures/source-finite-n.sh "$DSMC" "$O/work/source" 4
             "$PY" examples/figures/source-finite-n.py "$DSMC" "$O/work/source" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/source-finite-n.gp ;;
-  *) echo "regenerate.sh: unknown stage '$st'" >&2; exit 2 ;;
   esac
 done
 echo "regenerate.sh: results in $O/results, plots in $O/figures"
