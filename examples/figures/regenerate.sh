@@ -1,7 +1,8 @@
 #!/bin/sh
 # Regenerates every number and plot of doc/results.md into OUTDIR (results/
 # for the TSVs, figures/ for the PNGs, work/ for the raw runs), never over the
-# tracked doc/ unless OUTDIR is the doc folder itself.  `make figures` runs it
+# tracked doc/ unless OUTDIR is the doc folder itself (then the raw runs go to
+# BUILD_DIR/figures/work).  `make figures` runs it
 # with OUTDIR = BUILD/figures.  About 75 CPU minutes: fig2 55 (its deep
 # campaign 45 of them; FIG2_DEEP=no in the environment skips it), replicas 6,
 # source 5, figures 2, hard 2.5, accuracy 0.5.  The `dsmc ensemble` campaigns
@@ -28,35 +29,41 @@ for st in $STAGES; do        # all known before anything is written
      exit 2 ;;
   esac
 done
-mkdir -p "$O/work" "$O/results" "$O/figures"
+mkdir -p "$O/results" "$O/figures"
 O=$(cd "$O" && pwd)
+# the raw runs: OUTDIR/work, but never inside the source tree's doc/ (they
+# are hundreds of MB): with OUTDIR = doc they go to BUILD_DIR/figures/work,
+# where a `make figures` before has left them, so its campaigns resume
+WK=$O/work
+[ "$O" = "$TOP/doc" ] && WK=$B/figures/work
+mkdir -p "$WK"
 cd "$TOP"
 for st in $STAGES; do
   echo "== $st"
   case $st in
-  demo)     "$DSMC" run examples/scenes/demo-hcs-disks.ini -o "$O/work/demo" >"$O/work/demo.log"
-            gnuplot -e "outdir='$O/work/demo'" examples/plot-demo.gp
-            cp "$O/work/demo/demo.png" "$O/figures/demo.png" ;;
-  accuracy) sh examples/accuracy-cost/run.sh "$DSMC" "$O/work/accuracy-cost" "$O/results" >/dev/null
+  demo)     "$DSMC" run examples/scenes/demo-hcs-disks.ini -o "$WK/demo" >"$WK/demo.log"
+            gnuplot -e "outdir='$WK/demo'" examples/plot-demo.gp
+            cp "$WK/demo/demo.png" "$O/figures/demo.png" ;;
+  accuracy) sh examples/accuracy-cost/run.sh "$DSMC" "$WK/accuracy-cost" "$O/results" >/dev/null
             python3 examples/accuracy-cost/summarize.py "$O/results/accuracy-cost.tsv"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/accuracy-cost/plot.gp ;;
-  hard)     sh examples/accuracy-cost/hard-run.sh "$DSMC" "$O/work/accuracy-cost-hard"
-            "$PY" examples/accuracy-cost/hard-analyze.py "$O/work/accuracy-cost-hard" "$O/results"
+  hard)     sh examples/accuracy-cost/hard-run.sh "$DSMC" "$WK/accuracy-cost-hard"
+            "$PY" examples/accuracy-cost/hard-analyze.py "$WK/accuracy-cost-hard" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/accuracy-cost/hard-plot.gp ;;
-  figures)  sh examples/figures/run.sh "$DSMC" "$O/work/figures"
-            python3 examples/figures/analyze.py "$O/work/figures" "$O/results"
+  figures)  sh examples/figures/run.sh "$DSMC" "$WK/figures"
+            python3 examples/figures/analyze.py "$WK/figures" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/plots.gp ;;
   inset)    sh examples/figures/fig2-inset.sh "$B" "$O/results/fig2-inset.tsv" ;;
-  replicas) sh examples/figures/replicas.sh "$DSMC" "$O/work/figures" 4 ;;
-  fig2)     sh examples/figures/fig2-campaign.sh "$DSMC" "$O/work/figures/fig2/main"
-            [ "${FIG2_DEEP:-yes}" = no ] || sh examples/figures/fig2-deep.sh "$DSMC" "$O/work/figures/fig2/deep"
-            sh examples/figures/fig2-cost.sh "$DSMC" "$O/work/figures/fig2/cost" ;;
-  local)    "$PY" examples/figures/local.py "$O/work/figures" "$O/results"
+  replicas) sh examples/figures/replicas.sh "$DSMC" "$WK/figures" 4 ;;
+  fig2)     sh examples/figures/fig2-campaign.sh "$DSMC" "$WK/figures/fig2/main"
+            [ "${FIG2_DEEP:-yes}" = no ] || sh examples/figures/fig2-deep.sh "$DSMC" "$WK/figures/fig2/deep"
+            sh examples/figures/fig2-cost.sh "$DSMC" "$WK/figures/fig2/cost" ;;
+  local)    "$PY" examples/figures/local.py "$WK/figures" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/local.gp
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2-inset.gp
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2.gp ;;
-  source)   sh examples/figures/source-finite-n.sh "$DSMC" "$O/work/source" 4
-            "$PY" examples/figures/source-finite-n.py "$DSMC" "$O/work/source" "$O/results"
+  source)   sh examples/figures/source-finite-n.sh "$DSMC" "$WK/source" 4
+            "$PY" examples/figures/source-finite-n.py "$DSMC" "$WK/source" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/source-finite-n.gp ;;
   esac
 done
