@@ -61,7 +61,8 @@ for st in $STAGES; do
   local)    "$PY" examples/figures/local.py "$WK/figures" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/local.gp
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2-inset.gp
-            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2.gp ;;
+            gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/fig2.gp
+            "$PY" examples/figures/fig2-tables.py "$O/results" ;;   # results.md's Fig. 2 tables
   source)   sh examples/figures/source-finite-n.sh "$DSMC" "$WK/source" 4
             "$PY" examples/figures/source-finite-n.py "$DSMC" "$WK/source" "$O/results"
             gnuplot -e "res='$O/results'; out='$O/figures'" examples/figures/source-finite-n.gp ;;
