@@ -14,9 +14,9 @@ set terminal pngcairo size 700,500 font ",12"
 set output out."/fig2-inset.png"
 set datafile separator "\t"
 set xlabel "{/Symbol a}"
-set ylabel "a, with f(c) ~ c^{-a}"
+set ylabel "a, with f(c) ∝ c^{-a}"
 set title "WN at threshold, d = 2, {/Symbol n} = -2, {/Symbol s} = 1"
-set key top left
+set key top left Left reverse font ",10"
 set xrange [0:1]
 set yrange [3.5:10]
 main(x) = (strcol("set") eq "main" && column("N") == 2000 && column("gcut") == 0.05 && column("duration") == 5000) ? x : 1/0

@@ -23,17 +23,18 @@ set format y "10^{%L}"
 set grid
 set xlabel "c"
 set ylabel "f(c)"
+set title "f(c), replicas' mean and its standard error"
 set xrange [0.1:40]
-set yrange [1e-16:10]
+set yrange [1e-14:10]
 set key bottom left font ",10"
 plot for [al in "0.2 0.5 0.8"] f using (is("deep", real(al)) ? column("c") : 1/0):(column("f") * scale(real(al))):(column("f_err") * scale(real(al))) \
        with yerrorbars pt 7 ps 0.5 title sprintf("{/Symbol a} = %s%s", al, al eq "0.2" ? "" : (al eq "0.5" ? " (x 10^{-2})" : " (x 10^{-4})")), \
-     for [al in "0.2 0.5 0.8"] f using (is("deep", real(al)) ? column("c") : 1/0):(column("f") / column("plateau_5_12") * scale(real(al))) \
-       with lines dt 2 lc rgb "black" notitle
+     for [al in "0.2 0.5 0.8"] f using (is("deep", real(al)) && column("c") >= 2 ? column("c") : 1/0):(column("f") / column("plateau_5_12") * scale(real(al))) \
+       with lines dt 2 lc rgb "black" title (al eq "0.2" ? "c^{-a_{TE}} through the mean over c = 5-12" : "")
 set title "f(c) c^{a_{TE}} / its mean over c = 5-12 (flat = the TE exponent)"
 set ylabel "f(c) c^{a_{TE}} (normalised)"
 set format y "%g"
-set yrange [0.3:2]
+set yrange [0.2:3]
 set key top left font ",10"
 plot for [al in "0.2 0.5 0.8"] f using (is("deep", real(al)) ? column("c") : 1/0):"plateau_5_12":"plateau_5_12_err" \
        with yerrorlines pt 7 ps 0.6 title "{/Symbol a} = ".al, \
