@@ -26,4 +26,4 @@ plot res."/fig2-inset.tsv" using 1:3 skip 1 with lines lw 2 lc rgb "#2c3e50" tit
      e using (main(column("alpha")) - 0.008):"fit_3_8":"fit_err_3_8" with yerrorbars pt 7 ps 1 lc rgb "#c0392b" \
        title "DSMC, N = 2000, 5000 time units: fit over c = 3-8", \
      e using (deep(column("alpha")) + 0.008):"fit_5_12":"fit_err_5_12" with yerrorbars pt 5 ps 1 lc rgb "#2980b9" \
-       title "DSMC, N = 4000, 20000-30000 time units: fit over c = 5-12"
+       title "DSMC, deep campaign (fig2-deep.sh): fit over c = 5-12"
