@@ -18,7 +18,7 @@ if ! "$py" -c 'import numpy' 2>/dev/null; then
   echo "1..0 # SKIP $py with numpy not found (local.py needs it)"; exit 0
 fi
 mkdir -p "$tmp/res"
-trap 'rm -rf "$tmp"' EXIT
+trap '[ -n "$KEEP" ] || rm -rf "$tmp"' EXIT
 
 # ---- a synthetic deep campaign at alpha = 0.5: a = 4.5 (the TE root the
 # results folder's fig2-inset.tsv gives), d = 0.1; gcut = 0.05; log_v0 = r t
@@ -45,9 +45,9 @@ for i, a in enumerate((4.6, 4.4)):
             count = 1000 if c < 25 else 5     # the last bins have too few counts
             f.write(f"{lo!r}\t{hi!r}\t{c!r}\t{fc!r}\t{fc / math.sqrt(count)!r}\t{count}\n")
     with open(os.path.join(r, "timeseries.tsv"), "w") as f:
-        f.write("t\tenergy_injected\tenergy_lost\tlog_v0\n")
-        for t in range(0, 1001, 10):
-            f.write(f"{t}\t{2.0 * t!r}\t{1.9 * t!r}\t{2e-5 * t!r}\n")
+        f.write("t\tT\tenergy_injected\tenergy_lost\tlog_v0\n")
+        for t in range(0, 1001, 10):          # T = 1 + 1e-4 t: a closed-form kappa
+            f.write(f"{t}\t{1 + 1e-4 * t!r}\t{2.0 * t!r}\t{1.9 * t!r}\t{2e-5 * t!r}\n")
 EOF
 "$py" "$top/examples/figures/local.py" "$tmp/w" "$tmp/res" >"$tmp/out" 2>&1
 rc=$?
@@ -83,6 +83,10 @@ out.append(("and its fit columns: fit_5_12 = 4.5 +- 0.1, local_c5.6 = 4.5",
             close(e["fit_5_12"], 4.5) and close(e["fit_err_5_12"], 0.1) and close(e["local_c5.6"], 4.5)))
 out.append(("d ln v0/dt = 2e-5 and net heating 1 - 1.9/2 = 0.05, both with zero spread",
             close(e["dlnv0_dt"], 2e-5) and close(e["net_heating"], 0.05) and close(e["dlnv0_dt_err"], 0, 1e-12)))
+# kappa = N <dT^2 / (T dt)> over increments of 50 time units, T = 1 + 1e-4 t
+kap = 4000 * sum((1e-4 * 50) ** 2 / ((1 + 1e-4 * t0) * 50) for t0 in range(0, 1000, 50)) / 20
+out.append(("kappa = N <dT^2/(T dt)> = %.6g (lag 50), T at the end 1.1" % kap,
+            close(e["kappa"], kap, 1e-5) and close(e["T_end_min"], 1.1) and close(e["T_end_max"], 1.1)))
 # eps = pi gcut^2 sum_bins f^2 pi (hi^2 - lo^2), averaged over the two replicas
 eps = []
 for a in (4.6, 4.4):

@@ -245,6 +245,18 @@ def drift(run, t0):
     return 1 - lost / inj, lv / dt
 
 
+def wander(run, particles, lag=50.0):
+    """(kappa, T at the end): the temperature's random walk, Var(dT) = kappa T dt / N,
+    from increments over `lag` time units of the whole run.  At nu = -2 nothing
+    pulls T back, and a replica collapses (T -> 0) with probability
+    exp(-2 N T0 / (kappa t))"""
+    h, d = read_tsv(os.path.join(run, "timeseries.tsv"))
+    t, T = d[:, h.index("t")], d[:, h.index("T")]
+    k = max(1, int(round(lag / (t[1] - t[0]))))
+    dT, Tm, dt = T[k::k] - T[:-k:k], T[:-k:k], t[k] - t[0]
+    return particles * np.mean(dT ** 2 / (Tm * dt)), T[-1]
+
+
 def mean_se(x):
     x = np.array(x)
     return x.mean(), (x.std(ddof=1) / math.sqrt(len(x)) if len(x) > 1 else float("nan"))
@@ -294,8 +306,11 @@ for keys, runs in campaigns:
     eps = mean_se([cut_fraction(r, keys["gcut"]) for r in runs])
     dr = [drift(r, keys["duration"] / 2) for r in runs]
     heat, rate = mean_se([x for x, _ in dr]), mean_se([y for _, y in dr])
+    wa = [wander(r, keys["particles"]) for r in runs]
+    kappa, t_end = mean_se([k for k, _ in wa]), [x for _, x in wa]
     row = [keys["set"], keys["alpha"], keys["particles"], keys["gcut"], keys["duration"], len(runs),
-           sum(run_cpu(r) for r in runs), eps[0], eps[1], heat[0], heat[1], rate[0], rate[1], te]
+           sum(run_cpu(r) for r in runs), eps[0], eps[1], heat[0], heat[1], rate[0], rate[1],
+           kappa[0], kappa[1], min(t_end), max(t_end), te]
     for c0 in FIG2_C:                    # the window centre nearest c0, if within 10 %
         near = [r for r in r1 if abs(math.log(r[2] / c0)) < 0.1]
         row += [near[0][3], near[0][4]] if near else [float("nan")] * 2
@@ -305,7 +320,8 @@ for keys, runs in campaigns:
     fig2_rows.append(row)
 if campaigns:
     write("fig2-exponents.tsv", ["set", "alpha", "N", "gcut", "duration", "replicas", "cpu_s", "eps_cut",
-                                 "eps_cut_err", "net_heating", "net_heating_err", "dlnv0_dt", "dlnv0_dt_err", "a_TE"] +
+                                 "eps_cut_err", "net_heating", "net_heating_err", "dlnv0_dt", "dlnv0_dt_err", "kappa", "kappa_err",
+                                 "T_end_min", "T_end_max", "a_TE"] +
           [f"{w}_c{c0:g}" for c0 in FIG2_C for w in ("local", "local_err")] +
           [f"{w}_{a:g}_{b:g}" for a, b in FIG2_FITS for w in ("fit_cmax", "fit", "fit_err")], fig2_rows)
 if curve_rows:
