@@ -40,15 +40,18 @@ def table(title, head, rows):
 
 def common(r):
     return [f"{num(r, 'eps_cut'):.4f}", f"{num(r, 'dlnv0_dt'):.1e} +- {num(r, 'dlnv0_dt_err'):.1e}",
-            r["replicas"], f"{num(r, 'cpu_s'):.0f}"]
+            f"{num(r, 'kappa'):.3f} +- {num(r, 'kappa_err'):.3f}",
+            f"{num(r, 'T_end_min'):.2f}-{num(r, 'T_end_max'):.2f}", r["replicas"], f"{num(r, 'cpu_s'):.0f}"]
+
+
+COMMON = ["eps (cut)", "d ln v0/dt", "kappa", "T at the end (from 0.5)", "replicas", "CPU s (all replicas)"]
 
 
 main = [r for r in ROWS if r["set"] == "main" and r["N"] == "2000" and r["gcut"] == "0.05"
         and num(r, "duration") == 5000]
 table("Set main (fig2-campaign.sh: N = 2000, gcut = 0.05 compensated, 5000 time units):",
       ["alpha", "TE root a", "local c = 2.8", "local c = 3.5", "local c = 4.5", "local c = 5.6",
-       "local c = 7.1", "fit c = 3-8", "fit c = 4-11", "eps (cut)", "d ln v0/dt", "replicas",
-       "CPU s (all replicas)"],
+       "local c = 7.1", "fit c = 3-8", "fit c = 4-11"] + COMMON,
       [[r["alpha"], f"{num(r, 'a_TE'):.3f}", local(r, 2.8), local(r, 3.5), local(r, 4.5), local(r, 5.6),
         local(r, 7.1), fit(r, "3_8"), fit(r, "4_11")] + common(r) for r in main])
 
@@ -61,8 +64,7 @@ table("Set deep (fig2-deep.sh), local slopes:",
        for r in deep])
 table("Set deep, fits over a window (c = 5-12 is the primary one, fixed before the runs; "
       "fit_cmax in brackets where the counts end before the window does):",
-      ["alpha", "TE root a", "fit c = 3-8", "fit c = 4-11", "**fit c = 5-12**", "fit c = 8-20",
-       "eps (cut)", "d ln v0/dt", "replicas", "CPU s (all replicas)"],
+      ["alpha", "TE root a", "fit c = 3-8", "fit c = 4-11", "**fit c = 5-12**", "fit c = 8-20"] + COMMON,
       [[r["alpha"], f"{num(r, 'a_TE'):.3f}", fit(r, "3_8"), fit(r, "4_11"), "**" + fit(r, "5_12") + "**",
         fit(r, "8_20") + ("" if num(r, "fit_cmax_8_20") >= 20 else f" [to {num(r, 'fit_cmax_8_20'):.1f}]")]
        + common(r) for r in deep])
