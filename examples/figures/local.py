@@ -253,6 +253,7 @@ def wander(run, particles, lag=50.0):
     h, d = read_tsv(os.path.join(run, "timeseries.tsv"))
     t, T = d[:, h.index("t")], d[:, h.index("T")]
     k = max(1, int(round(lag / (t[1] - t[0]))))
+    if len(t) <= 2 * k: return float("nan"), T[-1]       # shorter than two lags
     dT, Tm, dt = T[k::k] - T[:-k:k], T[:-k:k], t[k] - t[0]
     return particles * np.mean(dT ** 2 / (Tm * dt)), T[-1]
 
