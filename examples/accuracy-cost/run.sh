@@ -36,7 +36,7 @@ printf 'knob\tN\tdt\tT\tcpu_s\tR\tR_err\tR_minus_exact\tsplit_bias\n' > "$OUT"
 one() { # knob N dt T seed
   d=$W/$1-N$2-dt$3-T$4-s$5
   every=1; [ "$(echo "$3 > 1" | bc)" = 1 ] && every=$3
-  cpu=$( { /usr/bin/time -f '%U %S' "$DSMC" run "$SC" -o "$d" system.particles=$2 \
+  cpu=$( { /usr/bin/time -f '%U %S' "$DSMC" run "$SC" -o "$d" run.flows=split system.particles=$2 \
            run.dt=$3 run.duration=$(echo "$4 + $T0" | bc) observe.every=$every \
            system.seed=$5 >/dev/null; } 2>&1 | tail -1 | awk '{print $1+$2}')
   set -- "$@" "$cpu" $(python3 "$HERE/analyze.py" "$d/timeseries.tsv" $T0)
