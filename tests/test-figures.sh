@@ -10,10 +10,7 @@
 top=$(cd "$(dirname "$0")/.." && pwd)
 py=/usr/bin/python3
 tmp=${TMPDIR:-/tmp}/dsmc-figures-$$
-n=0
-ok() { n=$((n + 1)); echo "ok $n - $1"; }
-notok() { n=$((n + 1)); echo "not ok $n - $1"; }
-check() { if eval "$2"; then ok "$1"; else notok "$1"; fi; }
+. "$(dirname "$0")/tap.sh"
 if ! "$py" -c 'import numpy' 2>/dev/null; then
   echo "1..0 # SKIP $py with numpy not found (local.py needs it)"; exit 0
 fi
@@ -51,7 +48,7 @@ for i, a in enumerate((4.6, 4.4)):
 EOF
 "$py" "$top/examples/figures/local.py" "$tmp/w" "$tmp/res" >"$tmp/out" 2>&1
 rc=$?
-sed 's/^/# /' "$tmp/out" | tail -5
+show "$tmp/out" | tail -5
 check "local.py runs on a two-replica campaign (rc 0)" "[ $rc -eq 0 ]"
 
 # the numbers against the exact answer
@@ -122,7 +119,7 @@ if command -v gnuplot >/dev/null; then
       "[ $rc -eq 0 ] && head -c 4 '$png' | grep -q PNG"
   done
 else
-  for gp in local fig2-inset fig2; do ok "gnuplot $gp.gp # SKIP gnuplot not installed"; done
+  for gp in local fig2-inset fig2; do skip "gnuplot $gp.gp: gnuplot not installed"; done
 fi
 
 # ---- bad use: clear errors, nothing written
