@@ -3,11 +3,12 @@
 # for the TSVs, figures/ for the PNGs, work/ for the raw runs), never over the
 # tracked doc/ unless OUTDIR is the doc folder itself (then the raw runs go to
 # BUILD_DIR/figures/work).  `make figures` runs it
-# with OUTDIR = BUILD/figures.  About 75 CPU minutes: fig2 55 (its deep
-# campaign 45 of them; FIG2_DEEP=no in the environment skips it), replicas 6,
-# source 5, figures 2, hard 2.5, accuracy 0.5.  The `dsmc ensemble` campaigns
-# (fig2, hard, source) resume: rerun into the same OUTDIR, finished ones cost
-# nothing, so a stage cut off is continued by running it again.
+# with OUTDIR = BUILD/figures.  About 48 CPU minutes (measured, doc/results.md
+# "CPU used"): fig2 40 (its deep campaign 27 of them; FIG2_DEEP=no in the
+# environment skips it), replicas 3, source 3, others about 2.  The
+# `dsmc ensemble` campaigns (fig2, hard, source) resume: rerun into the same
+# OUTDIR, finished ones cost nothing, so a stage cut off is continued by
+# running it again.
 # Usage: examples/figures/regenerate.sh BUILD_DIR OUTDIR [STAGE ...]
 #   stages: demo accuracy hard figures inset replicas fig2 local source
 #   (default: all, in this order; local reads what replicas and fig2 made)
