@@ -48,7 +48,7 @@ plot f using (strcol(1) eq "chi3d_beta_pred" ? $3 : 1/0):($4/$8):(err(0)) with y
      1 with lines lc rgb "black" dt 2 notitle, 1./12 with lines lc rgb "#27ae60" dt 2 title "{/Symbol c} = +1/12", \
      -7./12 with lines lc rgb "#8e44ad" dt 2 title "{/Symbol c} = -7/12"
 
-set title "Fig. 2 (WN, d = 2, {/Symbol n} = -2, gcut = 0.05 compensated, N = 2000, 5000 time units, 4 replicas): local slope / TE root"
+set title "Fig. 2 main (WN, {/Symbol n} = -2, N = 2000, 5000 time units): local a / TE root"
 set ylabel "local a(c) / a_{TE}"
 set xrange [1:20]
 set yrange [0.7:1.3]
@@ -63,7 +63,7 @@ set yrange [0.5:1.5]
 plot f using (strcol(1) eq "source_a" ? $3 : 1/0):($4/$8):(err(0)) with yerrorlines pt 7 ps 0.6 title "local slope of h(c)", \
      1 with lines lc rgb "black" dt 2 notitle
 
-set title "Fig. 2, deep campaign (N = 8000, 12000 time units; {/Symbol a} = 0.8: N = 6000, 24000): local slope / TE root"
+set title "Fig. 2 deep (N = 8000, 12000; {/Symbol a} = 0.8: 6000, 24000): local a / TE root"
 set ylabel "local a(c) / a_{TE}"
 set xrange [1:30]
 set yrange [0.7:1.3]
