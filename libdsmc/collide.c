@@ -41,11 +41,12 @@ static inline double majorant(double nu, double vmax, double gcut) {
  * window's candidates come one exponential gap after the other instead of
  * as a Poisson count, and both rows are brought up to that time before they
  * are read.  For nu > 0 the majorant covers vmax + margin, the drift an
- * untouched particle may have had since its last touch (kept by sweeps), and
- * a candidate is first thinned against a bound of its own rate from the
- * stale rows (dsmc__lazy_pair_bound): accepted with B / M, it is then
- * touched and tested against B, so its acceptance is g^nu / M as it must
- * be, and most rejections need no touch. */
+ * untouched particle may have had since its last touch (kept by sweeps).
+ * For nu != 0 a candidate is first thinned against a bound B of its own
+ * rate from the stale rows (dsmc__lazy_pair_bound, and for nu < 0
+ * dsmc__lazy_pair_bound_below, whose lags the sweeps keep short): accepted
+ * with B / M, it is then touched and tested against B, so its acceptance is
+ * g^nu / M as it must be, and most rejections need no touch. */
 static inline __attribute__((always_inline)) int
 collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const double sigma,
                  const double gcut, const double beta_sigma, dsmc_lazy *lz, const int lazy) {
@@ -130,8 +131,10 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       double Mc = M; /* the bound this candidate is thinned against */
       if (lazy) {
         double now = lz_now + tau + tw;
-        if (nu > 0) { /* most candidates are rejected before their rows are touched */
-          double B = dsmc__lazy_pair_bound(&h, v1, v2, i, j, d, now, nu);
+        if (nu != 0) { /* most candidates are rejected before their rows are touched */
+          double B = nu > 0 ? dsmc__lazy_pair_bound(&h, v1, v2, i, j, d, now, nu)
+                            : dsmc__lazy_pair_bound_below(&h, v1, v2, i, j, d, now, nu, gcut_v);
+          if (nu < 0 && B == 0) B = M; /* the drift may bring it to the cut */
           if (B < M) {
             if (dsmc_rng_u01(r) * M >= B) continue;
             Mc = B;
@@ -201,6 +204,7 @@ static __attribute__((noinline)) int collide_lazy(dsmc_collide_job *job, const d
     return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma, lz, 1);
   DSMC_LAZY_(3, 0.0, 0.0) DSMC_LAZY_(2, 0.0, 0.0) DSMC_LAZY_(1, 0.0, 0.0)
   DSMC_LAZY_(3, 1.0, 1.0) DSMC_LAZY_(2, 1.0, 1.0)
+  DSMC_LAZY_(2, -2.0, 1.0) /* the seed's Fig. 2 (white noise at its threshold) */
 #undef DSMC_LAZY_
   if (job->dim == 1) return collide_powerlaw(job, 1, nu, 0.0, gcut, beta_sigma, lz, 1);
   return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma, lz, 1);

@@ -13,7 +13,10 @@
  * nu > 0: the majorant bounds the speeds by vmax + margin, and an untouched
  * particle drifts.  Sweeps (cheap passes that read every particle and touch
  * only those whose drift could reach the bound before the next sweep) keep
- * the bound; see dsmc__lazy_sweep.  Not installed. */
+ * the bound; see dsmc__lazy_sweep.
+ * nu < 0: the majorant gcut^nu needs no margin; sweeps touch the particles
+ * untouched for longer than the sweep interval, so that the per-pair bound
+ * from stale rows (dsmc__lazy_pair_bound_below) stays tight.  Not installed. */
 #ifndef DSMC_LAZY_FORCING_H
 #define DSMC_LAZY_FORCING_H
 
@@ -32,13 +35,14 @@ typedef struct dsmc_lazy {
   double *t_last;   /* per particle: internal time of its last update since the epoch */
   double now;       /* internal time since the epoch at the start of the batch */
   double margin;    /* nu > 0: the majorant uses vmax + margin (untouched particles) */
-  double sweep_every; /* nu > 0: internal time between sweeps (INFINITY: none) */
-  double next_sweep;  /* nu > 0: internal time of the next sweep */
+  double sweep_every; /* nu != 0: internal time between sweeps (INFINITY: none) */
+  double next_sweep;  /* nu != 0: internal time of the next sweep */
   double dE;        /* sum of |v|^2 changes by increments since it was read (internal) */
   uint64_t touches; /* particles brought up to date by the loop and by sweeps */
   uint64_t flushes; /* passes that brought everyone up to date */
-  uint64_t sweeps;  /* nu > 0: passes that kept the margin */
-  uint64_t over_bound; /* nu > 0: candidates whose g exceeded the majorant's bound */
+  uint64_t sweeps;  /* nu != 0: passes that kept the margin or the lags */
+  uint64_t over_bound; /* nu != 0: candidates whose rate exceeded their bound */
+  double nu;        /* the kernel's exponent (the sweep's rule depends on its sign) */
   gsl_rng *rng;     /* the forcing's own stream */
   double gauss[DSMC_LAZY_BUF]; /* N(0, 1) deviates, used from the top */
   double expo[DSMC_LAZY_BUF];  /* Exp(1) deviates, likewise */
@@ -57,9 +61,10 @@ void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, dou
  * a new epoch.  One pass.  The energy change waits in dE for the caller. */
 void dsmc__lazy_flush(dsmc_lazy *lz, dsmc_store *store, double t);
 
-/* nu > 0, at internal time lz->now: touches each particle that could drift
- * past vmax + margin before the next sweep; raises *vmax to the touched
- * speeds and schedules the next sweep. */
+/* At internal time lz->now: nu > 0, touches each particle that could drift
+ * past vmax + margin before the next sweep; nu < 0, each particle untouched
+ * for a sweep interval or more (so no lag exceeds two intervals).  Raises
+ * *vmax to the touched speeds and schedules the next sweep. */
 void dsmc__lazy_sweep(dsmc_lazy *lz, dsmc_store *store, double *vmax);
 
 /* ---- the hot path ----
@@ -123,6 +128,31 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_bound(const dsmc_lazy_h
   double gb = sqrt(g2) + h->zk * sqrt(lag);
   if (nu == 1) return gb;
   if (nu == 2) return gb * gb;
+  return pow(gb, nu);
+}
+
+/* nu < 0: a bound of the rate g^nu 1[g >= gcut] of the pair (i, j) at time
+ * t from its stale rows.  The same increments give |g(t)| >= |g| -
+ * z sqrt(kappa (lag_i + lag_j)) but for P(chi_d > z), so the rate is at
+ * most max(gcut, that)^nu; returns 0 when the drift could bring the pair
+ * below gcut (then only the cut bounds it: the caller's majorant).  Sweeps
+ * keep the lags short (dsmc__lazy_sweep), so that most far pairs get a
+ * bound far below gcut^nu and are rejected without a touch. */
+static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_bound_below(const dsmc_lazy_hot *h,
+                                                                     const double *v1,
+                                                                     const double *v2, size_t i,
+                                                                     size_t j, int d, double t,
+                                                                     double nu, double gcut) {
+  double g2 = 0;
+  for (int k = 0; k < d; k++) {
+    double x = v1[k] - v2[k];
+    g2 += x * x;
+  }
+  double lag = (t - h->t_last[i]) + (t - h->t_last[j]);
+  double gb = sqrt(g2) - h->zk * sqrt(lag);
+  if (!(gb > gcut)) return 0;
+  if (nu == -1) return 1 / gb;
+  if (nu == -2) return 1 / (gb * gb);
   return pow(gb, nu);
 }
 
