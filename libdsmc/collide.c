@@ -44,7 +44,7 @@ static inline double majorant(double nu, double vmax, double gcut) {
  * untouched particle may have had since its last touch (kept by sweeps).
  * For nu != 0 a candidate is first thinned against a bound B of its own
  * rate from the stale rows (dsmc__lazy_pair_bound, and for nu < 0
- * dsmc__lazy_pair_bound_below, whose lags the sweeps keep short): accepted
+ * dsmc__lazy_pair_g_below, whose lags the sweeps keep short): accepted
  * with B / M, it is then touched and tested against B, so its acceptance is
  * g^nu / M as it must be, and most rejections need no touch. */
 static inline __attribute__((always_inline)) int
@@ -131,13 +131,18 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       double Mc = M; /* the bound this candidate is thinned against */
       if (lazy) {
         double now = lz_now + tau + tw;
-        if (nu != 0) { /* most candidates are rejected before their rows are touched */
-          double B = nu > 0 ? dsmc__lazy_pair_bound(&h, v1, v2, i, j, d, now, nu)
-                            : dsmc__lazy_pair_bound_below(&h, v1, v2, i, j, d, now, nu, gcut_v);
-          if (nu < 0 && B == 0) B = M; /* the drift may bring it to the cut */
+        if (nu > 0) { /* most candidates are rejected before their rows are touched */
+          double B = dsmc__lazy_pair_bound(&h, v1, v2, i, j, d, now, nu);
           if (B < M) {
             if (dsmc_rng_u01(r) * M >= B) continue;
             Mc = B;
+          }
+        } else if (nu < 0) { /* likewise, with B = gl^nu unless the drift may reach the cut */
+          double gl = dsmc__lazy_pair_g_below(&h, v1, v2, i, j, d, now);
+          if (gl > gcut_v) {
+            double uM = dsmc_rng_u01(r) * M; /* reject if uM >= gl^nu (no division for nu = -2) */
+            if (nu == -2 ? uM * gl * gl >= 1 : uM >= pow(gl, nu)) continue;
+            Mc = pow_g(gl * gl, nu);
           }
         }
         dsmc__lazy_touch(&h, v1, i, d, now);

@@ -16,7 +16,7 @@
  * the bound; see dsmc__lazy_sweep.
  * nu < 0: the majorant gcut^nu needs no margin; sweeps touch the particles
  * untouched for longer than the sweep interval, so that the per-pair bound
- * from stale rows (dsmc__lazy_pair_bound_below) stays tight.  Not installed. */
+ * from stale rows (dsmc__lazy_pair_g_below) stays tight.  Not installed. */
 #ifndef DSMC_LAZY_FORCING_H
 #define DSMC_LAZY_FORCING_H
 
@@ -131,29 +131,23 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_bound(const dsmc_lazy_h
   return pow(gb, nu);
 }
 
-/* nu < 0: a bound of the rate g^nu 1[g >= gcut] of the pair (i, j) at time
- * t from its stale rows.  The same increments give |g(t)| >= |g| -
- * z sqrt(kappa (lag_i + lag_j)) but for P(chi_d > z), so the rate is at
- * most max(gcut, that)^nu; returns 0 when the drift could bring the pair
- * below gcut (then only the cut bounds it: the caller's majorant).  Sweeps
- * keep the lags short (dsmc__lazy_sweep), so that most far pairs get a
- * bound far below gcut^nu and are rejected without a touch. */
-static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_bound_below(const dsmc_lazy_hot *h,
-                                                                     const double *v1,
-                                                                     const double *v2, size_t i,
-                                                                     size_t j, int d, double t,
-                                                                     double nu, double gcut) {
+/* nu < 0: a lower bound of |g(t)| of the pair (i, j) at time t from its
+ * stale rows.  The same increments give |g(t)| >= |g| -
+ * z sqrt(kappa (lag_i + lag_j)) but for P(chi_d > z), so the pair's rate
+ * g^nu 1[g >= gcut] is at most max(gcut, that)^nu.  Sweeps keep the lags
+ * short (dsmc__lazy_sweep), so that most far pairs get a bound far below
+ * gcut^nu and are rejected without a touch. */
+static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_g_below(const dsmc_lazy_hot *h,
+                                                                 const double *v1,
+                                                                 const double *v2, size_t i,
+                                                                 size_t j, int d, double t) {
   double g2 = 0;
   for (int k = 0; k < d; k++) {
     double x = v1[k] - v2[k];
     g2 += x * x;
   }
   double lag = (t - h->t_last[i]) + (t - h->t_last[j]);
-  double gb = sqrt(g2) - h->zk * sqrt(lag);
-  if (!(gb > gcut)) return 0;
-  if (nu == -1) return 1 / gb;
-  if (nu == -2) return 1 / (gb * gb);
-  return pow(gb, nu);
+  return sqrt(g2) - h->zk * sqrt(lag);
 }
 
 /* Brings row i (vi = v + i d) up to internal time t since the epoch. */
