@@ -16,6 +16,7 @@
  * white noise at nu = -2, d = 2 (doc/results.md, issue 8, lazy flows at
  * nu < 0). */
 #define DSMC_LAZY_BELOW_ALLOWANCE 0.3
+#define DSMC_LAZY_SWEEP_SHARE 20
 
 /* The drift bound in standard deviations: P(chi_d > 7 + sqrt(d)) < 1e-11
  * for every d. */
@@ -341,6 +342,11 @@ void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, dou
     double a = DSMC_LAZY_BELOW_ALLOWANCE / drift_sigmas(d);
     lz->margin = 0;
     lz->sweep_every = a * a / (2 * lz->kappa);
+    /* a sweep may touch every particle: not more often than one particle
+     * in DSMC_LAZY_SWEEP_SHARE of its candidates (at small |nu| or large
+     * gcut the candidates are few, and the touches they save too) */
+    double least = lz->cand_rate > 0 ? DSMC_LAZY_SWEEP_SHARE / lz->cand_rate : 0;
+    if (lz->sweep_every < least) lz->sweep_every = least;
     lz->next_sweep = lz->sweep_every;
   } else {
     lz->margin = 0;

@@ -43,6 +43,7 @@ typedef struct dsmc_lazy {
   uint64_t sweeps;  /* nu != 0: passes that kept the margin or the lags */
   uint64_t over_bound; /* nu != 0: candidates whose rate exceeded their bound */
   double nu;        /* the kernel's exponent (the sweep's rule depends on its sign) */
+  double cand_rate; /* nu < 0: candidates per particle per internal time (0: unknown) */
   gsl_rng *rng;     /* the forcing's own stream */
   double gauss[DSMC_LAZY_BUF]; /* N(0, 1) deviates, used from the top */
   double expo[DSMC_LAZY_BUF];  /* Exp(1) deviates, likewise */
