@@ -147,7 +147,12 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   int st = 0;
   if (sim->kernel->collide)
     st = sim->kernel->collide(sim->kernel_state, &job);
-  else if (lz->active) /* the exact Brownian flow touches each candidate's rows */
+  else if (lz->active)
+    /* the exact Brownian flow: the uniform loop, whose bounds hold for the
+     * drifting rows (margin and sweeps; stale-row pair bounds).  The cells
+     * and speed classes file particles by their stale rows, and their
+     * bounds cannot follow the drift at a useful cost (doc/design.md, "Why
+     * the cells and the speed classes are not used under a lazy flow") */
     st = dsmc__collide_powerlaw(&job, &sim->kinfo, sim->beta_sigma, lz);
   else {
     /* the library's loop: the fastest exact pair selection for the kernel;
