@@ -44,7 +44,7 @@ static inline double majorant(double nu, double vmax, double gcut) {
  * untouched particle may have had since its last touch (kept by sweeps).
  * For nu != 0 a candidate is first thinned against a bound B of its own
  * rate from the stale rows (dsmc__lazy_pair_bound, and for nu < 0
- * dsmc__lazy_pair_g_below, whose lags the sweeps keep short): accepted
+ * dsmc__lazy_pair_g_below): accepted
  * with B / M, it is then touched and tested against B, so its acceptance is
  * g^nu / M as it must be, and most rejections need no touch. */
 static inline __attribute__((always_inline)) int

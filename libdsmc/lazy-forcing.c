@@ -9,15 +9,6 @@
  * "Forced scenes". */
 #define DSMC_LAZY_MARGIN 0.5
 
-/* nu < 0: the drift allowance z sqrt(2 kappa S) of a pair between sweeps S
- * apart, as a fraction of v0 (= 1 internal).  Candidates whose stale g is
- * within it of gcut are touched, about (allowance)^2 / 2 of them in d = 2,
- * while a sweep touches up to every particle: 0.3 balanced the two for
- * white noise at nu = -2, d = 2 (doc/results.md, issue 8, lazy flows at
- * nu < 0). */
-#define DSMC_LAZY_BELOW_ALLOWANCE 0.3
-#define DSMC_LAZY_SWEEP_SHARE 20
-
 /* The drift bound in standard deviations: P(chi_d > 7 + sqrt(d)) < 1e-11
  * for every d. */
 static double drift_sigmas(int d) { return 7 + sqrt((double)d); }
@@ -337,22 +328,10 @@ void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, dou
     lz->margin = DSMC_LAZY_MARGIN * vmax;
     lz->sweep_every = lz->margin * lz->margin / (z * z * lz->kappa);
     lz->next_sweep = lz->sweep_every;
-  } else if (nu < 0) {
-    /* z sqrt(kappa 2 S) = allowance: no pair's lag sum exceeds 4 S */
-    double a = DSMC_LAZY_BELOW_ALLOWANCE / drift_sigmas(d);
-    lz->margin = 0;
-    lz->sweep_every = a * a / (2 * lz->kappa);
-    /* a sweep may touch every particle: not more often than one particle
-     * in DSMC_LAZY_SWEEP_SHARE of its candidates (at small |nu| or large
-     * gcut the candidates are few, and the touches they save too) */
-    double least = lz->cand_rate > 0 ? DSMC_LAZY_SWEEP_SHARE / lz->cand_rate : 0;
-    if (lz->sweep_every < least) lz->sweep_every = least;
-    lz->next_sweep = lz->sweep_every;
   } else {
     lz->margin = 0;
     lz->sweep_every = lz->next_sweep = INFINITY;
   }
-  lz->nu = nu;
 }
 
 void dsmc__lazy_flush(dsmc_lazy *lz, dsmc_store *store, double t) {
@@ -371,27 +350,12 @@ void dsmc__lazy_flush(dsmc_lazy *lz, dsmc_store *store, double t) {
   lz->next_sweep = lz->sweep_every;
 }
 
-/* Whether a sweep touches particle i (row vi, last touched at ti): by the
- * margin (nu > 0) or by its lag (nu < 0); see dsmc__lazy_sweep. */
-static inline DSMC_ALWAYS_INLINE_ int must_touch(const double *vi, int d, double ti, int by_lag,
-                                                 double older, double half2, double t_quick,
-                                                 double c2, double T, double B) {
-  if (by_lag) return ti <= older;
-  double s2 = 0;
-  for (int k = 0; k < d; k++) s2 += vi[k] * vi[k];
-  if (s2 <= half2 && ti >= t_quick) return 0;
-  return sqrt(s2) + sqrt(c2 * (T - ti)) > B;
-}
-
-/* nu > 0: particle i, at speed s when it was last touched at t_i, is below
+/* Particle i, at speed s when it was last touched at t_i, is below
  * B = vmax + margin at every time up to the next sweep T (but for
  * P(chi_d > z)) if s + z sqrt(kappa (T - t_i)) <= B.  Those that fail are
  * touched now: then s <= vmax and T - now = sweep_every, which the margin
  * covers.  Most particles pass the first, square-root free test: speed at
- * most B/2 and lag at most (B/2)^2 / (z^2 kappa).
- * nu < 0: the particles last touched a sweep interval ago or earlier are
- * touched, so every lag stays below two intervals (only t_last is read for
- * the others). */
+ * most B/2 and lag at most (B/2)^2 / (z^2 kappa). */
 void dsmc__lazy_sweep(dsmc_lazy *lz, dsmc_store *store, double *vmax) {
   const int d = store->d;
   const size_t n = store->n;
@@ -399,13 +363,14 @@ void dsmc__lazy_sweep(dsmc_lazy *lz, dsmc_store *store, double *vmax) {
   const double now = lz->now, T = now + lz->sweep_every, B = *vmax + lz->margin;
   const double z = drift_sigmas(d), c2 = z * z * lz->kappa;
   const double half2 = 0.25 * B * B, t_quick = T - half2 / c2;
-  const int by_lag = lz->nu < 0;
-  const double older = now - lz->sweep_every;
   double vm2 = *vmax * *vmax;
   dsmc_lazy_hot h = dsmc__lazy_hot_load(lz);
   for (size_t i = 0; i < n; i++) {
-    double *vi = v + i * (size_t)d;
-    if (!must_touch(vi, d, h.t_last[i], by_lag, older, half2, t_quick, c2, T, B)) continue;
+    double *vi = v + i * (size_t)d, s2 = 0;
+    for (int k = 0; k < d; k++) s2 += vi[k] * vi[k];
+    double ti = h.t_last[i];
+    if (s2 <= half2 && ti >= t_quick) continue;
+    if (sqrt(s2) + sqrt(c2 * (T - ti)) <= B) continue;
     dsmc__lazy_touch(&h, vi, i, d, now);
     double a2 = 0;
     for (int k = 0; k < d; k++) a2 += vi[k] * vi[k];

@@ -14,9 +14,9 @@
  * particle drifts.  Sweeps (cheap passes that read every particle and touch
  * only those whose drift could reach the bound before the next sweep) keep
  * the bound; see dsmc__lazy_sweep.
- * nu < 0: the majorant gcut^nu needs no margin; sweeps touch the particles
- * untouched for longer than the sweep interval, so that the per-pair bound
- * from stale rows (dsmc__lazy_pair_g_below) stays tight.  Not installed. */
+ * nu < 0: the majorant gcut^nu needs no margin, and a per-pair bound from
+ * stale rows (dsmc__lazy_pair_g_below) spares most candidates their touch.
+ * Not installed. */
 #ifndef DSMC_LAZY_FORCING_H
 #define DSMC_LAZY_FORCING_H
 
@@ -35,15 +35,13 @@ typedef struct dsmc_lazy {
   double *t_last;   /* per particle: internal time of its last update since the epoch */
   double now;       /* internal time since the epoch at the start of the batch */
   double margin;    /* nu > 0: the majorant uses vmax + margin (untouched particles) */
-  double sweep_every; /* nu != 0: internal time between sweeps (INFINITY: none) */
-  double next_sweep;  /* nu != 0: internal time of the next sweep */
+  double sweep_every; /* nu > 0: internal time between sweeps (INFINITY: none) */
+  double next_sweep;  /* nu > 0: internal time of the next sweep */
   double dE;        /* sum of |v|^2 changes by increments since it was read (internal) */
   uint64_t touches; /* particles brought up to date by the loop and by sweeps */
   uint64_t flushes; /* passes that brought everyone up to date */
-  uint64_t sweeps;  /* nu != 0: passes that kept the margin or the lags */
+  uint64_t sweeps;  /* nu > 0: passes that kept the margin */
   uint64_t over_bound; /* nu != 0: candidates whose rate exceeded their bound */
-  double nu;        /* the kernel's exponent (the sweep's rule depends on its sign) */
-  double cand_rate; /* nu < 0: candidates per particle per internal time (0: unknown) */
   gsl_rng *rng;     /* the forcing's own stream */
   double gauss[DSMC_LAZY_BUF]; /* N(0, 1) deviates, used from the top */
   double expo[DSMC_LAZY_BUF];  /* Exp(1) deviates, likewise */
@@ -62,10 +60,9 @@ void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, dou
  * a new epoch.  One pass.  The energy change waits in dE for the caller. */
 void dsmc__lazy_flush(dsmc_lazy *lz, dsmc_store *store, double t);
 
-/* At internal time lz->now: nu > 0, touches each particle that could drift
- * past vmax + margin before the next sweep; nu < 0, each particle untouched
- * for a sweep interval or more (so no lag exceeds two intervals).  Raises
- * *vmax to the touched speeds and schedules the next sweep. */
+/* nu > 0, at internal time lz->now: touches each particle that could drift
+ * past vmax + margin before the next sweep; raises *vmax to the touched
+ * speeds and schedules the next sweep. */
 void dsmc__lazy_sweep(dsmc_lazy *lz, dsmc_store *store, double *vmax);
 
 /* ---- the hot path ----
@@ -135,9 +132,9 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_bound(const dsmc_lazy_h
 /* nu < 0: a lower bound of |g(t)| of the pair (i, j) at time t from its
  * stale rows.  The same increments give |g(t)| >= |g| -
  * z sqrt(kappa (lag_i + lag_j)) but for P(chi_d > z), so the pair's rate
- * g^nu 1[g >= gcut] is at most max(gcut, that)^nu.  Sweeps keep the lags
- * short (dsmc__lazy_sweep), so that most far pairs get a bound far below
- * gcut^nu and are rejected without a touch. */
+ * g^nu 1[g >= gcut] is at most max(gcut, that)^nu.  The lags stay short
+ * with no sweep: at small gcut a particle is a candidate so often that the
+ * few candidates that are touched keep them so (doc/design.md). */
 static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_g_below(const dsmc_lazy_hot *h,
                                                                  const double *v1,
                                                                  const double *v2, size_t i,

@@ -99,14 +99,8 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   double vmax = needs_normalise(sim) ? normalise(sim) : store->vmax;
   /* a new epoch (after a flush: every step starts with one) takes the
    * scale as it is now, also after the host set the velocities */
-  if (lz->active && lz->now == 0) {
-    /* nu < 0: the uniform loop's candidate rate per particle, beta gcut^nu
-     * (gcut in internal units), limits how often it pays to sweep */
-    if (sim->kinfo.nu < 0 && sim->kinfo.gcut > 0)
-      lz->cand_rate = sim->beta_sigma * pow(sim->kinfo.gcut * sqrt(2 * store->u2 / sim->d),
-                                            sim->kinfo.nu);
+  if (lz->active && lz->now == 0)
     dsmc__lazy_set_scale(lz, sim->d, sim->kinfo.nu, store->log_scale, vmax);
-  }
   /* nu > 0: the majorant's margin for the untouched particles' drift */
   if (lz->active && lz->now >= lz->next_sweep) {
     dsmc__lazy_sweep(lz, store, &vmax);
