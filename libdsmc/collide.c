@@ -43,10 +43,10 @@ static inline double majorant(double nu, double vmax, double gcut) {
  * are read.  For nu > 0 the majorant covers vmax + margin, the drift an
  * untouched particle may have had since its last touch (kept by sweeps).
  * For nu != 0 a candidate is first thinned against a bound B of its own
- * rate from the stale rows (dsmc__lazy_pair_bound, and for nu < 0
- * dsmc__lazy_pair_g_below): accepted
- * with B / M, it is then touched and tested against B, so its acceptance is
- * g^nu / M as it must be, and most rejections need no touch. */
+ * rate from the stale rows (dsmc__lazy_pair_bound; for nu < 0 from
+ * dsmc__lazy_pair_g_below): accepted with B / M, it is then touched and
+ * tested against B, so its acceptance is g^nu / M as it must be, and most
+ * rejections need no touch. */
 static inline __attribute__((always_inline)) int
 collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const double sigma,
                  const double gcut, const double beta_sigma, dsmc_lazy *lz, const int lazy) {
