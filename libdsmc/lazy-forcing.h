@@ -13,7 +13,10 @@
  * nu > 0: the majorant bounds the speeds by vmax + margin, and an untouched
  * particle drifts.  Sweeps (cheap passes that read every particle and touch
  * only those whose drift could reach the bound before the next sweep) keep
- * the bound; see dsmc__lazy_sweep.  Not installed. */
+ * the bound; see dsmc__lazy_sweep.
+ * nu < 0: the majorant gcut^nu needs no margin, and a per-pair bound from
+ * stale rows (dsmc__lazy_pair_g_below) spares most candidates their touch.
+ * Not installed. */
 #ifndef DSMC_LAZY_FORCING_H
 #define DSMC_LAZY_FORCING_H
 
@@ -38,7 +41,7 @@ typedef struct dsmc_lazy {
   uint64_t touches; /* particles brought up to date by the loop and by sweeps */
   uint64_t flushes; /* passes that brought everyone up to date */
   uint64_t sweeps;  /* nu > 0: passes that kept the margin */
-  uint64_t over_bound; /* nu > 0: candidates whose g exceeded the majorant's bound */
+  uint64_t over_bound; /* nu != 0: candidates whose rate exceeded their bound */
   gsl_rng *rng;     /* the forcing's own stream */
   double gauss[DSMC_LAZY_BUF]; /* N(0, 1) deviates, used from the top */
   double expo[DSMC_LAZY_BUF];  /* Exp(1) deviates, likewise */
@@ -124,6 +127,25 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_bound(const dsmc_lazy_h
   if (nu == 1) return gb;
   if (nu == 2) return gb * gb;
   return pow(gb, nu);
+}
+
+/* nu < 0: a lower bound of |g(t)| of the pair (i, j) at time t from its
+ * stale rows.  The same increments give |g(t)| >= |g| -
+ * z sqrt(kappa (lag_i + lag_j)) but for P(chi_d > z), so the pair's rate
+ * g^nu 1[g >= gcut] is at most max(gcut, that)^nu.  The lags stay short
+ * with no sweep: at small gcut a particle is a candidate so often that the
+ * few candidates that are touched keep them so (doc/design.md). */
+static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_g_below(const dsmc_lazy_hot *h,
+                                                                 const double *v1,
+                                                                 const double *v2, size_t i,
+                                                                 size_t j, int d, double t) {
+  double g2 = 0;
+  for (int k = 0; k < d; k++) {
+    double x = v1[k] - v2[k];
+    g2 += x * x;
+  }
+  double lag = (t - h->t_last[i]) + (t - h->t_last[j]);
+  return sqrt(g2) - h->zk * sqrt(lag);
 }
 
 /* Brings row i (vi = v + i d) up to internal time t since the epoch. */
