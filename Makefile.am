@@ -237,12 +237,14 @@ endif
 
 # ---- benchmarks (make bench; not part of check) ----
 EXTRA_PROGRAMS = examples/benchmarks/cauchy-quantiles tests/bench/bench-forced \
-	tests/bench/bench-kernels tests/bench/bench-pairsel
+	tests/bench/bench-kernels tests/bench/bench-pairsel tests/bench/bench-roofline
 examples_benchmarks_cauchy_quantiles_SOURCES = examples/benchmarks/cauchy-quantiles.c
 tests_bench_bench_forced_SOURCES = tests/bench/bench-forced.c
 tests_bench_bench_kernels_SOURCES = tests/bench/bench-kernels.c
 tests_bench_bench_pairsel_SOURCES = tests/bench/bench-pairsel.c
-bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
+# the library's own allocator (its symbols are not exported), for the same pages
+tests_bench_bench_roofline_SOURCES = tests/bench/bench-roofline.c libdsmc/bigalloc.c
+bench: tests/bench/bench-kernels$(EXEEXT) tests/bench/bench-roofline$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES += $(EXTRA_PROGRAMS) python/dsmc/_config.py
 .PHONY: bench
