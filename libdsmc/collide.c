@@ -26,6 +26,16 @@ static inline double majorant(double nu, double vmax, double gcut) {
   return pow(gcut, nu);
 }
 
+/* The loop's local copy of the generator state and the shared one: `give`
+ * before anything out of line draws from the shared generator, `take`
+ * after (no-ops when the loop draws from the shared one itself). */
+static inline __attribute__((always_inline)) void rng_give(gsl_rng *shared, gsl_rng *r) {
+  if (r != shared) *(dsmc_xoshiro_state *)shared->state = *(dsmc_xoshiro_state *)r->state;
+}
+static inline __attribute__((always_inline)) void rng_take(gsl_rng *shared, gsl_rng *r) {
+  if (r != shared) *(dsmc_xoshiro_state *)r->state = *(dsmc_xoshiro_state *)shared->state;
+}
+
 /* The candidate loop of the Kac/Bird process, exact in continuous time.
  * Candidates form a Poisson process of rate N M / 2 (M = majorant of
  * g^nu); each is a uniform distinct pair, accepted with g^nu / M.  Time is
@@ -49,7 +59,14 @@ static inline double majorant(double nu, double vmax, double gcut) {
 static inline __attribute__((always_inline)) int
 collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const double sigma,
                  const double gcut, const double beta_sigma, dsmc_lazy *lz, const int lazy) {
-  gsl_rng *r = job->rng;
+  /* the generator's state in a local (registers): read through job->rng it
+   * is reloaded and stored at every draw, a third of the loop's
+   * instructions; it goes back to job->rng around the out-of-line GSL
+   * draws and at the end, so the stream is the same draw for draw */
+  gsl_rng *const shared = job->rng;
+  dsmc_xoshiro_state xs = *(dsmc_xoshiro_state *)shared->state;
+  gsl_rng local = {.type = shared->type, .state = &xs};
+  gsl_rng *r = lazy ? shared : &local;
   double *restrict v = job->v;
   const size_t n = job->n;
   const double p = job->p;
@@ -93,6 +110,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
       if (isinf(remaining)) {
         if (lazy) dsmc__lazy_hot_store(lz, &h);
+        rng_give(shared, r);
         return DSMC_ENUMERIC;
       }
       tau = tau_max;
@@ -105,7 +123,12 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       w = remaining;
       last_window = 1;
     }
-    uint64_t K = lazy ? UINT64_MAX : gsl_ran_poisson(r, rate * w);
+    uint64_t K = UINT64_MAX;
+    if (!lazy) {
+      rng_give(shared, r);
+      K = gsl_ran_poisson(shared, rate * w);
+      rng_take(shared, r);
+    }
     uint64_t k = 0;
     int stop = 0;
     double tw = 0, gap = 1 / rate; /* lazy: the current candidate's time in the window */
@@ -176,13 +199,20 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     }
     ncand += k;
     if (stop) { /* also for k == K: see dsmc__time_of_kth (clock bias otherwise) */
-      tau += lazy ? tw : dsmc__time_of_kth(r, k, K, w);
+      if (lazy) {
+        tau += tw;
+      } else {
+        rng_give(shared, r);
+        tau += dsmc__time_of_kth(shared, k, K, w);
+        rng_take(shared, r);
+      }
     } else {
       tau += w;
       if (last_window) tau = tau_max; /* exact end, no rounding drift */
     }
   }
   if (lazy) dsmc__lazy_hot_store(lz, &h);
+  rng_give(shared, r);
   job->tau = tau;
   job->ncoll = t.ncoll;
   job->ncand += ncand;

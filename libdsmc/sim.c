@@ -26,11 +26,11 @@ double dsmc__log_add(double a, double b) {
 static int needs_normalise(const dsmc_sim *sim) {
   double low = sim->kinfo.nu > 0 ? 0.8 : sim->kinfo.nu < 0 ? 0.95 : 1e-6;
   /* nu > 0, uniform loop: vmax only grows between passes, and a stale record
-   * lowers the acceptance; a pass every 8 batches costs ~2% and keeps it
+   * lowers the acceptance; a pass every 8 batches of N/2 collisions costs ~2% and keeps it
    * fresh.  Speed classes need no vmax (and each pass costs a rebuild). */
   int every = sim->kinfo.nu > 0 && sim->pairsel.kind != DSMC_PAIRSEL_SPEEDCLASS ? 8 : 64;
   const dsmc_store *st = &sim->store;
-  return st->dirty || st->u2 < low * 0.5 * sim->d || st->since_normalise >= every;
+  return st->dirty || st->u2 < low * 0.5 * sim->d || dsmc__store_batches_since(st) >= every;
 }
 
 /* One collision batch: at most `max_coll` collisions and `dt_phys` of
@@ -160,7 +160,7 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC, "kernel '%s' failed (status %d)",
                       sim->kernel->name, st);
   store->vmax = job.vmax;
-  store->since_normalise++;
+  dsmc__store_batch_done(store, job.ncoll);
   double du2 = 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
   store->u2 -= du2;
   sim->ncoll += (double)job.ncoll;

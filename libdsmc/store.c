@@ -24,7 +24,12 @@ static inline __attribute__((always_inline)) double normalise_d(dsmc_store *s, c
   const size_t n = s->n;
   double *restrict v = s->v;
   double sum[DSMC_MAX_DIM] = {0}, sumsq = 0, vmax2 = 0;
+  /* the inner loops unrolled for the constant d: left as loops (GCC -O2
+   * did), a pass took ~70 instructions per particle at d = 3, and `dsmc run`
+   * (a pass every 8 batches, a batch per observation) spent a quarter of its
+   * time here */
   for (size_t i = 0; i < n; i++)
+#pragma GCC unroll 4
     for (int k = 0; k < d; k++) {
       double x = v[i * d + k];
       sum[k] += x;
@@ -40,6 +45,7 @@ static inline __attribute__((always_inline)) double normalise_d(dsmc_store *s, c
   double f = sqrt(0.5 * d / v2); /* internal <v^2> = d/2, i.e. v0 = 1 */
   for (size_t i = 0; i < n; i++) {
     double s2 = 0;
+#pragma GCC unroll 4
     for (int k = 0; k < d; k++) {
       double x = (v[i * d + k] - sum[k]) * f;
       v[i * d + k] = x;
@@ -66,6 +72,18 @@ double dsmc__store_normalise(dsmc_store *s) {
   s->vmax = vmax;
   return vmax;
 }
+
+enum { BATCH_PARTS = 16 };
+
+void dsmc__store_batch_done(dsmc_store *s, uint64_t ncoll) {
+  uint64_t half = s->n / 2 > 0 ? s->n / 2 : 1;
+  uint64_t parts = (ncoll * BATCH_PARTS + half - 1) / half; /* rounded up */
+  if (parts < 1) parts = 1;
+  if (parts > BATCH_PARTS) parts = BATCH_PARTS; /* a longer batch still counts one */
+  s->since_normalise += (int)parts;
+}
+
+int dsmc__store_batches_since(const dsmc_store *s) { return s->since_normalise / BATCH_PARTS; }
 
 /* From the tracked energy: no pass.  A gas brought to rest (N = 2, d = 1,
  * alpha = 0) can track a rounding-small negative u2: that is v0 = 0. */

@@ -16,7 +16,8 @@ typedef struct dsmc_store {
   double u2;           /* internal <v^2>, tracked exactly: collisions lower it by
                         * 2pq (g.n)^2 / N, forcings report their change */
   double vmax;         /* upper bound of internal max |v_i| */
-  int since_normalise; /* collision batches since the last full pass */
+  int since_normalise; /* collisions since the last full pass, in sixteenths of a
+                        * batch of N/2 (dsmc__store_batch_done) */
   int dirty;           /* a forcing or the host changed v: normalise before colliding */
   uint64_t epoch;      /* counts normalisations: state kept about v is stale when it moves */
 } dsmc_store;
@@ -29,6 +30,15 @@ void dsmc__store_free(dsmc_store *s);
  * the scale into log_scale; sets and returns max |v| (0 for a gas at rest,
  * NaN for non-finite velocities). */
 double dsmc__store_normalise(dsmc_store *s);
+
+/* Books a collision batch of ncoll collisions: the pass frequency follows the
+ * collisions, not the batches, so a run that observes often (a batch per
+ * observation) does not pay a pass per few observations.  A batch counts
+ * at least one sixteenth. */
+void dsmc__store_batch_done(dsmc_store *s, uint64_t ncoll);
+
+/* Batches of N/2 collisions (a fraction rounded down) since the last pass. */
+int dsmc__store_batches_since(const dsmc_store *s);
 
 /* The internal thermal speed sqrt(2 <v^2> / d) as the velocities are now,
  * from the tracked u2 (O(1): whoever changes v keeps u2 up to date). */
