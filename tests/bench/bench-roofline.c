@@ -1,7 +1,7 @@
 /* The floor of an exact hard-sphere collision on this machine: what the
  * memory traffic alone costs, set against the library's loop (d = 3,
  * elastic, one core, CPU time of the process).
- *   usage: bench-roofline [max_N] [reps] [nothp]   (built by `make bench`)
+ *   usage: bench-roofline [max_N] [reps] [thp|nothp] [min_N]   (built by `make bench`)
  * Rows of the table, per N (TSV, min and max over reps, CPU ns):
  *   pair_rw R   a uniform random pair of rows read and written (their
  *               velocities swapped), drawn R ahead with both rows
@@ -194,7 +194,8 @@ int main(int argc, char **argv) {
   static const unsigned rings[] = {8, 16, 32, 64, 128};
   gsl_rng *r = dsmc_rng_stream(42, 0);
   printf("N\tmode\tring\tns_min\tns_max\textra\tchecksum\n");
-  for (double nd = 1e3; nd <= max_n * 1.01; nd *= 10) {
+  double min_n = argc > 4 ? atof(argv[4]) : 1e3;
+  for (double nd = min_n; nd <= max_n * 1.01; nd *= 10) {
     size_t n = (size_t)nd;
     double *v = dsmc__bigalloc(n * D * sizeof *v);
     unsigned char *tag = dsmc__bigalloc(n);
