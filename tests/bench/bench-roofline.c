@@ -13,10 +13,17 @@
  *               nothing written (the loop pays 1/acceptance - 1 of them);
  *   tag1 R      a candidate tested on two random bytes (one per particle)
  *               instead of its rows: what a one-byte speed bound would pay;
+ *   thin_swap   candidates thinned with the loop's branch against 2 vmax
+ *               (acceptance ~0.18), accepted ones swap their rows: CPU ns
+ *               per accepted pair, acceptance in `extra` (the branch's
+ *               mispredictions, set against the branch-free reject);
  *   loop        the library's loop through the public API: CPU ns per
  *               accepted collision, acceptance in `extra`;
  *   model       pair_kick + (1/acceptance - 1) reject 32: the loop's cost if
- *               nothing but this traffic and the kick cost.
+ *               nothing but this traffic and the kick cost (extra: pair_kick
+ *               / loop, the share of the loop the floor is);
+ *   model_branch  thin_swap + pair_kick - pair_rw: the same with the accept
+ *               branch (extra: model_branch / loop).
  * Same generator (xoshiro256++ through dsmc-sdk.h) and row layout (n x 3
  * doubles, allocated by the library's dsmc__bigalloc, so on 2 MiB pages
  * where the kernel gives them; `nothp` turns THP off for the process).
@@ -104,16 +111,27 @@ static inline __attribute__((always_inline)) double pass(gsl_rng *r, double *v,
         g[c] = v1[c] - v2[c];
         g2 += g[c] * g[c];
       }
-      acc += dsmc_sample_kick(r, D, 1.0, 0.5, g, g2, dv);
+      acc += dsmc_sample_kick(r, D, 1.0, 1.0, g, g2, dv); /* p = (1 + alpha) / 2 = 1: elastic */
       dsmc_apply_kick(v1, v2, dv, D);
     } else if (mode == 2) {
       double g2 = 0;
       for (int c = 0; c < D; c++) g2 += (v1[c] - v2[c]) * (v1[c] - v2[c]);
       double u = dsmc_rng_u01(r);
       hits += u * u * M2 < g2; /* branch-free: the bare traffic, no mispredictions */
-    } else {
+    } else if (mode == 3) {
       double u = dsmc_rng_u01(r);
       hits += u * 510 < (double)tag[i] + (double)tag[j];
+    } else { /* thinning with the loop's branch: accepted pairs swap their rows */
+      double g2 = 0;
+      for (int c = 0; c < D; c++) g2 += (v1[c] - v2[c]) * (v1[c] - v2[c]);
+      double u = dsmc_rng_u01(r);
+      if (u * u * M2 >= g2) continue;
+      hits++;
+      for (int c = 0; c < D; c++) {
+        double x = v1[c];
+        v1[c] = v2[c];
+        v2[c] = x;
+      }
     }
   }
   return acc + (double)hits;
@@ -139,6 +157,21 @@ static double raw(const char *name, unsigned R, double *v, unsigned char *tag, s
   }
   printf("%.0e\t%s\t%u\t%.2f\t%.2f\t-\t%.6g\n", (double)n, name, R, lo, hi,
          sum + checksum(v, n));
+  return lo;
+}
+
+/* thin_swap: per accepted pair, from the pass's count of accepted ones. */
+static double thin(double *v, unsigned char *tag, size_t n, uint64_t ops, int reps, gsl_rng *r) {
+  double lo = INFINITY, hi = 0, acc = 0;
+  for (int rep = 0; rep < reps; rep++) {
+    double t0 = cpu_now();
+    double hits = pass(r, v, tag, n, ops, 4, 32);
+    double ns = 1e9 * (cpu_now() - t0) / hits;
+    lo = ns < lo ? ns : lo;
+    hi = ns > hi ? ns : hi;
+    acc = hits / (double)ops;
+  }
+  printf("%.0e\tthin_swap\t32\t%.2f\t%.2f\t%.4f\t%.6g\n", (double)n, lo, hi, acc, checksum(v, n));
   return lo;
 }
 
@@ -206,21 +239,28 @@ int main(int argc, char **argv) {
     for (size_t i = 0; i < n * D; i++) v[i] = gsl_ran_gaussian_ziggurat(r, 1 / sqrt(2.0));
     for (size_t i = 0; i < n; i++) tag[i] = (unsigned char)dsmc_rng_index(r, 256);
     uint64_t ops = 4000000;
-    double rej32 = 0;
-    for (size_t k = 0; k < sizeof rings / sizeof *rings; k++)
-      raw("pair_rw", rings[k], v, tag, n, ops, 0, reps, r);
+    double rej32 = 0, rw32 = 0;
+    for (size_t k = 0; k < sizeof rings / sizeof *rings; k++) {
+      double ns = raw("pair_rw", rings[k], v, tag, n, ops, 0, reps, r);
+      if (rings[k] == 32) rw32 = ns;
+    }
     double kick = raw("pair_kick", 32, v, tag, n, ops, 1, reps, r);
     for (size_t k = 0; k < sizeof rings / sizeof *rings; k++) {
       double ns = raw("reject", rings[k], v, tag, n, ops, 2, reps, r);
       if (rings[k] == 32) rej32 = ns;
     }
     raw("tag1", 32, v, tag, n, ops, 3, reps, r);
+    double swap = thin(v, tag, n, ops, reps, r);
     free(v);
     free(tag);
     double loop_ns, a = loop(n, ops, reps, &loop_ns);
     /* extra: the share of the loop's cost that the floor (pair_kick) is */
     double model = kick + (1 / a - 1) * rej32;
     printf("%.0e\tmodel\t32\t%.2f\t%.2f\t%.3f\t-\n", (double)n, model, model, kick / loop_ns);
+    /* with the branch: thin_swap plus what the kick adds to a swap */
+    double model_b = swap + kick - rw32;
+    printf("%.0e\tmodel_branch\t32\t%.2f\t%.2f\t%.3f\t-\n", (double)n, model_b, model_b,
+           model_b / loop_ns);
   }
   gsl_rng_free(r);
   return 0;
