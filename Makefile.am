@@ -153,7 +153,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
-	tests/test-forcing-splitting tests/test-forcing-exact-flows
+	tests/test-forcing-splitting tests/test-forcing-exact-flows tests/test-forcing-lazy-pairs
 # tests/test-ensemble.sh runs the campaign checker tests/ensemble-coverage
 check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
 tests_test_threads_LDADD = $(LDADD) -lpthread
@@ -165,12 +165,13 @@ PAIRSEL_SOURCES = libdsmc/pairsel.c libdsmc/pairsel-speedclass.c libdsmc/collide
 tests_test_pairsel_SOURCES = tests/test-pairsel.c $(PAIRSEL_SOURCES)
 # the lazy flow's deviates are internal too
 tests_test_forcing_exact_flows_SOURCES = tests/test-forcing-exact-flows.c libdsmc/lazy-forcing.c
+tests_test_forcing_lazy_pairs_SOURCES = tests/test-forcing-lazy-pairs.c libdsmc/lazy-forcing.c
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh tests/test-resume.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh tests/test-figures.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh tests/test-resume.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh tests/test-figures.sh
 noinst_HEADERS = tests/cauchy-1d.h tests/tap.h tests/testutil.h tests/test-forcing-util.h
 
 # Test plugins: broken on purpose (loader tests) or instrumented.
@@ -237,12 +238,14 @@ endif
 
 # ---- benchmarks (make bench; not part of check) ----
 EXTRA_PROGRAMS = examples/benchmarks/cauchy-quantiles tests/bench/bench-forced \
-	tests/bench/bench-kernels tests/bench/bench-pairsel
+	tests/bench/bench-kernels tests/bench/bench-pairsel tests/bench/bench-roofline
 examples_benchmarks_cauchy_quantiles_SOURCES = examples/benchmarks/cauchy-quantiles.c
 tests_bench_bench_forced_SOURCES = tests/bench/bench-forced.c
 tests_bench_bench_kernels_SOURCES = tests/bench/bench-kernels.c
 tests_bench_bench_pairsel_SOURCES = tests/bench/bench-pairsel.c
-bench: tests/bench/bench-kernels$(EXEEXT) $(BUILTIN_PLUGINS)
+# the library's own allocator (its symbols are not exported), for the same pages
+tests_bench_bench_roofline_SOURCES = tests/bench/bench-roofline.c libdsmc/bigalloc.c
+bench: tests/bench/bench-kernels$(EXEEXT) tests/bench/bench-roofline$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES += $(EXTRA_PROGRAMS) python/dsmc/_config.py
 .PHONY: bench

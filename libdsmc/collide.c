@@ -26,6 +26,16 @@ static inline double majorant(double nu, double vmax, double gcut) {
   return pow(gcut, nu);
 }
 
+/* The loop's local copy of the generator state and the shared one: `give`
+ * before anything out of line draws from the shared generator, `take`
+ * after (no-ops when the loop draws from the shared one itself). */
+static inline __attribute__((always_inline)) void rng_give(gsl_rng *shared, gsl_rng *r) {
+  if (r != shared) *(dsmc_xoshiro_state *)shared->state = *(dsmc_xoshiro_state *)r->state;
+}
+static inline __attribute__((always_inline)) void rng_take(gsl_rng *shared, gsl_rng *r) {
+  if (r != shared) *(dsmc_xoshiro_state *)r->state = *(dsmc_xoshiro_state *)shared->state;
+}
+
 /* The candidate loop of the Kac/Bird process, exact in continuous time.
  * Candidates form a Poisson process of rate N M / 2 (M = majorant of
  * g^nu); each is a uniform distinct pair, accepted with g^nu / M.  Time is
@@ -41,15 +51,23 @@ static inline double majorant(double nu, double vmax, double gcut) {
  * window's candidates come one exponential gap after the other instead of
  * as a Poisson count, and both rows are brought up to that time before they
  * are read.  For nu > 0 the majorant covers vmax + margin, the drift an
- * untouched particle may have had since its last touch (kept by sweeps), and
- * a candidate is first thinned against a bound of its own rate from the
- * stale rows (dsmc__lazy_pair_bound): accepted with B / M, it is then
- * touched and tested against B, so its acceptance is g^nu / M as it must
- * be, and most rejections need no touch. */
+ * untouched particle may have had since its last touch (kept by sweeps).
+ * For nu != 0 a candidate is first thinned against a bound B of its own
+ * rate from the stale rows (dsmc__lazy_pair_bound; for nu < 0 from
+ * dsmc__lazy_pair_g_below): accepted with B / M, it is then touched and
+ * tested against B, so its acceptance is g^nu / M as it must be, and most
+ * rejections need no touch. */
 static inline __attribute__((always_inline)) int
 collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const double sigma,
                  const double gcut, const double beta_sigma, dsmc_lazy *lz, const int lazy) {
-  gsl_rng *r = job->rng;
+  /* the generator's state in a local (registers): read through job->rng it
+   * is reloaded and stored at every draw, a third of the loop's
+   * instructions; it goes back to job->rng around the out-of-line GSL
+   * draws and at the end, so the stream is the same draw for draw */
+  gsl_rng *const shared = job->rng;
+  dsmc_xoshiro_state xs = *(dsmc_xoshiro_state *)shared->state;
+  gsl_rng local = {.type = shared->type, .state = &xs};
+  gsl_rng *r = lazy ? shared : &local;
   double *restrict v = job->v;
   const size_t n = job->n;
   const double p = job->p;
@@ -93,6 +111,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
       if (isinf(remaining)) {
         if (lazy) dsmc__lazy_hot_store(lz, &h);
+        rng_give(shared, r);
         return DSMC_ENUMERIC;
       }
       tau = tau_max;
@@ -105,7 +124,12 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       w = remaining;
       last_window = 1;
     }
-    uint64_t K = lazy ? UINT64_MAX : gsl_ran_poisson(r, rate * w);
+    uint64_t K = UINT64_MAX;
+    if (!lazy) {
+      rng_give(shared, r);
+      K = gsl_ran_poisson(shared, rate * w);
+      rng_take(shared, r);
+    }
     uint64_t k = 0;
     int stop = 0;
     double tw = 0, gap = 1 / rate; /* lazy: the current candidate's time in the window */
@@ -135,6 +159,13 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
           if (B < M) {
             if (dsmc_rng_u01(r) * M >= B) continue;
             Mc = B;
+          }
+        } else if (nu < 0) { /* likewise, with B = gl^nu unless the drift may reach the cut */
+          double gl = dsmc__lazy_pair_g_below(&h, v1, v2, i, j, d, now);
+          if (gl > gcut_v) {
+            double uM = dsmc_rng_u01(r) * M; /* reject if uM >= gl^nu (no division for nu = -2) */
+            if (nu == -2 ? uM * gl * gl >= 1 : uM >= pow(gl, nu)) continue;
+            Mc = pow_g(gl * gl, nu);
           }
         }
         dsmc__lazy_touch(&h, v1, i, d, now);
@@ -176,13 +207,20 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     }
     ncand += k;
     if (stop) { /* also for k == K: see dsmc__time_of_kth (clock bias otherwise) */
-      tau += lazy ? tw : dsmc__time_of_kth(r, k, K, w);
+      if (lazy) {
+        tau += tw;
+      } else {
+        rng_give(shared, r);
+        tau += dsmc__time_of_kth(shared, k, K, w);
+        rng_take(shared, r);
+      }
     } else {
       tau += w;
       if (last_window) tau = tau_max; /* exact end, no rounding drift */
     }
   }
   if (lazy) dsmc__lazy_hot_store(lz, &h);
+  rng_give(shared, r);
   job->tau = tau;
   job->ncoll = t.ncoll;
   job->ncand += ncand;
@@ -201,6 +239,7 @@ static __attribute__((noinline)) int collide_lazy(dsmc_collide_job *job, const d
     return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma, lz, 1);
   DSMC_LAZY_(3, 0.0, 0.0) DSMC_LAZY_(2, 0.0, 0.0) DSMC_LAZY_(1, 0.0, 0.0)
   DSMC_LAZY_(3, 1.0, 1.0) DSMC_LAZY_(2, 1.0, 1.0)
+  DSMC_LAZY_(2, -2.0, 1.0) /* the seed's Fig. 2 (white noise at its threshold) */
 #undef DSMC_LAZY_
   if (job->dim == 1) return collide_powerlaw(job, 1, nu, 0.0, gcut, beta_sigma, lz, 1);
   return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma, lz, 1);

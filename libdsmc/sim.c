@@ -35,11 +35,11 @@ static int needs_normalise(const dsmc_sim *sim) {
                            NULL, NULL) == DSMC_PAIRSEL_CELLS)
     low = DSMC_CELLS_RENORMALISE;
   /* nu > 0, uniform loop: vmax only grows between passes, and a stale record
-   * lowers the acceptance; a pass every 8 batches costs ~2% and keeps it
+   * lowers the acceptance; a pass every 8 batches of N/2 collisions costs ~2% and keeps it
    * fresh.  Speed classes need no vmax (and each pass costs a rebuild). */
   int every = sim->kinfo.nu > 0 && sim->pairsel.kind != DSMC_PAIRSEL_SPEEDCLASS ? 8 : 64;
   const dsmc_store *st = &sim->store;
-  return st->dirty || st->u2 < low * 0.5 * sim->d || st->since_normalise >= every;
+  return st->dirty || st->u2 < low * 0.5 * sim->d || dsmc__store_batches_since(st) >= every;
 }
 
 /* One collision batch: at most `max_coll` collisions and `dt_phys` of
@@ -150,7 +150,12 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   int st = 0;
   if (sim->kernel->collide)
     st = sim->kernel->collide(sim->kernel_state, &job);
-  else if (lz->active) /* the exact Brownian flow touches each candidate's rows */
+  else if (lz->active)
+    /* the exact Brownian flow: the uniform loop, whose bounds hold for the
+     * drifting rows (margin and sweeps; stale-row pair bounds).  The cells
+     * and speed classes file particles by their stale rows, and their
+     * bounds cannot follow the drift at a useful cost (doc/design.md, "Why
+     * the cells and the speed classes are not used under a lazy flow") */
     st = dsmc__collide_powerlaw(&job, &sim->kinfo, sim->beta_sigma, lz);
   else {
     /* the library's loop: the fastest exact pair selection for the kernel;
@@ -169,7 +174,7 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC, "kernel '%s' failed (status %d)",
                       sim->kernel->name, st);
   store->vmax = job.vmax;
-  store->since_normalise++;
+  dsmc__store_batch_done(store, job.ncoll);
   double du2 = 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
   store->u2 -= du2;
   sim->ncoll += (double)job.ncoll;
