@@ -25,6 +25,15 @@ double dsmc__log_add(double a, double b) {
  * remove the rounding drift of the total momentum. */
 static int needs_normalise(const dsmc_sim *sim) {
   double low = sim->kinfo.nu > 0 ? 0.8 : sim->kinfo.nu < 0 ? 0.95 : 1e-6;
+  /* the velocity cells' deepest bound holds while v0 >= 0.9 v0 at their
+   * build (pairsel-cells.h: gcut_lo), i.e. down to 81 % of the energy, and
+   * each renormalisation rebuilds them: renormalise at 82 % (doc/design.md).
+   * Decided from the scene, not from the state built so far, so that a
+   * restored snapshot (which has none yet) renormalises as the saved sim */
+  if (!sim->kernel->collide && !sim->lazy.active && sim->pairsel.fallback != DSMC_CELLS_NO_MEMORY &&
+      dsmc__pairsel_choose(sim->d, sim->n, sim->kinfo.nu, sim->kinfo.gcut, sim->pairsel.max_bytes,
+                           NULL, NULL) == DSMC_PAIRSEL_CELLS)
+    low = DSMC_CELLS_RENORMALISE;
   /* nu > 0, uniform loop: vmax only grows between passes, and a stale record
    * lowers the acceptance; a pass every 8 batches of N/2 collisions costs ~2% and keeps it
    * fresh.  Speed classes need no vmax (and each pass costs a rebuild). */
@@ -534,6 +543,7 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   if ((st = dsmc_scene_format(sc, &sim->scene_text)))
     return dsmc__fail(sim->err, st, "cannot keep the scene's text for snapshots and run records");
   sim->dt = sim->plan.dt;
+  sim->pairsel.max_bytes = sim->plan.cell_memory;
   sim->dt_collisions = sim->plan.dt_collisions;
   if (dsmc__store_init(&sim->store, sim->d, sim->n))
     return dsmc__fail(sim->err, DSMC_ENOMEM, "cannot allocate %zu particles in d = %d", sim->n,
@@ -654,5 +664,12 @@ int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *out, size_t size) {
   w.over_bound += sim->lazy.over_bound; /* the lazy flow's margin (flows.c) */
   w.flow_touches = sim->lazy.touches;
   w.flow_flushes = sim->lazy.flushes;
+  const dsmc_pairsel *ps = &sim->pairsel;
+  w.cell_fallbacks = ps->fallback_batches;
+  w.cell_fallback = ps->fallback;
+  w.cell_builds = ps->cell_builds;
+  int cells = ps->kind == DSMC_PAIRSEL_CELLS && ps->cells.n;
+  w.cell_updates = ps->cell_updates + (cells ? ps->cells.updates : 0);
+  w.cell_bytes = cells ? (uint64_t)ps->cells.bytes : 0;
   return dsmc__copy_out(out, size, &w, sizeof w);
 }
