@@ -100,7 +100,7 @@ class dsmc_model(Structure):
 
 # ---- status codes and enums ------------------------------------------------
 OK, EINVAL, ENOMEM, ESCENE, ERANGE, ENOPLUGIN, EABI, EIO, ENUMERIC, EVERSION, \
-    EUNSTABLE = 0, -1, -2, -3, -4, -5, -6, -7, -8, -9, -10
+    EUNSTABLE, EINTERRUPTED = 0, -1, -2, -3, -4, -5, -6, -7, -8, -9, -10, -11
 STABILITY_VERDICTS = {0: "undetermined", 1: "steady", 2: "cooling", 3: "heating"}
 THEORY_METHODS = {0: "zero", 1: "closed form", 2: "Gauss sum", 3: "GSL 2F1",
                   4: "quadrature"}
@@ -117,6 +117,13 @@ P = c_void_p  # opaque handles (dsmc_scene *, dsmc_sim *, dsmc_hist *)
 d, i, z, s = c_double, c_int, c_size_t, c_char_p
 pd = POINTER(c_double)
 PROGRESS_FN = ctypes.CFUNCTYPE(None, c_double, POINTER(dsmc_state), c_void_p)
+
+
+class dsmc_run_options(Structure):
+    # stop: const volatile sig_atomic_t *, an int on the platforms libdsmc builds on
+    _fields_ = [("struct_size", c_size_t), ("progress", PROGRESS_FN), ("user_data", c_void_p),
+                ("stop", POINTER(c_int)), ("force", c_int), ("command", c_char_p)]
+
 
 _PROTOTYPES = {
     # name: (restype, argtypes)
@@ -160,6 +167,7 @@ _PROTOTYPES = {
     "dsmc_hist_bin": (i, [P, z, pd, pd, pd, pd, pd]),
     "dsmc_hist_snapshots": (d, [P]),
     "dsmc_sim_run": (i, [P, s, PROGRESS_FN, c_void_p]),
+    "dsmc_sim_run_with": (i, [P, s, POINTER(dsmc_run_options)]),
     "dsmc_plugins_list": (i, [c_void_p]),
     "dsmc_plugin_help": (i, [s, c_void_p, ctypes.c_char_p, z]),
     "dsmc_sim_stability_sized": (i, [P, POINTER(dsmc_stability), z]),
@@ -193,7 +201,8 @@ _PROTOTYPES = {
 # Functions that a newer libdsmc has and an older one of the same major
 # version lacks: bound if present (see has() and need()).
 _OPTIONAL = {"dsmc_sim_scaled_velocities", "dsmc_scene_format", "dsmc_scene_kernel_info_sized",
-             "dsmc_sim_kernel_info_sized", "dsmc_sim_snapshot", "dsmc_sim_restore"}
+             "dsmc_sim_kernel_info_sized", "dsmc_sim_snapshot", "dsmc_sim_restore",
+             "dsmc_sim_run_with"}
 
 for _name, (_res, _args) in _PROTOTYPES.items():
     try:

@@ -71,9 +71,15 @@ class UnstableError(DsmcError):
     status = _capi.EUNSTABLE
 
 
+class Interrupted(DsmcError):
+    """A run stopped before its end (the rows so far are written, run.tsv
+    says "interrupted")."""
+    status = _capi.EINTERRUPTED
+
+
 _BY_STATUS = {c.status: c for c in (InvalidArgument, OutOfMemory, SceneError, RangeError,
                                     PluginError, ABIError, FileError, NumericError,
-                                    VersionError, UnstableError)}
+                                    VersionError, UnstableError, Interrupted)}
 _SCENE = {_capi.ERANGE: SceneRangeError, _capi.EINVAL: SceneInvalidError}
 
 

@@ -174,6 +174,12 @@ class Histogram(Handle):
         return cols
 
 
+
+def _run_stopped_ok(status, raised):
+    """A run stopped because the progress callback raised is not an error of
+    its own: the callback's exception is what the caller gets."""
+    return 0 if status == _capi.EINTERRUPTED and raised else status
+
 class Sim(Handle):
     """A simulation created from a scene (a dsmc.Scene, a dict of sections
     or a scene file path).  The scene may be closed afterwards.  Use as a
@@ -241,9 +247,14 @@ class Sim(Handle):
     def run(self, outdir, progress=None):
         """Runs the scene's [run] and [observe] sections, writing the TSV files
         into outdir.  progress(fraction, state) is called after each
-        observation; an exception it raises is re-raised when the run ends
-        (the C run cannot be interrupted from the callback)."""
+        observation.  An exception it raises (KeyboardInterrupt from Ctrl-C
+        included: Python handles signals while the callback runs) stops the
+        run at its next collision batch or splitting step, with the rows so
+        far written and status "interrupted" in run.tsv, and is then re-raised.
+        With a libdsmc older than dsmc_sim_run_with the run goes on to its end
+        and the exception is raised after it."""
         raised = []
+        stop = ctypes.c_int(0)
 
         def trampoline(fraction, st, user_data):
             if raised:
@@ -252,13 +263,21 @@ class Sim(Handle):
                 progress(fraction, State._from_c(st.contents))
             except BaseException as e:  # never let an exception cross into C
                 raised.append(e)
+                stop.value = 1
 
         if progress is not None and not callable(progress):
             raise TypeError("progress must be callable")
         cb = _capi.PROGRESS_FN(trampoline) if progress else _capi.PROGRESS_FN()
         path = _capi.cstr(os.fspath(outdir) if isinstance(outdir, os.PathLike) else outdir,
                           "outdir")
-        self._call("run", lib.dsmc_sim_run, path, cb, None)
+        if _capi.has("dsmc_sim_run_with"):
+            opts = _capi.dsmc_run_options(struct_size=ctypes.sizeof(_capi.dsmc_run_options),
+                                          progress=cb, stop=ctypes.pointer(stop))
+            h = self._handle()
+            self._msg.call("run", lambda: _run_stopped_ok(
+                lib.dsmc_sim_run_with(h, path, ctypes.byref(opts)), raised))
+        else:
+            self._call("run", lib.dsmc_sim_run, path, cb, None)
         if raised:
             raise raised[0]
         return self.state

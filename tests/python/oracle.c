@@ -39,6 +39,10 @@ static void layout(void) {
   FIELD(dsmc_theory_root, s); FIELD(dsmc_theory_root, a); FIELD(dsmc_theory_root, residual);
   FIELD(dsmc_theory_root, lo); FIELD(dsmc_theory_root, hi);
   FIELD(dsmc_theory_root, evaluations); FIELD(dsmc_theory_root, why);
+  printf("\ndsmc_run_options %zu", sizeof(dsmc_run_options));
+  FIELD(dsmc_run_options, struct_size); FIELD(dsmc_run_options, progress);
+  FIELD(dsmc_run_options, user_data); FIELD(dsmc_run_options, stop);
+  FIELD(dsmc_run_options, force); FIELD(dsmc_run_options, command);
   printf("\ndsmc_theory_maxwell %zu", sizeof(dsmc_theory_maxwell));
   FIELD(dsmc_theory_maxwell, lambda2); FIELD(dsmc_theory_maxwell, A);
   FIELD(dsmc_theory_maxwell, B); FIELD(dsmc_theory_maxwell, R_wn);

@@ -4,7 +4,9 @@ that prints the struct layouts and theory values (tests/python/oracle.c)."""
 import ctypes
 import math
 import os
+import signal
 import tempfile
+import time
 import unittest
 
 import numpy as np
@@ -32,7 +34,8 @@ class StructLayout(unittest.TestCase):
             seen.add(name)
         # dsmc_model only in headers that have the kernel info
         self.assertLessEqual({"dsmc_state", "dsmc_work", "dsmc_stability", "dsmc_theory_tail",
-                              "dsmc_theory_root", "dsmc_theory_maxwell"}, seen)
+                              "dsmc_theory_root", "dsmc_theory_maxwell", "dsmc_run_options"},
+                             seen)
         self.assertEqual("dsmc_model" in seen, _capi.has("dsmc_sim_kernel_info_sized"))
 
 
@@ -124,6 +127,51 @@ class DriverAgreement(unittest.TestCase):
                 self.assertIn(col, ch)
                 self.assertEqual([r[ch.index(col)] for r in crows],
                                  [r[ph.index(col)] for r in prows], name + " column " + col)
+
+    def interrupted_run(self, name, raise_at):
+        """Sim.run whose progress callback raises at observation raise_at
+        (1-based): returns (the exception, rows written, run.tsv)."""
+        out = os.path.join(self.tmp.name, name)
+        seen = []
+
+        def progress(fraction, st):
+            seen.append(fraction)
+            if len(seen) == raise_at:
+                if name == "sigint":  # Ctrl-C: Python's handler raises in the callback
+                    os.kill(os.getpid(), signal.SIGINT)
+                    time.sleep(1)  # the handler runs here at the latest
+                raise ValueError("stop here")
+
+        with dsmc.Sim(dsmc.Scene.from_file(self.scene)) as sim:
+            try:
+                sim.run(out, progress=progress)
+                caught = None
+            except BaseException as e:  # KeyboardInterrupt included
+                caught = e
+        _, rows = common.read_tsv(os.path.join(out, "timeseries.tsv"))
+        with open(os.path.join(out, "run.tsv")) as fh:
+            record = dict(line.rstrip("\n").split("\t", 1) for line in fh if "\t" in line)
+        return caught, seen, rows, record
+
+    def test_an_exception_in_progress_stops_the_run(self):
+        if not _capi.has("dsmc_sim_run_with"):
+            self.skipTest("libdsmc without dsmc_sim_run_with")
+        caught, seen, rows, record = self.interrupted_run("raises", 2)
+        self.assertIsInstance(caught, ValueError)
+        self.assertEqual(seen, [0.25, 0.5])  # no callback after the one that raised
+        self.assertLess(len(rows), 5)  # the full run has t = 0 and 4 observations
+        self.assertTrue(record.get("status", "").startswith("interrupted after"), record)
+        left = [f for f in os.listdir(os.path.join(self.tmp.name, "raises")) if f[0] == "."]
+        self.assertEqual(left, [])  # no temporary left
+
+    def test_ctrl_c_in_a_run_stops_it(self):
+        if not _capi.has("dsmc_sim_run_with"):
+            self.skipTest("libdsmc without dsmc_sim_run_with")
+        caught, seen, rows, record = self.interrupted_run("sigint", 1)
+        self.assertIsInstance(caught, KeyboardInterrupt)
+        self.assertEqual(seen, [0.25])
+        self.assertLess(len(rows), 5)
+        self.assertTrue(record.get("status", "").startswith("interrupted after"), record)
 
     def test_histogram_object_reproduces_driver_histogram(self):
         _, crows = common.read_tsv(os.path.join(self.c_out, "histogram.tsv"))
