@@ -179,6 +179,9 @@ int dsmc__read_whole_file(const char *path, unsigned char **buf, size_t *len, ch
 /* What a run of `length` more (the run's unit) and `rows` more rows costs
  * from the sim's present state (run-cost.c). */
 int dsmc__run_cost_left(const dsmc_sim *sim, double length, double rows, dsmc_run_cost *c);
+/* Free cooling with nu < 0: the physical time from now at which the
+ * collision count diverges (T reaches 0); INFINITY when there is none. */
+double dsmc__collapse_time(const dsmc_sim *sim);
 /* The collision loop the sim runs, and why (run.tsv's pair_selection). */
 void dsmc__pairsel_describe(const dsmc_sim *sim, char *buf, size_t len);
 

@@ -84,21 +84,40 @@ static double rate_at(const dsmc_sim *sim, double log_v0) {
   return sim->beta_sigma * exp(nu * log(gcut) + nu * log_v0) * cut_moment(sim->d, nu, gcut);
 }
 
+/* Free cooling: d ln v0 / d(collisions per particle) = -kappa, the
+ * Maxwellian average of the loss per collision:
+ * kappa = (1 - alpha^2) E[chi^(nu+2)] / (4 d^2 E[chi^nu]) over the relative
+ * speeds chi = g / v0 that collide, i.e. (1 - alpha^2)(d + nu) / (4 d^2)
+ * without a cut-off.  With one (nu < 0) the moments leave out chi < gcut;
+ * for d + nu <= 0 only they are finite (the uncut formula gave kappa <= 0
+ * there, a gas that does not cool, and runs that could never end passed). */
+static double cooling_kappa(const dsmc_sim *sim) {
+  const int d = sim->d;
+  const double nu = sim->kinfo.nu, gcut = sim->kinfo.gcut, loss = 1 - sim->alpha * sim->alpha;
+  if (!(nu < 0 && gcut > 0)) return loss * (d + nu) / (4.0 * d * d);
+  /* cut_moment is in units of gcut^s: E[chi^(nu+2)] / E[chi^nu] = gcut^2 m(nu+2) / m(nu) */
+  return loss * gcut * gcut * cut_moment(d, nu + 2, gcut) / (4.0 * d * d * cut_moment(d, nu, gcut));
+}
+
+/* The physical time from now at which free cooling's collision count
+ * diverges: for nu < 0 the rate grows as v0^nu while v0 falls, and
+ * c(t) = ln(1 + nu kappa f0 t) / (nu kappa) is infinite from
+ * t* = -1 / (nu kappa f0) on; INFINITY when there is no such time (nu >= 0,
+ * forcings, an elastic gas). */
+double dsmc__collapse_time(const dsmc_sim *sim) {
+  double x = sim->kinfo.nu * cooling_kappa(sim);
+  if (sim->nforcings || !(x < 0)) return INFINITY;
+  return -1 / (x * rate_at(sim, dsmc__store_log_v0(&sim->store)));
+}
+
 /* Collisions per particle a run of physical `duration` makes from the
- * present v0 (1 for a new sim).
- * Free cooling: d ln v0 / d(collisions per particle) = -kappa with
- * kappa = (1 - alpha^2)(d + nu) / (4 d^2) (Maxwellian average of the loss
- * per collision), and the rate is f0 v0^nu, so
- * c(t) = ln(1 + nu kappa f0 t) / (nu kappa), infinite when nu kappa f0 t
- * <= -1 (nu < 0: the collision rate diverges at a finite time); the law
- * does not depend on where it starts, so a resumed run uses its present
- * rate.  With forcings v0 is not known in advance: the present rate stands
- * in. */
+ * present v0 (1 for a new sim): with f0 the present rate (f0 v0^nu
+ * later), c(t) above; the law does not depend on where it starts, so a
+ * resumed run uses its present rate.  With forcings v0 is not known in
+ * advance: the present rate stands in. */
 static double collisions_in(const dsmc_sim *sim, double duration) {
   double f0 = rate_at(sim, dsmc__store_log_v0(&sim->store));
-  const double d = sim->d, nu = sim->kinfo.nu;
-  double kappa = (1 - sim->alpha * sim->alpha) * (d + nu) / (4 * d * d);
-  double x = nu * kappa;
+  double x = sim->kinfo.nu * cooling_kappa(sim);
   if (sim->nforcings || x == 0) return f0 * duration;
   double y = x * f0 * duration;
   return y > -1 ? log1p(y) / x : INFINITY;

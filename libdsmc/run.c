@@ -248,6 +248,14 @@ static int check_cost(dsmc_sim *sim, int force, const dsmc_run_cost *cost) {
                       "can be counted (%.3g); make observe.every larger",
                       sim->plan.every, sim->plan.length, cost->rows, DSMC_RUN_MAX_ROWS);
   if (force || sim->plan.force) return 0;
+  double t_star = dsmc__collapse_time(sim);
+  if (!sim->plan.by_collisions && !(cost->collisions < INFINITY) && t_star < INFINITY)
+    return dsmc__fail(sim->err, DSMC_ERANGE,
+                      "refusing run.duration = %g: free cooling with nu = %g < 0 reaches T = 0, "
+                      "with infinitely many collisions, after t = %.3g (the collision rate grows as "
+                      "v0^nu while v0 falls); give a shorter duration or run.collisions instead "
+                      "(run.force = yes runs it anyway, and it cannot end)",
+                      sim->plan.length, sim->kinfo.nu, t_star);
   if (cost->cpu_seconds > DSMC_RUN_MAX_CPU_SECONDS || cost->bytes > DSMC_RUN_MAX_BYTES) {
     char buf[DSMC_ERRLEN];
     dsmc_run_cost_format(cost, buf, sizeof buf);

@@ -74,6 +74,22 @@ check "observe.every = 1e-12 (a TSV of 1e14 bytes) is refused" \
   "refused '$base' run.collisions=10 observe.every=1e-12"
 printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\n[forcing wn]\n[run]\nduration = 1e300\ndt = 0.01\n' >"$tmp/wn300.ini"
 check "duration = 1e300 with wn is refused" "refused '$tmp/wn300.ini'"
+# free cooling at nu < 0 reaches T = 0 in a finite time t* (the rate grows
+# as v0^nu): a duration past it never ends.  d + nu <= 0 once slipped
+# through (a Maxwellian loss with no cut-off, kappa <= 0: "does not cool"),
+# and d = 1, nu = -2 over 100 time units ran for ever (t* = 2.7)
+for dn in "1 -2" "2 -2" "2 -1"; do
+  set -- $dn
+  printf '[system]\ndim = %s\nparticles = 1000\n[kernel custom]\nalpha = 0.5\nnu = %s\nsigma = 1\ngcut = 0.01\n[run]\nduration = 100\n' "$1" "$2" >"$tmp/collapse.ini"
+  timeout 300 $dsmc run "$tmp/collapse.ini" -o "$tmp/never" >"$tmp/out" 2>&1
+  rc=$?
+  show "$tmp/out"
+  check "d = $1, nu = $2 free cooling over 100 time units (past T = 0) is refused, naming run.duration and t*" \
+    "[ $rc -eq 1 ] && grep -q 'refusing run.duration = 100: free cooling with nu = $2 < 0 reaches T = 0' '$tmp/out' && grep -qE 'after t = [0-9.]+' '$tmp/out' && [ ! -e '$tmp/never' ]"
+done
+# the same d = 1 gas runs up to a tenth of its t* (about 2.7)
+timeout 300 $dsmc run "$tmp/collapse.ini" -o "$tmp/short" kernel.nu=-2 system.dim=1 run.duration=0.27 >"$tmp/out" 2>&1
+check "and a duration of a tenth of t* runs (rc 0)" "[ $? -eq 0 ] && [ -s '$tmp/short/timeseries.tsv' ]"
 # a forcing's own work: source makes rate N dt events per sub-step
 printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\nalpha = 0.8\n[forcing source]\nrate = 1e12\n[run]\ncollisions = 2\ndt = 0.01\n' >"$tmp/src.ini"
 check "source rate = 1e12 is refused, its ~1e14 events in the estimate" \
