@@ -3,8 +3,8 @@
 # for the TSVs, figures/ for the PNGs, work/ for the raw runs), never over the
 # tracked doc/ unless OUTDIR is the doc folder itself (then the raw runs go to
 # BUILD_DIR/figures/work).  `make figures` runs it
-# with OUTDIR = BUILD/figures.  About 48 CPU minutes (measured, doc/results.md
-# "CPU used"): fig2 40 (its deep campaign 27 of them; FIG2_DEEP=no in the
+# with OUTDIR = BUILD/figures.  About 69 CPU minutes (measured, doc/results.md
+# "CPU used"): fig2 61 (its deep campaign 48 of them; FIG2_DEEP=no in the
 # environment skips it), replicas 3, source 3, others about 2.  The
 # `dsmc ensemble` campaigns (fig2, hard, source) resume: rerun into the same
 # OUTDIR, finished ones cost nothing, so a stage cut off is continued by
