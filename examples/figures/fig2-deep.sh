@@ -18,12 +18,14 @@
 #   at 12000 it reached only the edge of the filled tail), at N = 12000 and
 #   20000 (~0.3 %).  alpha = 0.8 keeps 24000 time units (its fill front) and
 #   takes its statistics from many replicas: N = 8000 from the rule
-#   N >~ kappa t ln(1/P) / (2 T0) (P = 5e-4 per replica, ~1 % for all 20);
-#   4 replicas at N = 6000 gave a 4.3 % error over c = 5-12.
+#   N >~ kappa t ln(1/P) / (2 T0) (P = 5e-4 per replica); 4 replicas at
+#   N = 6000 gave a 4.3 % error over c = 5-12.  20 replicas were planned;
+#   the campaign was stopped on the clock (a rule fixed before it ran) with
+#   9 finished, and the tracked set is those 9 (a rerun reuses them).
 #   alpha 0.2: N = 8000, 12000 time units, 4 replicas
 #   alpha 0.5: N = 12000, 20000 time units, 6 replicas
-#   alpha 0.8: N = 8000, 24000 time units, 20 replicas
-# About 100 CPU minutes (the cpu_s of set deep in doc/results/fig2-exponents.tsv);
+#   alpha 0.8: N = 8000, 24000 time units, 9 replicas
+# About 77 CPU minutes (the cpu_s of set deep in doc/results/fig2-exponents.tsv);
 # the three ensembles run side by side.  Resumable like every `dsmc ensemble`.
 # Usage: examples/figures/fig2-deep.sh DSMC WORKDIR
 set -e
@@ -32,7 +34,7 @@ W=${2:?usage: fig2-deep.sh path/to/dsmc workdir}
 C=$(dirname "$0")/fig2-campaign.sh
 sh "$C" "$DSMC" "$W" 4 12000 8000 0.05 0.2 & p1=$!
 sh "$C" "$DSMC" "$W" 6 20000 12000 0.05 0.5 & p2=$!
-sh "$C" "$DSMC" "$W" 20 24000 8000 0.05 0.8 & p3=$!
+sh "$C" "$DSMC" "$W" 9 24000 8000 0.05 0.8 & p3=$!
 s=0
 for p in $p1 $p2 $p3; do wait "$p" || s=1; done
 exit $s
