@@ -16,7 +16,7 @@ f = res."/fig2-curves.tsv"
 is(s, a) = strcol("set") eq s && abs(column("alpha") - a) < 1e-9
 scale(a) = a < 0.35 ? 1 : (a < 0.65 ? 1e-2 : 1e-4)
 set multiplot layout 1,2 title "WN at threshold, d = 2, {/Symbol n} = -2, {/Symbol s} = 1, gcut = 0.05 compensated: " . \
-  "N = 6000-12000, 12000-24000 time units (fig2-deep.sh), 4-6 replicas, histogram over the later half"
+  "N = 8000-12000, 12000-24000 time units (fig2-deep.sh), 4-9 replicas, histogram over the later half"
 set logscale xy
 set format x "10^{%L}"
 set format y "10^{%L}"

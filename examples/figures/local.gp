@@ -63,7 +63,7 @@ set yrange [0.5:1.5]
 plot f using (strcol(1) eq "source_a" ? $3 : 1/0):($4/$8):(err(0)) with yerrorlines pt 7 ps 0.6 title "local slope of h(c)", \
      1 with lines lc rgb "black" dt 2 notitle
 
-set title "Fig. 2 deep (N = 6000-12000, 12000-24000 time units): local a / TE root"
+set title "Fig. 2 deep (N = 8000-12000, 12000-24000 time units): local a / TE root"
 set ylabel "local a(c) / a_{TE}"
 set xrange [1:30]
 set yrange [0.7:1.3]
