@@ -67,7 +67,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
   gsl_rng *const shared = job->rng;
   dsmc_xoshiro_state xs = *(dsmc_xoshiro_state *)shared->state;
   gsl_rng local = {.type = shared->type, .state = &xs};
-  gsl_rng *r = lazy ? shared : &local;
+  gsl_rng *r = &local; /* also lazy: its refills draw from the forcing's own stream */
   double *restrict v = job->v;
   const size_t n = job->n;
   const double p = job->p;

@@ -291,16 +291,89 @@ static inline DSMC_ALWAYS_INLINE_ double regs_expo(regs *h) {
   }
 }
 
+/* The refills take two deviates from each 64-bit draw, one per 32-bit
+ * half: the layer (7 bits for the Gaussian, 8 for the exponential), for the
+ * Gaussian the sign (1 bit), and a uniform of 24 bits, so again no bit is
+ * used twice.  24 bits put the deviates of a layer on a grid of x_i 2^-24
+ * (at most 2.3e-7 for the Gaussian, 5.2e-7 for the exponential): the
+ * fraction of probability moved by it is below 2^-24 = 6e-8, far under any
+ * statistical error a run can reach (it would take ~1e15 deviates to see),
+ * and the tails and wedges still draw fresh 53-bit uniforms.
+ * The fast test (about 99 % of the draws) runs first over the whole buffer
+ * with the generator in registers; the few draws that failed it are listed
+ * and finished afterwards by the slow path with their own layer and x,
+ * exactly as the one-at-a-time ziggurat would (a wedge that fails restarts
+ * with a fresh draw).  Which later draws finish which slot does not depend
+ * on those draws, so the slots stay i.i.d. */
+#define DSMC_HALF_M24_ (1.0 / 16777216.0)
+
+/* One half of a draw: the fast Gaussian candidate; *slow when it failed. */
+static inline DSMC_ALWAYS_INLINE_ double gauss_half(uint32_t w, unsigned *layer, int *slow) {
+  unsigned i = w & 127;
+  double U = (double)(w >> 8) * DSMC_HALF_M24_;
+  double sgn = 1.0 - (double)((w >> 6) & 2), x = U * dsmc_zig_x_[i];
+  *layer = i;
+  *slow = !(U < dsmc_zig_ratio_[i]);
+  return sgn * x;
+}
+
 void dsmc__lazy_fill_gauss(dsmc_lazy *lz) {
   regs h = regs_load(lz->rng);
-  for (int k = 0; k < DSMC_LAZY_BUF; k++) lz->gauss[k] = regs_gaussian(&h);
-  regs_store(lz->rng, &h);
+  double *out = lz->gauss;
+  unsigned char slow_k[DSMC_LAZY_BUF], slow_i[DSMC_LAZY_BUF];
+  unsigned nslow = 0;
+  for (int k = 0; k < DSMC_LAZY_BUF; k += 2) {
+    uint64_t u = regs_u64(&h);
+    unsigned i0, i1;
+    int s0, s1;
+    out[k] = gauss_half((uint32_t)u, &i0, &s0);
+    out[k + 1] = gauss_half((uint32_t)(u >> 32), &i1, &s1);
+    if (__builtin_expect(s0 | s1, 0)) { /* about 2 % of the pairs */
+      slow_k[nslow] = (unsigned char)k, slow_i[nslow] = (unsigned char)i0, nslow += s0;
+      slow_k[nslow] = (unsigned char)(k + 1), slow_i[nslow] = (unsigned char)i1, nslow += s1;
+    }
+  }
+  regs t = h; /* h's address is never taken: it stays in registers above */
+  for (unsigned s = 0; s < nslow; s++) {
+    double *o = out + slow_k[s], x = fabs(*o), sgn = signbit(*o) ? -1.0 : 1.0;
+    if (!gauss_slow(&t, slow_i[s], x, sgn, o)) *o = regs_gaussian(&t);
+  }
+  regs_store(lz->rng, &t);
+}
+
+/* One half of a draw: the fast exponential candidate; *slow when it failed. */
+static inline DSMC_ALWAYS_INLINE_ double expo_half(uint32_t w, unsigned *layer, int *slow) {
+  unsigned i = w & 255;
+  double U = (double)(w >> 8) * DSMC_HALF_M24_;
+  *layer = i;
+  *slow = !(U < dsmc_zig_exp_ratio_[i]);
+  return U * dsmc_zig_exp_x_[i];
 }
 
 void dsmc__lazy_fill_expo(dsmc_lazy *lz) {
   regs h = regs_load(lz->rng);
-  for (int k = 0; k < DSMC_LAZY_BUF; k++) lz->expo[k] = regs_expo(&h);
-  regs_store(lz->rng, &h);
+  double *out = lz->expo;
+  unsigned char slow_k[DSMC_LAZY_BUF], slow_i[DSMC_LAZY_BUF];
+  unsigned nslow = 0;
+  for (int k = 0; k < DSMC_LAZY_BUF; k += 2) {
+    uint64_t u = regs_u64(&h);
+    unsigned i0, i1;
+    int s0, s1;
+    out[k] = expo_half((uint32_t)u, &i0, &s0);
+    out[k + 1] = expo_half((uint32_t)(u >> 32), &i1, &s1);
+    if (__builtin_expect(s0 | s1, 0)) {
+      slow_k[nslow] = (unsigned char)k, slow_i[nslow] = (unsigned char)i0, nslow += s0;
+      slow_k[nslow] = (unsigned char)(k + 1), slow_i[nslow] = (unsigned char)i1, nslow += s1;
+    }
+  }
+  regs t = h;
+  for (unsigned s = 0; s < nslow; s++) {
+    double *o = out + slow_k[s];
+    unsigned i = slow_i[s];
+    if (i == 0) *o = DSMC_ZIG_EXP_R_ + regs_expo(&t); /* the tail: memoryless */
+    else if (!expo_wedge(&t, i, *o)) *o = regs_expo(&t);
+  }
+  regs_store(lz->rng, &t);
 }
 
 int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng) {
@@ -334,14 +407,25 @@ void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, dou
   }
 }
 
+/* The flush's pass, with d a compile-time constant (the row loops unroll). */
+static inline DSMC_ALWAYS_INLINE_ void flush_rows(dsmc_lazy_hot *h, double *v, size_t n, int d,
+                                                 double t) {
+  for (size_t i = 0; i < n; i++) {
+    dsmc__lazy_touch(h, v + i * (size_t)d, i, d, t);
+    h->t_last[i] = 0;
+  }
+}
+
 void dsmc__lazy_flush(dsmc_lazy *lz, dsmc_store *store, double t) {
   const int d = store->d;
   const size_t n = store->n;
   double *v = store->v;
   dsmc_lazy_hot h = dsmc__lazy_hot_load(lz);
-  for (size_t i = 0; i < n; i++) {
-    dsmc__lazy_touch(&h, v + i * (size_t)d, i, d, t);
-    h.t_last[i] = 0;
+  switch (d) {
+  case 1: flush_rows(&h, v, n, 1, t); break;
+  case 2: flush_rows(&h, v, n, 2, t); break;
+  case 3: flush_rows(&h, v, n, 3, t); break;
+  default: flush_rows(&h, v, n, d, t);
   }
   h.touches = 0; /* a flush is counted apart */
   dsmc__lazy_hot_store(lz, &h);

@@ -159,6 +159,7 @@ static inline DSMC_ALWAYS_INLINE_ void dsmc__lazy_touch(dsmc_lazy_hot *h, double
   }
   const double *z = h->lz->gauss + (h->ngauss -= (unsigned)d);
   double a = sqrt(h->kappa * lag), e = 0;
+#pragma GCC unroll 8
   for (int k = 0; k < d; k++) {
     double x = vi[k], y = x + a * z[k];
     e += y * y - x * x;
