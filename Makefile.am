@@ -153,7 +153,8 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
-	tests/test-forcing-splitting tests/test-forcing-exact-flows tests/test-forcing-lazy-pairs
+	tests/test-forcing-splitting tests/test-forcing-exact-flows tests/test-forcing-lazy-pairs \
+	tests/test-forcing-source-exact
 # tests/test-ensemble.sh runs the campaign checker tests/ensemble-coverage
 check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
 tests_test_threads_LDADD = $(LDADD) -lpthread

@@ -85,6 +85,19 @@ typedef struct dsmc_forcing_inst {
   gsl_rng *rng;
 } dsmc_forcing_inst;
 
+/* An energy source applied as its exact jump process (flows.c): events are
+ * a Poisson process independent of the collisions, so a batch ends at the
+ * next event and the event is applied between batches. */
+typedef struct dsmc_source_flow {
+  int active;
+  double rate;      /* events per particle per unit physical time */
+  double V;         /* speed given at an event: physical, or in units of v0 (relative) */
+  int relative;
+  gsl_rng *rng;     /* the forcing's own stream */
+  double P[DSMC_MAX_DIM]; /* total internal momentum the events added since the last pass */
+  uint64_t events;  /* since the last pass that removed the centre-of-mass velocity */
+} dsmc_source_flow;
+
 /* What the scene's [run] and [observe] ask for, fixed at create. */
 typedef struct dsmc_plan {
   int by_collisions;   /* run length unit: 1 collisions per particle, 0 time */
@@ -141,6 +154,7 @@ struct dsmc_sim {
   dsmc_lazy lazy;     /* a Brownian flow applied lazily (lazy.active) */
   int scale_kind;     /* DSMC_FLOW_SCALE or DSMC_FLOW_THERMOSTAT on log_scale, or 0 */
   double scale_a;     /* gamma, or the thermostat's ln v0 (NAN until the first step) */
+  dsmc_source_flow source; /* Poisson source events between batches (source.active) */
   double dt;          /* splitting step (physical), forcings only */
   double dt_collisions; /* or the step in mean free times (0: use dt) */
   /* the step, chosen once at create: pure collisions or Strang splitting */
@@ -194,6 +208,14 @@ int dsmc__flows_choose(dsmc_sim *sim, const dsmc_scene *sc);
 void dsmc__flows_sync(dsmc_sim *sim);
 /* Books the energy the lazy increments added (u2 and energy_injected). */
 void dsmc__flows_book(dsmc_sim *sim);
+/* Source flow: the internal time to the next event (a fresh exponential:
+ * the process is memoryless, so one is drawn at every batch), and the event
+ * itself; 0 or an error status (message in sim->err). */
+double dsmc__flows_source_wait(dsmc_sim *sim);
+int dsmc__flows_source_event(dsmc_sim *sim);
+/* Removes the centre-of-mass velocity the events left (a normalisation
+ * pass) and books its energy; returns the new vmax. */
+double dsmc__flows_source_normalise(dsmc_sim *sim);
 
 /* ---- observation in one pass (observe.c, hist.c) ---- */
 /* Moments <c^s[k]> into out (ns may be 0) and, if h, a histogram snapshot,

@@ -49,6 +49,7 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp);
 static double normalise(dsmc_sim *sim) {
   dsmc_store *store = &sim->store;
   dsmc_lazy *lz = &sim->lazy;
+  if (sim->source.active) return dsmc__flows_source_normalise(sim);
   if (!lz->active) return dsmc__store_normalise(store);
   /* everybody up to date first; the centre-of-mass energy the noise gave
    * (a random walk of variance 2 D t / N) is removed here, and booked */
@@ -131,10 +132,18 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   double tau_max = sim->scale_kind ? scale_flow_budget(sim, dt_phys, ls0)
                    : isfinite(dt_phys) ? exp(log(dt_phys) + log_rate_factor)
                                        : INFINITY;
-  int capped = 0; /* the lazy flow's next sweep, not dt_phys, ends this batch */
+  int capped = 0; /* the lazy flow's next sweep or a source event, not dt_phys, ends this batch */
   if (lz->active && lz->next_sweep - lz->now < tau_max) {
     tau_max = lz->next_sweep - lz->now;
     capped = 1;
+  }
+  int event = 0; /* the source's next event ends this batch */
+  if (sim->source.active) {
+    double wait = dsmc__flows_source_wait(sim);
+    if (wait < tau_max) {
+      tau_max = wait;
+      capped = event = 1;
+    }
   }
   dsmc_collide_job job = {.struct_size = sizeof job,
                           .v = store->v,
@@ -182,6 +191,12 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   if (lz->active) {
     lz->now += job.tau;
     dsmc__flows_book(sim);
+  }
+  /* the batch reached the event (not stopped before it by its collision
+   * budget: then the event is simply redrawn, the process being memoryless) */
+  if (event && job.tau >= job.tau_max) {
+    int st3 = dsmc__flows_source_event(sim);
+    if (st3) return st3;
   }
   if (sim->scale_kind) {
     /* energies: the collisions' loss at the mean scale of the batch (second

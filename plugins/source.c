@@ -143,6 +143,20 @@ static int source_advance(void *state, dsmc_forcing_job *job) {
   return isfinite(job->dv2) ? st : DSMC_ENUMERIC;
 }
 
+/* The events are the exact flow (a jump process independent of the
+ * collisions): the library applies each at its own time, between collision
+ * batches, with the same rule, and advance serves only scenes that ask for
+ * splitting.  A library without the fields b, c gets no flow (splitting). */
+static int source_flow(void *state, dsmc_flow_info *out) {
+  const source_state *s = state;
+  if (!DSMC_HAS_FIELD(out, dsmc_flow_info, c)) return 0;
+  out->kind = DSMC_FLOW_SOURCE;
+  out->a = s->rate;
+  out->b = s->V;
+  out->c = s->relative;
+  return 0;
+}
+
 DSMC_PLUGIN(source) = {DSMC_PLUGIN_HEADER,
                        .kind = DSMC_PLUGIN_FORCING,
                        .name = "source",
@@ -151,4 +165,5 @@ DSMC_PLUGIN(source) = {DSMC_PLUGIN_HEADER,
                        .init = source_init,
                        .destroy = free,
                        .advance = source_advance,
-                       .cost = source_cost};
+                       .cost = source_cost,
+                       .flow = source_flow};
