@@ -56,7 +56,13 @@ static inline __attribute__((always_inline)) void rng_take(gsl_rng *shared, gsl_
  * rate from the stale rows (dsmc__lazy_pair_bound; for nu < 0 from
  * dsmc__lazy_pair_g_below): accepted with B / M, it is then touched and
  * tested against B, so its acceptance is g^nu / M as it must be, and most
- * rejections need no touch. */
+ * rejections need no touch.
+ * `lazy` = 2 is the radial flow of nonlinear friction instead (nu >= 0): a
+ * touch is cheap (no deviate), so both rows are always touched; for nu > 0
+ * the window's majorant covers every speed up to the next sweep: at most
+ * vmax + margin for the rows untouched since it, and for those touched
+ * after it (at most t.vmax then) the flow of t.vmax over a whole sweep
+ * interval, which is the larger. */
 static inline __attribute__((always_inline)) int
 collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const double sigma,
                  const double gcut, const double beta_sigma, dsmc_lazy *lz, const int lazy) {
@@ -98,14 +104,24 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
   unsigned slot = 0;
   /* lazy: the counts and constants in locals (see dsmc_lazy_hot) */
   dsmc_lazy_hot h = {0};
-  double lz_now = 0, margin = 0;
+  double lz_now = 0, margin = 0, g_sweep = 0;
   if (lazy) {
     h = dsmc__lazy_hot_load(lz);
     lz_now = lz->now;
     margin = lz->margin;
+    g_sweep = lz->g * lz->sweep_every;
   }
   while (tau < tau_max && t.ncoll < max_coll) {
-    double M = majorant(nu, lazy && nu > 0 ? t.vmax + margin : t.vmax, gcut_v);
+    double bound = t.vmax; /* of every speed over the window */
+    if (lazy == 1 && nu > 0) bound = t.vmax + margin;
+    if (lazy == 2 && nu > 0) {
+      bound = dsmc__radial_speed(h.theta, g_sweep, t.vmax);
+      if (!(bound < INFINITY)) { /* a fast collision: sweep first, with the new vmax */
+        lz->next_sweep = lz_now + tau;
+        break;
+      }
+    }
+    double M = majorant(nu, bound, gcut_v);
     double rate = 0.5 * (double)n * beta_sigma * M; /* candidates per unit tau */
     double remaining = tau_max - tau;
     if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
@@ -152,7 +168,19 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       }
       double *v1 = v + i * (size_t)d, *v2 = v + j * (size_t)d;
       double Mc = M; /* the bound this candidate is thinned against */
-      if (lazy) {
+      if (lazy == 2) {
+        double now = lz_now + tau + tw;
+        if (nu > 0 && h.theta == 2) { /* first thinned without a touch, as for lazy == 1 */
+          double B = dsmc__radial_pair_bound(&h, v1, v2, i, j, d, now, t.vmax, nu);
+          if (B < M) {
+            if (dsmc_rng_u01(r) * M >= B) continue;
+            Mc = B;
+          }
+        }
+        dsmc__lazy_touch_radial(&h, v1, i, d, now);
+        dsmc__lazy_touch_radial(&h, v2, j, d, now);
+      }
+      if (lazy == 1) {
         double now = lz_now + tau + tw;
         if (nu > 0) { /* most candidates are rejected before their rows are touched */
           double B = dsmc__lazy_pair_bound(&h, v1, v2, i, j, d, now, nu);
@@ -170,6 +198,8 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
         }
         dsmc__lazy_touch(&h, v1, i, d, now);
         dsmc__lazy_touch(&h, v2, j, d, now);
+      }
+      if (lazy) {
         if (nu > 0) { /* vmax stays a bound of the up-to-date speeds */
           double a2 = 0, b2 = 0;
           for (int c = 0; c < d; c++) {
@@ -231,9 +261,24 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
 }
 
 /* The loop with the lazy hook, one instance per common (d, nu, sigma). */
+/* The loop with the radial flow (nu >= 0), likewise. */
+static __attribute__((noinline)) int collide_radial(dsmc_collide_job *job,
+                                                    const dsmc_kernel_info *k, double beta_sigma,
+                                                    dsmc_lazy *lz) {
+  const double nu = k->nu, sigma = k->sigma, gcut = k->gcut;
+#define DSMC_RADIAL_(D, NU, SIG) \
+  if (job->dim == D && nu == NU && sigma == SIG) \
+    return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma, lz, 2);
+  DSMC_RADIAL_(2, 1.0, 1.0) DSMC_RADIAL_(3, 1.0, 1.0)
+#undef DSMC_RADIAL_
+  if (job->dim == 1) return collide_powerlaw(job, 1, nu, 0.0, gcut, beta_sigma, lz, 2);
+  return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma, lz, 2);
+}
+
 static __attribute__((noinline)) int collide_lazy(dsmc_collide_job *job, const dsmc_kernel_info *k,
                                                   double beta_sigma, dsmc_lazy *lz) {
   const double nu = k->nu, sigma = k->sigma, gcut = k->gcut;
+  if (lz->radial) return collide_radial(job, k, beta_sigma, lz);
 #define DSMC_LAZY_(D, NU, SIG) \
   if (job->dim == D && nu == NU && sigma == SIG) \
     return collide_powerlaw(job, D, NU, SIG, gcut, beta_sigma, lz, 1);

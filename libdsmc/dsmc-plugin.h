@@ -145,18 +145,21 @@ typedef enum {
   DSMC_FLOW_SCALE = 2,      /* dv/dt = a v, a pure rescaling (a = gamma, any sign) */
   DSMC_FLOW_THERMOSTAT = 3, /* energy held at <v^2> = (d/2) exp(2 a); a = NAN: the
                              * energy at the first step */
-  DSMC_FLOW_SOURCE = 4      /* Poisson events, a (> 0) per particle per unit physical
+  DSMC_FLOW_SOURCE = 4,     /* Poisson events, a (> 0) per particle per unit physical
                              * time: a uniform particle's velocity becomes b e (e a
                              * uniform direction) relative to the centre of mass,
                              * which stays at rest; b physical (c = 0) or in units of
                              * the current v0 (c = 1).  Needs fields b and c. */
+  DSMC_FLOW_RADIAL = 5      /* dv/dt = a |v|^(b-1) v per particle (a > 0, b >= 0, b != 1);
+                             * the centre-of-mass velocity it creates is removed at
+                             * each normalisation.  Needs field b. */
 } dsmc_flow_kind;
 
 typedef struct dsmc_flow_info {
   uint32_t struct_size; /* sizeof as the library compiled it */
   int kind;             /* dsmc_flow_kind */
   double a;             /* the flow's parameter (see the kinds) */
-  double b, c;          /* appended: DSMC_FLOW_SOURCE's speed and mode (DSMC_HAS_FIELD) */
+  double b, c;          /* appended (DSMC_HAS_FIELD): the kind's further parameters */
 } dsmc_flow_info;
 
 /* A plugin may read a field of a ctx or job only if the library's struct has

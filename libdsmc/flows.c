@@ -35,6 +35,15 @@ int dsmc__flows_choose(dsmc_sim *sim, const dsmc_scene *sc) {
     sim->scale_kind = DSMC_FLOW_THERMOSTAT;
     sim->scale_a = info.a; /* NAN: fixed at the first step */
     return 1;
+  case DSMC_FLOW_RADIAL:
+    /* nu < 0 would need a stale-row bound for it: split there */
+    if (sim->kernel->collide || sim->kinfo.nu < 0 || !(info.a > 0) || !isfinite(info.a) ||
+        !(info.b >= 0) || !isfinite(info.b) || info.b == 1)
+      return 0;
+    if (dsmc__lazy_init_radial(&sim->lazy, sim->n, info.a, info.b, f->rng)) return -1;
+    dsmc__lazy_set_scale(&sim->lazy, sim->d, sim->kinfo.nu, sim->store.log_scale,
+                         sim->store.vmax);
+    return 1;
   case DSMC_FLOW_SOURCE:
     if (!(info.a > 0) || !isfinite(info.a) || !(info.b > 1) || !isfinite(info.b) ||
         (info.c != 0 && info.c != 1))

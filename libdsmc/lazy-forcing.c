@@ -8,6 +8,11 @@
  * (the interval goes like f^2).  Measured on wn-hard-2d: see doc/results.md,
  * "Forced scenes". */
 #define DSMC_LAZY_MARGIN 0.5
+/* The radial flow's, likewise: its sweeps are cheaper (no deviate, no
+ * square root for theta = 2) and its drift is deterministic.  nf-theta2-hard
+ * (callgrind, 20 collisions per particle): 0.5, 0.25, 0.12, 0.06, 0.03 gave
+ * 448, 401, 357, 353, 424 M instructions. */
+#define DSMC_LAZY_RADIAL_MARGIN 0.1
 
 /* The drift bound in standard deviations: P(chi_d > 7 + sqrt(d)) < 1e-11
  * for every d. */
@@ -383,6 +388,27 @@ int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng) {
   return lz->t_last ? 0 : DSMC_ENOMEM; /* buffers start empty */
 }
 
+int dsmc__lazy_init_radial(dsmc_lazy *lz, size_t n, double gamma, double theta, gsl_rng *rng) {
+  int st = dsmc__lazy_init(lz, n, 0, rng); /* rng: the gaps between candidates */
+  lz->radial = 1;
+  lz->gamma = gamma;
+  lz->theta = theta;
+  return st;
+}
+
+/* q(r) = r^(1-theta) / (1-theta): the flow adds g per unit internal time. */
+static double radial_q(double theta, double r) {
+  return theta == 2 ? -1 / r : pow(r, 1 - theta) / (1 - theta);
+}
+
+/* Radial, nu > 0: the margin covers the growth of a particle at speed vmax
+ * until the next sweep: q(vmax + margin) - q(vmax) = g sweep_every. */
+static void radial_schedule(dsmc_lazy *lz, double vmax) {
+  lz->margin = DSMC_LAZY_RADIAL_MARGIN * vmax;
+  lz->sweep_every = vmax > 0 ? (radial_q(lz->theta, vmax + lz->margin) - radial_q(lz->theta, vmax)) / lz->g
+                             : INFINITY;
+}
+
 void dsmc__lazy_free(dsmc_lazy *lz) {
   free(lz->t_last);
   lz->t_last = NULL;
@@ -394,6 +420,14 @@ void dsmc__lazy_free(dsmc_lazy *lz) {
  * a particle just touched, at speed <= vmax, stays below vmax + margin for
  * lag <= margin^2 / (z^2 kappa) but for P(chi_d > z): the sweep interval. */
 void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, double vmax) {
+  if (lz->radial) {
+    lz->g = lz->gamma * exp((lz->theta - 1 - nu) * log_scale);
+    lz->kappa = lz->zk = 0;
+    if (nu > 0) radial_schedule(lz, vmax);
+    else lz->margin = 0, lz->sweep_every = INFINITY; /* the majorant needs no speed bound */
+    lz->next_sweep = lz->sweep_every;
+    return;
+  }
   lz->kappa = 2 * lz->D * exp(-(2 + nu) * log_scale);
   lz->zk = drift_sigmas(d) * sqrt(lz->kappa);
   if (nu > 0) {
@@ -410,10 +444,16 @@ void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, dou
 /* The flush's pass, with d a compile-time constant (the row loops unroll). */
 static inline DSMC_ALWAYS_INLINE_ void flush_rows(dsmc_lazy_hot *h, double *v, size_t n, int d,
                                                  double t) {
-  for (size_t i = 0; i < n; i++) {
-    dsmc__lazy_touch(h, v + i * (size_t)d, i, d, t);
-    h->t_last[i] = 0;
-  }
+  if (h->lz->radial)
+    for (size_t i = 0; i < n; i++) {
+      dsmc__lazy_touch_radial(h, v + i * (size_t)d, i, d, t);
+      h->t_last[i] = 0;
+    }
+  else
+    for (size_t i = 0; i < n; i++) {
+      dsmc__lazy_touch(h, v + i * (size_t)d, i, d, t);
+      h->t_last[i] = 0;
+    }
 }
 
 void dsmc__lazy_flush(dsmc_lazy *lz, dsmc_store *store, double t) {
@@ -440,7 +480,46 @@ void dsmc__lazy_flush(dsmc_lazy *lz, dsmc_store *store, double t) {
  * touched now: then s <= vmax and T - now = sweep_every, which the margin
  * covers.  Most particles pass the first, square-root free test: speed at
  * most B/2 and lag at most (B/2)^2 / (z^2 kappa). */
+/* Radial: with B = vmax + margin and T = now + sweep_every, particle i
+ * (speed s at its touch t_i) stays below B up to T exactly if
+ * q(s) + g (T - t_i) <= q(B); those that fail are touched now.  A touched
+ * speed above vmax raises vmax, and with it B (by 1 + f) and T (earlier):
+ * every particle that passed still passes, and each touched one, at speed
+ * <= the new vmax, reaches at most the new B by the new T. */
+static void radial_sweep(dsmc_lazy *lz, dsmc_store *store, double *vmax) {
+  const int d = store->d;
+  const size_t n = store->n;
+  double *v = store->v;
+  const double now = lz->now, th = lz->theta, g = lz->g;
+  const double T = now + lz->sweep_every, qB = radial_q(th, *vmax + lz->margin);
+  double vm2 = *vmax * *vmax;
+  dsmc_lazy_hot h = dsmc__lazy_hot_load(lz);
+  const double inv_B = 1 / (*vmax + lz->margin);
+  for (size_t i = 0; i < n; i++) {
+    double *vi = v + i * (size_t)d, s2 = 0;
+    for (int k = 0; k < d; k++) s2 += vi[k] * vi[k];
+    if (th == 2) { /* q = -1/r: the test is s (1/B + g (T - t_i)) <= 1, squared */
+      double c = inv_B + g * (T - h.t_last[i]);
+      if (s2 * c * c <= 1) continue;
+    } else if (!(s2 > 0) || radial_q(th, sqrt(s2)) + g * (T - h.t_last[i]) <= qB)
+      continue;
+    dsmc__lazy_touch_radial(&h, vi, i, d, now);
+    double a2 = 0;
+    for (int k = 0; k < d; k++) a2 += vi[k] * vi[k];
+    if (a2 > vm2) vm2 = a2;
+  }
+  dsmc__lazy_hot_store(lz, &h);
+  *vmax = sqrt(vm2);
+  radial_schedule(lz, *vmax);
+  lz->sweeps++;
+  lz->next_sweep = now + lz->sweep_every;
+}
+
 void dsmc__lazy_sweep(dsmc_lazy *lz, dsmc_store *store, double *vmax) {
+  if (lz->radial) {
+    radial_sweep(lz, store, vmax);
+    return;
+  }
   const int d = store->d;
   const size_t n = store->n;
   double *v = store->v;

@@ -16,7 +16,14 @@
  * the bound; see dsmc__lazy_sweep.
  * nu < 0: the majorant gcut^nu needs no margin, and a per-pair bound from
  * stale rows (dsmc__lazy_pair_g_below) spares most candidates their touch.
- * Not installed. */
+ *
+ * The same machinery carries the radial flow of nonlinear friction,
+ * dv/dt = gamma |v|^(theta-1) v (`radial`, theta != 1, nu >= 0): in
+ * internal units dr/dtau = g r^theta, g = gamma s^(theta-1-nu), so
+ * q(r) = r^(1-theta) / (1-theta) grows by g per unit time: the flow is a
+ * translation of q and a touch is exact (dsmc__radial_factor).  The drift is
+ * deterministic and grows with r, so its sweeps bound every speed outright
+ * (no tail probability), see dsmc__lazy_sweep.  Not installed. */
 #ifndef DSMC_LAZY_FORCING_H
 #define DSMC_LAZY_FORCING_H
 
@@ -43,6 +50,10 @@ typedef struct dsmc_lazy {
   uint64_t sweeps;  /* nu > 0: passes that kept the margin */
   uint64_t over_bound; /* nu != 0: candidates whose rate exceeded their bound */
   gsl_rng *rng;     /* the forcing's own stream */
+  int radial;       /* the flow is nonlinear friction's, not Brownian */
+  double theta, gamma; /* radial: dv/dt = gamma |v|^(theta-1) v (physical) */
+  double g;         /* radial: the internal rate of q(r) */
+  int blowup;       /* radial, theta > 1: a touched particle's flow blew up */
   double gauss[DSMC_LAZY_BUF]; /* N(0, 1) deviates, used from the top */
   double expo[DSMC_LAZY_BUF];  /* Exp(1) deviates, likewise */
   unsigned ngauss, nexpo;      /* how many are left (0 after every step: snapshots) */
@@ -50,6 +61,8 @@ typedef struct dsmc_lazy {
 
 /* Allocates t_last (zeroed); returns 0 or DSMC_ENOMEM. */
 int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng);
+/* The same for the radial flow dv/dt = gamma |v|^(theta-1) v. */
+int dsmc__lazy_init_radial(dsmc_lazy *lz, size_t n, double gamma, double theta, gsl_rng *rng);
 void dsmc__lazy_free(dsmc_lazy *lz);
 
 /* Sets kappa, margin and the sweep interval for the current scale and speed
@@ -83,10 +96,13 @@ typedef struct dsmc_lazy_hot {
   double dE;
   uint64_t touches;
   unsigned ngauss, nexpo; /* deviates left in the buffers */
+  double g, theta; /* radial */
+  int blowup;
 } dsmc_lazy_hot;
 
 static inline DSMC_ALWAYS_INLINE_ dsmc_lazy_hot dsmc__lazy_hot_load(dsmc_lazy *lz) {
-  return (dsmc_lazy_hot){lz, lz->t_last, lz->kappa, lz->zk, 0, 0, lz->ngauss, lz->nexpo};
+  return (dsmc_lazy_hot){lz, lz->t_last, lz->kappa, lz->zk, 0, 0, lz->ngauss, lz->nexpo,
+                         lz->g, lz->theta, 0};
 }
 
 /* Writes the counters back. */
@@ -95,6 +111,7 @@ static inline DSMC_ALWAYS_INLINE_ void dsmc__lazy_hot_store(dsmc_lazy *lz, const
   lz->touches += h->touches;
   lz->ngauss = h->ngauss;
   lz->nexpo = h->nexpo;
+  lz->blowup |= h->blowup;
 }
 
 /* A standard exponential deviate (the gap between candidates, in units of
@@ -168,6 +185,87 @@ static inline DSMC_ALWAYS_INLINE_ void dsmc__lazy_touch(dsmc_lazy_hot *h, double
   h->dE += e;
   h->t_last[i] = t;
   h->touches++;
+}
+
+/* Radial flow: ln(r(tau) / r) for a particle at speed r = sqrt(s2) after
+ * internal time tau, gl = g tau; +INFINITY when theta > 1 and it blows up
+ * within tau.  From q(r(tau)) = q(r) + gl:
+ *   theta > 1:  r(tau) = r (1 - x)^(-1/(theta-1)),  x = (theta-1) gl r^(theta-1)
+ *   theta < 1:  r(tau) = r (1 + y)^(1/(1-theta)),   y = (1-theta) gl r^(theta-1)
+ * (theta = 2: x = gl r, no pow). */
+static inline DSMC_ALWAYS_INLINE_ double dsmc__radial_log_factor(double theta, double gl,
+                                                                 double s2) {
+  if (theta == 2) {
+    double x = gl * sqrt(s2);
+    return x < 1 ? -log1p(-x) : INFINITY;
+  }
+  double rp = pow(s2, 0.5 * (theta - 1)); /* r^(theta-1) */
+  if (theta > 1) {
+    double x = (theta - 1) * gl * rp;
+    return x < 1 ? -log1p(-x) / (theta - 1) : INFINITY;
+  }
+  return log1p((1 - theta) * gl / rp) / (1 - theta);
+}
+
+/* Radial flow: brings row i up to internal time t (exact).  A particle at
+ * rest stays at rest (for theta < 1 the solution leaving 0 is not unique:
+ * the one kept, as nf's sub-steps do). */
+static inline DSMC_ALWAYS_INLINE_ void dsmc__lazy_touch_radial(dsmc_lazy_hot *h, double *vi,
+                                                               size_t i, int d, double t) {
+  double lag = t - h->t_last[i];
+  if (!(lag > 0)) return;
+  h->t_last[i] = t;
+  h->touches++;
+  double s2 = 0;
+#pragma GCC unroll 8
+  for (int k = 0; k < d; k++) s2 += vi[k] * vi[k];
+  if (!(s2 > 0)) return;
+  double fm1;
+  if (h->theta == 2) { /* f = 1 / (1 - x): no transcendental call */
+    double x = h->g * lag * sqrt(s2);
+    fm1 = x < 1 ? x / (1 - x) : INFINITY;
+  } else
+    fm1 = expm1(dsmc__radial_log_factor(h->theta, h->g * lag, s2));
+  if (!(fm1 < INFINITY)) {
+    h->blowup = 1; /* reported by the sim after the batch */
+    return;
+  }
+  double f = 1 + fm1;
+#pragma GCC unroll 8
+  for (int k = 0; k < d; k++) vi[k] *= f;
+  h->dE += s2 * fm1 * (2 + fm1); /* |v|^2 (f^2 - 1), no cancellation */
+}
+
+/* Radial flow, theta = 2, nu > 0: a bound of the rate g^nu of the pair
+ * (i, j) at time t from its stale rows.  A speed grows faster the larger it
+ * is, and every stale speed is at most vmax, so a particle's growth over a
+ * lag l is at most that of vmax, F(vmax, l) - vmax = g l vmax^2 / (1 - g l
+ * vmax); |g(t)| is at most |g| plus both growths.  INFINITY when the lags
+ * are too long for it. */
+static inline DSMC_ALWAYS_INLINE_ double dsmc__radial_pair_bound(const dsmc_lazy_hot *h,
+                                                                 const double *v1,
+                                                                 const double *v2, size_t i,
+                                                                 size_t j, int d, double t,
+                                                                 double vmax, double nu) {
+  double li = t - h->t_last[i], lj = t - h->t_last[j], a = h->g * vmax;
+  double ei = 1 - a * li, ej = 1 - a * lj;
+  if (!(ei > 0 && ej > 0)) return INFINITY;
+  double g2 = 0;
+  for (int k = 0; k < d; k++) {
+    double x = v1[k] - v2[k];
+    g2 += x * x;
+  }
+  double gb = sqrt(g2) + a * vmax * (li * ej + lj * ei) / (ei * ej);
+  if (nu == 1) return gb;
+  if (nu == 2) return gb * gb;
+  return pow(gb, nu);
+}
+
+/* Radial flow: the speed a particle at speed r reaches after internal time
+ * tau (gl = g tau); +INFINITY if it blows up. */
+static inline double dsmc__radial_speed(double theta, double gl, double r) {
+  if (!(r > 0)) return r;
+  return r * exp(dsmc__radial_log_factor(theta, gl, r * r));
 }
 
 #endif

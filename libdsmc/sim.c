@@ -99,6 +99,27 @@ static double scale_flow_budget(const dsmc_sim *sim, double dt_phys, double ls0)
   return exp(log(dt_phys) + nu * ls0);
 }
 
+/* The radial flow's failures, as nf's sub-steps report them: a particle
+ * whose flow blew up before it was touched (theta > 1), and a thermal speed
+ * heating past e^300 (no steady state). */
+#define DSMC_RADIAL_LOG_V0_MAX 300.0
+static int radial_guard(dsmc_sim *sim) {
+  dsmc_lazy *lz = &sim->lazy;
+  if (lz->blowup)
+    return dsmc__fail(sim->err, DSMC_EUNSTABLE,
+                      "forcing: the flow dv/dt = gamma |v|^(theta-1) v (theta = %g > 1) blew up "
+                      "for a particle before its next collision, after %.6g collisions per "
+                      "particle: no steady state (b = 1 + nu - theta < 0)",
+                      lz->theta, 2 * sim->ncoll / sim->n);
+  double lv0 = dsmc__store_log_v0(&sim->store);
+  if (lv0 > DSMC_RADIAL_LOG_V0_MAX)
+    return dsmc__fail(sim->err, DSMC_EUNSTABLE,
+                      "forcing: heating without bound: ln v0 = %g exceeds %g (b = 1 + nu - theta "
+                      "< 0 has no steady state)",
+                      lv0, DSMC_RADIAL_LOG_V0_MAX);
+  return 0;
+}
+
 static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, double *used) {
   dsmc_store *store = &sim->store;
   dsmc_lazy *lz = &sim->lazy;
@@ -191,6 +212,10 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   if (lz->active) {
     lz->now += job.tau;
     dsmc__flows_book(sim);
+    if (lz->radial) {
+      int st4 = radial_guard(sim);
+      if (st4) return st4;
+    }
   }
   /* the batch reached the event (not stopped before it by its collision
    * budget: then the event is simply redrawn, the process being memoryless) */

@@ -116,11 +116,16 @@ guard:;
 }
 
 /* theta = 1 is a pure rescaling, which the library applies to the scale
- * exactly; other theta keep the sub-steps (theta > 1 needs max_dt). */
+ * exactly; other theta are the radial flow, which the library applies to
+ * each particle when it is touched (a library without the field b: the
+ * sub-steps, and theta > 1 needs max_dt there). */
 static int nf_flow(void *state, dsmc_flow_info *out) {
   const nf_state *s = state;
-  out->kind = s->theta == 1 ? DSMC_FLOW_SCALE : DSMC_FLOW_NONE;
+  out->kind = s->theta == 1                            ? DSMC_FLOW_SCALE
+              : DSMC_HAS_FIELD(out, dsmc_flow_info, b) ? DSMC_FLOW_RADIAL
+                                                       : DSMC_FLOW_NONE;
   out->a = s->gamma;
+  if (out->kind == DSMC_FLOW_RADIAL) out->b = s->theta;
   return 0;
 }
 
