@@ -154,7 +154,7 @@ FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
 	tests/test-forcing-splitting tests/test-forcing-exact-flows tests/test-forcing-lazy-pairs \
-	tests/test-forcing-source-exact
+	tests/test-forcing-source-exact tests/test-forcing-nf-exact
 # tests/test-ensemble.sh runs the campaign checker tests/ensemble-coverage
 check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
 tests_test_threads_LDADD = $(LDADD) -lpthread
@@ -167,6 +167,7 @@ tests_test_pairsel_SOURCES = tests/test-pairsel.c $(PAIRSEL_SOURCES)
 # the lazy flow's deviates are internal too
 tests_test_forcing_exact_flows_SOURCES = tests/test-forcing-exact-flows.c libdsmc/lazy-forcing.c
 tests_test_forcing_lazy_pairs_SOURCES = tests/test-forcing-lazy-pairs.c libdsmc/lazy-forcing.c
+tests_test_forcing_nf_exact_SOURCES = tests/test-forcing-nf-exact.c libdsmc/lazy-forcing.c
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
 	tests/test-fuzz-scene.sh tests/test-resume.sh tests/test-figures.sh

@@ -204,7 +204,7 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__radial_log_factor(double theta, d
     double x = (theta - 1) * gl * rp;
     return x < 1 ? -log1p(-x) / (theta - 1) : INFINITY;
   }
-  return log1p((1 - theta) * gl / rp) / (1 - theta);
+  return log1p((1 - theta) * gl * rp) / (1 - theta);
 }
 
 /* Radial flow: brings row i up to internal time t (exact).  A particle at
