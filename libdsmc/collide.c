@@ -182,7 +182,16 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       }
       if (lazy == 1) {
         double now = lz_now + tau + tw;
-        if (nu > 0) { /* most candidates are rejected before their rows are touched */
+        if (nu == 1) { /* the same test with one square root: uM >= |g| + a iff
+                        * uM - a >= 0 and (uM - a)^2 >= g^2 (the uniform is drawn
+                        * also when B >= M, and then cannot reject) */
+          double g2s = 0, a = dsmc__lazy_pair_drift(&h, i, j, now);
+          for (int c = 0; c < d; c++) g2s += (v1[c] - v2[c]) * (v1[c] - v2[c]);
+          double x = dsmc_rng_u01(r) * M - a;
+          if (x >= 0 && x * x >= g2s) continue;
+          double B = sqrt(g2s) + a;
+          if (B < M) Mc = B;
+        } else if (nu > 0) { /* most candidates are rejected before their rows are touched */
           double B = dsmc__lazy_pair_bound(&h, v1, v2, i, j, d, now, nu);
           if (B < M) {
             if (dsmc_rng_u01(r) * M >= B) continue;

@@ -146,6 +146,12 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_bound(const dsmc_lazy_h
   return pow(gb, nu);
 }
 
+/* The drift part of that bound, z sqrt(kappa (lag_i + lag_j)). */
+static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_drift(const dsmc_lazy_hot *h, size_t i,
+                                                               size_t j, double t) {
+  return h->zk * sqrt((t - h->t_last[i]) + (t - h->t_last[j]));
+}
+
 /* nu < 0: a lower bound of |g(t)| of the pair (i, j) at time t from its
  * stale rows.  The same increments give |g(t)| >= |g| -
  * z sqrt(kappa (lag_i + lag_j)) but for P(chi_d > z), so the pair's rate

@@ -24,6 +24,14 @@ double dsmc__log_add(double a, double b) {
  * far below), when a forcing changed the velocities, or now and then to
  * remove the rounding drift of the total momentum. */
 static int needs_normalise(const dsmc_sim *sim) {
+  /* the radial flow (nf) is not Galilean invariant: a centre-of-mass
+   * velocity left in the gas grows under it (the particles moving with it
+   * are sped up more), so it is removed after every N/2 collisions (nf's
+   * sub-steps remove it at every step); left for 64 such batches, Maxwell
+   * molecules with theta = 0 drifted away from their steady state */
+  if (sim->lazy.active && sim->lazy.radial &&
+      (sim->store.dirty || dsmc__store_batches_since(&sim->store) >= 1))
+    return 1;
   double low = sim->kinfo.nu > 0 ? 0.8 : sim->kinfo.nu < 0 ? 0.95 : 1e-6;
   /* the velocity cells' deepest bound holds while v0 >= 0.9 v0 at their
    * build (pairsel-cells.h: gcut_lo), i.e. down to 81 % of the energy, and
