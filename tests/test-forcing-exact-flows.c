@@ -3,7 +3,8 @@
  * 1. The inline ziggurat Gaussian (dsmc-sdk.h): mean, variance, fourth
  *    moment and the tail fraction beyond the base layer's r = 3.4426 (the
  *    tail algorithm) against N(0,1), 4 sigma of their sampling errors; the
- *    lazy flow's exponential ziggurat and buffered Gaussians likewise.
+ *    lazy flow's exponential ziggurat and buffered Gaussians likewise, with
+ *    the independence of the two deviates each 64-bit draw gives.
  * 2. White noise on 3D Maxwell molecules (alpha = 0.5, sigma = 0): the flow
  *    is applied exactly per particle when touched, so the stationary
  *    R = <c^4>/<c^2>^2 has no time-step term: at step lengths 0.02 and 2
@@ -48,19 +49,31 @@ static void gaussian_check(void) {
 
 /* The lazy flow's exponential ziggurat (the gaps between candidates) and
  * its buffered Gaussians: moments and tails against Exp(1) and N(0, 1),
- * 4 sigma of their sampling errors. */
+ * 4 sigma of their sampling errors.  Both take two deviates from each 64-bit
+ * draw (24-bit uniforms, slots 2m and 2m + 1 before the slow draws): the
+ * pairs are checked for independence, <x y> = 0 and <x^2 y^2> = 1 for the
+ * Gaussians (Var(x y) = 1, Var(x^2 y^2) = 9 - 1 = 8) and
+ * <(x - 1)(y - 1)> = 0 for the exponentials (variance 1). */
 static void lazy_deviates_check(void) {
   dsmc_lazy lz = {.rng = dsmc_rng_stream(9, 0)};
-  const long blocks = 10000, n = blocks * DSMC_LAZY_BUF;
+  const long blocks = 10000, n = blocks * DSMC_LAZY_BUF, pairs = n / 2;
   const double r = 7.69711747013105; /* the base layer's edge */
-  double e1 = 0, e2 = 0, e3 = 0, tail = 0, g2 = 0, g4 = 0;
+  const double gr = 3.442619855899;  /* the Gaussian's */
+  double e1 = 0, e2 = 0, e3 = 0, tail = 0, g1 = 0, g2 = 0, g4 = 0, gt25 = 0, gtr = 0;
+  double gxy = 0, gxy2 = 0, exy = 0;
   for (long b = 0; b < blocks; b++) {
     dsmc__lazy_fill_expo(&lz);
     dsmc__lazy_fill_gauss(&lz);
     for (int k = 0; k < DSMC_LAZY_BUF; k++) {
       double x = lz.expo[k], y = lz.gauss[k];
       e1 += x, e2 += x * x, e3 += x * x * x, tail += x > r;
-      g2 += y * y, g4 += y * y * y * y;
+      g1 += y, g2 += y * y, g4 += y * y * y * y;
+      gt25 += fabs(y) > 2.5, gtr += fabs(y) > gr;
+    }
+    for (int k = 0; k < DSMC_LAZY_BUF; k += 2) {
+      double x = lz.gauss[k], y = lz.gauss[k + 1];
+      gxy += x * y, gxy2 += x * x * y * y;
+      exy += (lz.expo[k] - 1) * (lz.expo[k + 1] - 1);
     }
   }
   gsl_rng_free(lz.rng);
@@ -70,8 +83,17 @@ static void lazy_deviates_check(void) {
   tap_near(e2 / n, 2, 4 * sqrt(20.0 / n), "exponential ziggurat: <x^2> = 2");
   tap_near(e3 / n, 6, 4 * sqrt(684.0 / n), "exponential ziggurat: <x^3> = 6");
   tap_near(tail / n, pt, 4 * sqrt(pt / n), "exponential ziggurat: tail beyond r");
+  tap_near(g1 / n, 0, 4 * sqrt(1.0 / n), "buffered Gaussians: mean 0");
   tap_near(g2 / n, 1, 4 * sqrt(2.0 / n), "buffered Gaussians: variance 1");
   tap_near(g4 / n, 3, 4 * sqrt(96.0 / n), "buffered Gaussians: <x^4> = 3");
+  double p25 = 2 * gsl_cdf_ugaussian_Q(2.5), pr = 2 * gsl_cdf_ugaussian_Q(gr);
+  tap_near(gt25 / n, p25, 4 * sqrt(p25 * (1 - p25) / n), "buffered Gaussians: P(|x| > 2.5)");
+  tap_near(gtr / n, pr, 4 * sqrt(pr * (1 - pr) / n), "buffered Gaussians: tail beyond r");
+  tap_near(gxy / pairs, 0, 4 * sqrt(1.0 / pairs), "buffered Gaussians, one draw's pair: <x y> = 0");
+  tap_near(gxy2 / pairs, 1, 4 * sqrt(8.0 / pairs),
+           "buffered Gaussians, one draw's pair: <x^2 y^2> = 1");
+  tap_near(exy / pairs, 0, 4 * sqrt(1.0 / pairs),
+           "exponentials, one draw's pair: <(x - 1)(y - 1)> = 0");
 }
 
 /* Maxwell d = 3, alpha = 0.5, sigma = 0: A, B, lambda_2 of the exact moments. */

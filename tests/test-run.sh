@@ -153,11 +153,16 @@ check "no temporary file is left after SIGINT" "[ -z \"\$(hidden '$tmp/int')\" ]
 interrupted TERM "$tmp/term" "$base" run.collisions=1e15 run.force=yes
 check "run.force = yes runs it too; SIGTERM stops it with rc 143, no temporary left" \
   "[ $rc -eq 143 ] && [ -s '$tmp/term/timeseries.tsv' ] && [ -z \"\$(hidden '$tmp/term')\" ]"
-# the first source sub-step alone has 5e14 events (weeks): the signal must
-# reach inside it
-interrupted INT "$tmp/srcint" "$tmp/src.ini" --force
+# split, the first source sub-step alone has 5e14 events (weeks): the signal
+# must reach inside it
+interrupted INT "$tmp/srcint" "$tmp/src.ini" --force run.flows=split
 check "SIGINT inside one long source sub-step stops it: rc 130, says where" \
   "[ $rc -eq 130 ] && grep -q \"inside a sub-step of forcing 'source'\" '$tmp/out' && grep -q '^status	interrupted' '$tmp/srcint/run.tsv'"
+# exact (the default), events come between collision batches: a long run
+# (at rate 1e12 the bulk would reach V at once, an error) stops between two
+interrupted INT "$tmp/srcint2" "$tmp/src.ini" --force source.rate=1 run.collisions=1e15
+check "SIGINT stops the exact source flow too: rc 130, interrupted between batches" \
+  "[ $rc -eq 130 ] && grep -q 'interrupted after .* collisions per particle' '$tmp/out' && grep -q '^status	interrupted' '$tmp/srcint2/run.tsv'"
 
 # ---- 17b. a run in collisions with split forcings is as accurate as the
 # exact flow: its last step was a Lie step C(tau) F(tau), so with a row every
