@@ -252,7 +252,7 @@ bench: tests/bench/bench-kernels$(EXEEXT) tests/bench/bench-roofline$(EXEEXT) $(
 CLEANFILES += $(EXTRA_PROGRAMS) python/dsmc/_config.py
 .PHONY: bench
 
-# ---- every number and plot of doc/results.md (make figures; ~69 CPU minutes) ----
+# ---- every number and plot of doc/results.md (make figures; ~100 CPU minutes, 22 with FIG2_DEEP=no) ----
 # Into $(FIGURES_DIR) (default: figures/ in the build folder); the tracked
 # doc/results and doc/figures are rewritten only with FIGURES_DIR=$(abs_top_srcdir)/doc.
 FIGURES_DIR = $(abs_top_builddir)/figures
