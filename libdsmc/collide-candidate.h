@@ -24,6 +24,17 @@ static inline DSMC_ALWAYS_INLINE_ void dsmc__prefetch_row(const double *row, int
   __builtin_prefetch(row + d - 1, 1);
 }
 
+/* A loop's local copy of the generator state (it stays in registers; read
+ * through the shared gsl_rng it is reloaded and stored at every draw):
+ * `give` it back before anything out of line draws from the shared
+ * generator, `take` it after, so the stream is the same draw for draw. */
+static inline DSMC_ALWAYS_INLINE_ void dsmc__rng_give(gsl_rng *shared, gsl_rng *local) {
+  *(dsmc_xoshiro_state *)shared->state = *(dsmc_xoshiro_state *)local->state;
+}
+static inline DSMC_ALWAYS_INLINE_ void dsmc__rng_take(gsl_rng *shared, gsl_rng *local) {
+  *(dsmc_xoshiro_state *)local->state = *(dsmc_xoshiro_state *)shared->state;
+}
+
 /* Candidates come in windows of w with a Poisson count K; when a loop stops
  * at candidate k of K (k <= K), the exact time of that candidate is the
  * k-th order statistic of K uniforms.  It must be drawn also for k == K:

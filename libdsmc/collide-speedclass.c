@@ -26,6 +26,7 @@ static inline void draw(const dsmc_speedclass *s, gsl_rng *r, const double *v, i
   if (q->slot < c->count) {
     __builtin_prefetch(&c->member[q->slot]);
     dsmc__prefetch_row(v + (size_t)q->j * d, d);
+    __builtin_prefetch(&s->pos[q->j], 1); /* read by a collision's move of j */
   }
 }
 
@@ -38,7 +39,10 @@ static inline double pow_g(double g2, double nu) {
 static inline __attribute__((always_inline)) int
 loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, const double sigma,
      double beta_sigma, uint64_t *overbound) {
-  gsl_rng *r = job->rng;
+  gsl_rng *const shared = job->rng; /* the state in a local: dsmc__rng_give */
+  dsmc_xoshiro_state xs = *(dsmc_xoshiro_state *)shared->state;
+  gsl_rng local = {.type = shared->type, .state = &xs};
+  gsl_rng *r = &local;
   double *restrict v = job->v;
   const size_t n = job->n;
   const double p = job->p, c_nu = s->c_nu;
@@ -65,7 +69,9 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
       w = remaining;
       last_window = 1;
     }
-    uint64_t K = gsl_ran_poisson(r, rate * w), k = 0;
+    dsmc__rng_give(shared, r);
+    uint64_t K = gsl_ran_poisson(shared, rate * w), k = 0;
+    dsmc__rng_take(shared, r);
     int stop = 0;
     while (k < K) {
       k++;
@@ -76,6 +82,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
         if (h->slot < hc->count) {
           h->guess = hc->member[h->slot];
           dsmc__prefetch_row(v + (size_t)h->guess * d, d);
+          __builtin_prefetch(&s->pos[h->guess], 1);
         }
         draw(s, r, v, d, &ring[head]);
         head = (head + 1) % RING;
@@ -116,7 +123,9 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
     }
     ncand += k;
     if (stop || st) {
-      tau += dsmc__time_of_kth(r, k, K, w);
+      dsmc__rng_give(shared, r);
+      tau += dsmc__time_of_kth(shared, k, K, w);
+      dsmc__rng_take(shared, r);
     } else {
       tau += w;
       if (last_window) tau = tau_max;
@@ -124,6 +133,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
     if (stop) /* the ring was drawn from the old weights */
       for (int x = 0; x < RING; x++) draw(s, r, v, d, &ring[x]);
   }
+  dsmc__rng_give(shared, r);
   job->tau = tau;
   job->ncoll = t.ncoll;
   job->ncand += ncand;
