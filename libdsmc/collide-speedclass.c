@@ -106,8 +106,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
       dsmc__cand_collide(r, d, sigma, p, g, g2, v1, v2, &t, 1, &a2, &b2);
       int ki = dsmc__sc_class_of(s, a2), kj2 = dsmc__sc_class_of(s, b2);
       if (ki < 0 || kj2 < 0) { /* faster than the top class: rebuild around the new speeds */
-        dsmc__sc_free(s);
-        st = dsmc__sc_init(s, v, n, d, nu);
+        st = dsmc__sc_rebuild(s, v);
         stop = 1;
         break;
       }

@@ -8,10 +8,10 @@
 
 /* Headroom: speeds may grow by 2^4 over the fastest at build time before a
  * rebuild is needed. */
-enum { HEADROOM_CLASSES = 4 * 8 };
+enum { HEADROOM_CLASSES = 8 * 8 };
 
 static double key_value(uint64_t key) {
-  uint64_t b = key << 50;
+  uint64_t b = key << 49;
   double x;
   memcpy(&x, &b, sizeof x);
   return x;
@@ -19,7 +19,7 @@ static double key_value(uint64_t key) {
 
 /* Slots for a class of `count` members: enough slack that a class's count,
  * a random walk, rarely reaches it (each time it does, the rate changes). */
-static uint32_t slots_for(uint32_t count) { return count + 2 + count / 16; }
+static uint32_t slots_for(uint32_t count) { return count + 8 + count / 32; }
 
 static int grow(dsmc_speedclass *s, dsmc_sc_class *c) {
   uint32_t cap = slots_for(c->count + 1);
@@ -60,12 +60,12 @@ int dsmc__sc_reweigh(dsmc_speedclass *s) {
   return s->alias ? 0 : DSMC_ENOMEM;
 }
 
-int dsmc__sc_init(dsmc_speedclass *s, const double *v, size_t n, int d, double nu) {
-  memset(s, 0, sizeof *s);
-  s->n = n;
-  s->d = d;
-  s->nu = nu;
-  s->c_nu = nu > 1 ? pow(2, nu - 1) : 1;
+/* The class of every particle, in three sequential passes over the rows:
+ * the top speed (the classes are placed under it), each class's count
+ * (pos[] holds the class meanwhile), then the members. */
+int dsmc__sc_rebuild(dsmc_speedclass *s, const double *v) {
+  const size_t n = s->n;
+  const int d = s->d;
   double max2 = 0;
   for (size_t i = 0; i < n; i++) {
     double v2 = 0;
@@ -77,40 +77,47 @@ int dsmc__sc_init(dsmc_speedclass *s, const double *v, size_t n, int d, double n
   s->key_lo = top - (DSMC_SC_CLASSES - 1);
   for (int k = 0; k < DSMC_SC_CLASSES; k++) {
     double edge2 = key_value(s->key_lo + (uint64_t)k + 1); /* class k: v^2 < edge2 */
-    s->bound[k] = pow(edge2, 0.5 * nu) * (1 + 1e-12);   /* over pow's rounding */
+    s->bound[k] = pow(edge2, 0.5 * s->nu) * (1 + 1e-12);  /* over pow's rounding */
+    s->c[k].count = 0;
   }
-  s->pos = dsmc__bigalloc(n * sizeof *s->pos);
-  if (!s->pos) return DSMC_ENOMEM;
-  /* count, then allocate each class at its power of two, then fill */
   for (size_t i = 0; i < n; i++) {
     double v2 = 0;
     for (int k = 0; k < d; k++) v2 += v[i * d + k] * v[i * d + k];
-    s->c[dsmc__sc_class_of(s, v2)].count++;
+    int k = dsmc__sc_class_of(s, v2);
+    s->pos[i] = (uint32_t)k;
+    s->c[k].count++;
   }
   for (int k = 0; k < DSMC_SC_CLASSES; k++) {
     dsmc_sc_class *c = &s->c[k];
-    if (!c->count) continue; /* empty classes weigh nothing until entered */
-    c->cap = slots_for(c->count);
-    c->alloc = c->cap + c->cap / 2;
-    c->member = malloc(c->alloc * sizeof *c->member);
-    if (!c->member) {
-      dsmc__sc_free(s);
-      return DSMC_ENOMEM;
+    c->cap = c->count ? slots_for(c->count) : 0; /* empty classes weigh nothing until entered */
+    if (c->cap > c->alloc) {
+      uint32_t alloc = c->cap + c->cap / 2;
+      uint32_t *m = realloc(c->member, alloc * sizeof *m);
+      if (!m) return DSMC_ENOMEM;
+      c->member = m;
+      c->alloc = alloc;
     }
     c->count = 0;
   }
   for (size_t i = 0; i < n; i++) {
-    double v2 = 0;
-    for (int k = 0; k < d; k++) v2 += v[i * d + k] * v[i * d + k];
-    dsmc_sc_class *c = &s->c[dsmc__sc_class_of(s, v2)];
+    dsmc_sc_class *c = &s->c[s->pos[i]];
     s->pos[i] = c->count;
     c->member[c->count++] = (uint32_t)i;
   }
-  if (dsmc__sc_reweigh(s)) {
-    dsmc__sc_free(s);
-    return DSMC_ENOMEM;
-  }
-  return 0;
+  return dsmc__sc_reweigh(s);
+}
+
+int dsmc__sc_init(dsmc_speedclass *s, const double *v, size_t n, int d, double nu) {
+  memset(s, 0, sizeof *s);
+  s->n = n;
+  s->d = d;
+  s->nu = nu;
+  s->c_nu = nu > 1 ? pow(2, nu - 1) : 1;
+  s->pos = dsmc__bigalloc(n * sizeof *s->pos);
+  if (!s->pos) return DSMC_ENOMEM;
+  int st = dsmc__sc_rebuild(s, v);
+  if (st) dsmc__sc_free(s);
+  return st;
 }
 
 void dsmc__sc_free(dsmc_speedclass *s) {

@@ -4,9 +4,9 @@
  *     g^nu <= c_nu (|v_i|^nu + |v_j|^nu),  c_nu = max(1, 2^(nu-1))
  * (subadditivity of x^nu for nu <= 1, convexity for nu >= 1).  Particle i
  * carries A_i >= |v_i|^nu: the upper edge of its speed class.  Classes are
- * read off the bits of v^2 (exponent and two mantissa bits: four classes per
- * binade of v^2, at most a factor 1.25 in v^2 inside a class), so a class is
- * found with no log and its bound is a table entry.
+ * read off the bits of v^2 (exponent and three mantissa bits: eight classes
+ * per binade of v^2, at most a factor 1.125 in v^2 inside a class), so a
+ * class is found with no log and its bound is a table entry.
  *
  * Proposals: class k with probability cap_k A_k / Z (Z = sum_k cap_k A_k,
  * Walker's alias table), a slot uniform in [0, cap_k) of its member array,
@@ -17,7 +17,7 @@
  * rate beta g^nu / (N - 1); accepting with g^nu / (c_nu (A_i + A_j)) thins
  * it to exactly that rate.
  *
- * The capacities cap_k (count plus a slack of about 1/16) change only
+ * The capacities cap_k (count plus a slack of 8 + 1/32) change only
  * when a class outgrows them, so R is constant between such events: the candidate loop keeps
  * the Poisson windows of the uniform loop.  And a proposal (k, slot, j) is
  * drawn from constant weights, so it can be drawn ahead and its rows
@@ -32,8 +32,8 @@
 
 #include "dsmc-sdk.h"
 
-/* 64 binades of v^2 (a factor 2^32 in speed), four classes each. */
-#define DSMC_SC_CLASSES 256
+/* 64 binades of v^2 (a factor 2^32 in speed), eight classes each. */
+#define DSMC_SC_CLASSES 512
 
 typedef struct dsmc_sc_class {
   uint32_t *member; /* particle indices, unordered */
@@ -46,7 +46,7 @@ typedef struct dsmc_speedclass {
   size_t n;
   int d;
   double nu, c_nu;
-  uint64_t key_lo;                /* class k has bit key key_lo + k (bits(v^2) >> 50) */
+  uint64_t key_lo;                /* class k has bit key key_lo + k (bits(v^2) >> 49) */
   double bound[DSMC_SC_CLASSES];  /* A_k >= |v|^nu for every v in class k */
   double z;                       /* Z = sum_k cap_k A_k */
   gsl_ran_discrete_t *alias;      /* class k with probability cap_k A_k / Z */
@@ -58,6 +58,10 @@ typedef struct dsmc_speedclass {
 /* Builds the classes for the velocities v (n x d, 2 <= n < 2^32).
  * Returns 0, DSMC_ENOMEM, or DSMC_ERANGE for non-finite velocities. */
 int dsmc__sc_init(dsmc_speedclass *s, const double *v, size_t n, int d, double nu);
+/* Builds them again for new velocities in the memory they have (the same
+ * n, d, nu): the loop does so at every step, so it must not fault in fresh
+ * pages each time.  Returns 0, DSMC_ENOMEM or DSMC_ERANGE. */
+int dsmc__sc_rebuild(dsmc_speedclass *s, const double *v);
 void dsmc__sc_free(dsmc_speedclass *s);
 /* Rebuilds the alias table after capacities changed.  Returns 0 or DSMC_ENOMEM. */
 int dsmc__sc_reweigh(dsmc_speedclass *s);
@@ -66,7 +70,7 @@ int dsmc__sc_reweigh(dsmc_speedclass *s);
 static inline uint64_t dsmc__sc_key(double v2) {
   uint64_t b;
   memcpy(&b, &v2, sizeof b);
-  return b >> 50;
+  return b >> 49;
 }
 
 /* Class of a squared speed: -1 above the top class (the caller rebuilds). */

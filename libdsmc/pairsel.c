@@ -63,6 +63,9 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
       /* rebuilt at every renormalisation: in the memory it already has */
       ps->cell_updates += ps->cells.updates;
       st = dsmc__cells_rebuild(&ps->cells, job->v, job->n, job->dim, nu, gcut, job->v0);
+    } else if (kind == DSMC_PAIRSEL_SPEEDCLASS && ps->kind == kind && ps->sc.n == job->n &&
+               ps->sc.d == job->dim && ps->sc.nu == nu) {
+      st = dsmc__sc_rebuild(&ps->sc, job->v); /* at every step: in the memory it has */
     } else {
       release(ps);
       ps->kind = kind;
@@ -75,6 +78,7 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
       return 0;
     }
     if (st) {
+      if (kind == DSMC_PAIRSEL_SPEEDCLASS) release(ps); /* a failed rebuild keeps its memory */
       ps->kind = DSMC_PAIRSEL_UNIFORM;
       /* speeds beyond the cell keys: the uniform loop takes this batch */
       return st == DSMC_ERANGE ? 0 : st;

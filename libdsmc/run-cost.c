@@ -197,10 +197,10 @@ static double loop_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
   if (sim->kernel->collide) c->pair_selection = DSMC_LOOP_KERNEL;
   if (kind == DSMC_PAIRSEL_SPEEDCLASS) {
     /* the bound c_nu (A_i + A_j) over g^nu: <|v|^nu> = 2^(-nu/2) <<g^nu>>
-     * for the Maxwellian; A_i the top of a class, 2^(nu/8) wide (its mean
-     * over a class, v^2 log-uniform in it), capacities 17/16 of counts */
-    double c_nu = fmax(1, exp2(nu - 1)), top = (exp2(nu / 8) - 1) / (nu / 8 * M_LN2);
-    c->candidates = c->collisions * 2 * c_nu * exp2(-nu / 2) * top * 17.0 / 16;
+     * for the Maxwellian; A_i the top of a class, 2^(nu/16) wide (its mean
+     * over a class, v^2 log-uniform in it), capacities 33/32 of counts */
+    double c_nu = fmax(1, exp2(nu - 1)), top = (exp2(nu / 16) - 1) / (nu / 16 * M_LN2);
+    c->candidates = c->collisions * 2 * c_nu * exp2(-nu / 2) * top * 33.0 / 32;
     return c->candidates * COST_SC_CANDIDATE;
   }
   if (kind == DSMC_PAIRSEL_CELLS) {
