@@ -18,6 +18,11 @@
  * 3. Bookkeeping after real collisions: every particle is filed where its
  *    velocity says (class; cell in every grid of every level, member slots,
  *    counts, buckets, level weights and rates).
+ * 1b. Speed classes with moves (nu = 2, 3): d = 1, p = 1 swaps a pair's
+ *    velocities, so the value pairs' law is fixed while each collision
+ *    moves both particles; one particle is 9x faster than the rest.  Same
+ *    chi-square (small bins pooled) and mean-time test, filing checked.
+ * 3b. Rebuilding the classes in place after collisions = a fresh build.
  * 4. The inlined alias lookup is GSL's: same class from the same uniform.
  * 5. Through the engine (nu = 2 and nu = -2 at gcut = 0.01, inelastic): the
  *    over_bound counter of dsmc_work stays 0.
@@ -96,6 +101,129 @@ static void enumerate(double nu, const double *v, double gcut) {
          nu > 0 ? "speed classes" : "cells", nu, (unsigned long long)over);
   if (nu > 0) dsmc__sc_free(&sc);
   else dsmc__cells_free(&cells);
+  gsl_rng_free(r);
+}
+
+static void random_velocities(gsl_rng *r, double *v, size_t n, int d);
+
+/* Speed classes with moves: d = 1, p = 1 swaps the two velocities of a
+ * collision, so the set of values (one of them nine times faster than the
+ * rest), hence the exact law of the accepted value pairs (g^nu) and the
+ * total rate, never change, while every collision moves both particles to
+ * each other's class.  Values are multiples of 1/32: the swaps are exact.
+ * Bins with fewer than 5 expected hits are pooled for the chi-square. */
+static void enumerate_swapping(double nu) {
+  /* (m - 16) / 32 for the marks m of a Golomb ruler: all 28 distances differ */
+  const double v0[NP] = {-0.5, -0.46875, -0.375, -0.21875, -0.03125, 0.1875, 0.5, 4.5};
+  double gnu[NPAIRS], g2s[NPAIRS], sum = 0, vv[NP];
+  int np = 0;
+  for (int i = 0; i < NP; i++)
+    for (int j = i + 1; j < NP; j++) {
+      double g = fabs(v0[i] - v0[j]);
+      g2s[np] = g * g;
+      gnu[np] = pow(g, nu);
+      sum += gnu[np++];
+    }
+  memcpy(vv, v0, sizeof vv);
+  dsmc_speedclass sc;
+  int st = dsmc__sc_init(&sc, vv, NP, 1, nu);
+  gsl_rng *r = dsmc_rng_stream(29, 1);
+  long count[NPAIRS] = {0};
+  double tau = 0;
+  uint64_t over = 0;
+  int unknown = 0;
+  for (int k = 0; k < SAMPLES && !st; k++) {
+    dsmc_collide_job job = {.v = vv, .n = NP, .dim = 1, .p = 1, .tau_max = INFINITY,
+                            .max_coll = 1, .vmax = 4, .v0 = 1, .rng = r};
+    st = dsmc__collide_speedclass(&sc, &job, nu, 0, 1.0, &over);
+    tau += job.tau;
+    int best = -1;
+    for (int m = 0; m < NPAIRS; m++)
+      if (g2s[m] == job.gn2_sum) best = m;
+    if (best < 0) unknown++;
+    else count[best]++;
+  }
+  double chi2 = 0, pool_e = 0, pool_o = 0;
+  int dof = -1;
+  for (int m = 0; m < NPAIRS; m++) {
+    double e = SAMPLES * gnu[m] / sum;
+    if (e < 5) {
+      pool_e += e;
+      pool_o += count[m];
+      continue;
+    }
+    chi2 += (count[m] - e) * (count[m] - e) / e;
+    dof++;
+  }
+  if (pool_e > 0) {
+    chi2 += (pool_o - pool_e) * (pool_o - pool_e) / pool_e;
+    dof++;
+  }
+  double pval = gsl_cdf_chisq_Q(chi2, dof);
+  long wrong = 0; /* every particle filed where its (swapped) velocity says */
+  for (int k = 0; k < DSMC_SC_CLASSES && !st; k++)
+    for (uint32_t m = 0; m < sc.c[k].count; m++) {
+      uint32_t i = sc.c[k].member[m];
+      wrong += dsmc__sc_class_of(&sc, vv[i] * vv[i]) != k || sc.pos[i] != m;
+    }
+  int same_values = 1; /* the swaps only permute the values */
+  double sorted[NP];
+  memcpy(sorted, vv, sizeof sorted);
+  for (int i = 1; i < NP; i++)
+    for (int j = i; j > 0 && sorted[j - 1] > sorted[j]; j--) {
+      double x = sorted[j];
+      sorted[j] = sorted[j - 1];
+      sorted[j - 1] = x;
+    }
+  for (int i = 0; i < NP; i++) same_values &= sorted[i] == v0[i];
+  tap_ok(!st && !unknown && pval > 1e-3 && wrong == 0 && same_values,
+         "speed classes nu=%g, swapping collisions, one particle 9x faster: accepted pairs "
+         "follow g^nu (chi2 = %.1f, %d dof, p = %.3g; status %d, unnamed %d, misfiled %ld)",
+         nu, chi2, dof, pval, st, unknown, wrong);
+  double want = (NP - 1) / sum, got = tau / SAMPLES, se = want / sqrt(SAMPLES);
+  tap_ok(fabs(got - want) < 4.5 * se && over == 0,
+         "speed classes nu=%g, swapping: mean time per collision %.6g, exact (N-1)/sum g^nu = "
+         "%.6g (+- %.2g, 4.5 sigma); over bound %llu",
+         nu, got, want, se, (unsigned long long)over);
+  if (!st) dsmc__sc_free(&sc);
+  gsl_rng_free(r);
+}
+
+/* Rebuilding in place after collisions gives what a fresh build gives: the
+ * same classes, counts, capacities and Z (the memory is reused, nothing
+ * else may differ). */
+static void rebuild_matches_init(void) {
+  enum { N = 2000, D = 3 };
+  static double v[N * D];
+  gsl_rng *r = dsmc_rng_stream(31, 0);
+  random_velocities(r, v, N, D);
+  dsmc_speedclass s, f;
+  int st = dsmc__sc_init(&s, v, N, D, 2);
+  uint64_t over = 0;
+  for (int b = 0; b < 4 && !st; b++) {
+    dsmc_collide_job job = {.v = v, .n = N, .dim = D, .p = 0.8, .tau_max = INFINITY,
+                            .max_coll = N / 2, .vmax = 10, .v0 = 1, .rng = r};
+    st = dsmc__collide_speedclass(&s, &job, 2, 1, 1.0, &over);
+    if (!st) st = dsmc__sc_rebuild(&s, v);
+  }
+  int st2 = st ? st : dsmc__sc_init(&f, v, N, D, 2);
+  long differ = 0;
+  if (!st && !st2) {
+    differ += s.key_lo != f.key_lo || s.z != f.z;
+    for (int k = 0; k < DSMC_SC_CLASSES; k++) {
+      differ += s.c[k].count != f.c[k].count || s.c[k].cap != f.c[k].cap ||
+                s.bound[k] != f.bound[k];
+      for (uint32_t m = 0; m < s.c[k].count && m < f.c[k].count; m++)
+        differ += s.c[k].member[m] != f.c[k].member[m];
+    }
+    for (size_t i = 0; i < N; i++) differ += s.pos[i] != f.pos[i];
+    dsmc__sc_free(&f);
+  }
+  if (!st) dsmc__sc_free(&s);
+  tap_ok(!st && !st2 && differ == 0 && over == 0,
+         "speed classes: rebuilt in place after collisions = built afresh (%ld differences, "
+         "status %d/%d, over bound %llu)",
+         differ, st, st2, (unsigned long long)over);
   gsl_rng_free(r);
 }
 
@@ -308,6 +436,9 @@ int main(void) {
   const double v[NP] = {-1.7, -1.1, -0.62, -0.55, 0.07, 0.10, 0.41, 0.52};
   const double nus[] = {-2, -0.5, 0.5, 1, 2};
   for (size_t k = 0; k < sizeof nus / sizeof *nus; k++) enumerate(nus[k], v, 0.05);
+  enumerate_swapping(2);
+  enumerate_swapping(3);
+  rebuild_matches_init();
   const double pos[] = {0.5, 1, 1.5, 2, 3};
   for (size_t k = 0; k < sizeof pos / sizeof *pos; k++) dominate_speedclass(pos[k]);
   const double neg[] = {-0.5, -1, -2};
