@@ -60,16 +60,21 @@ int dsmc__sc_reweigh(dsmc_speedclass *s) {
   return s->alias ? 0 : DSMC_ENOMEM;
 }
 
+static inline double row_v2(const double *row, const int d) {
+  double v2 = 0;
+  for (int k = 0; k < d; k++) v2 += row[k] * row[k];
+  return v2;
+}
+
 /* The class of every particle, in three sequential passes over the rows:
  * the top speed (the classes are placed under it), each class's count
- * (pos[] holds the class meanwhile), then the members. */
-int dsmc__sc_rebuild(dsmc_speedclass *s, const double *v) {
+ * (pos[] holds the class meanwhile), then the members.  d is a constant in
+ * each instance (the passes are most of a step's fixed cost at large N). */
+static inline DSMC_ALWAYS_INLINE_ int rebuild(dsmc_speedclass *s, const double *v, const int d) {
   const size_t n = s->n;
-  const int d = s->d;
   double max2 = 0;
   for (size_t i = 0; i < n; i++) {
-    double v2 = 0;
-    for (int k = 0; k < d; k++) v2 += v[i * d + k] * v[i * d + k];
+    double v2 = row_v2(v + i * d, d);
     if (!isfinite(v2)) return DSMC_ERANGE;
     if (v2 > max2) max2 = v2;
   }
@@ -81,9 +86,7 @@ int dsmc__sc_rebuild(dsmc_speedclass *s, const double *v) {
     s->c[k].count = 0;
   }
   for (size_t i = 0; i < n; i++) {
-    double v2 = 0;
-    for (int k = 0; k < d; k++) v2 += v[i * d + k] * v[i * d + k];
-    int k = dsmc__sc_class_of(s, v2);
+    int k = dsmc__sc_class_of(s, row_v2(v + i * d, d));
     s->pos[i] = (uint32_t)k;
     s->c[k].count++;
   }
@@ -105,6 +108,13 @@ int dsmc__sc_rebuild(dsmc_speedclass *s, const double *v) {
     c->member[c->count++] = (uint32_t)i;
   }
   return dsmc__sc_reweigh(s);
+}
+
+int dsmc__sc_rebuild(dsmc_speedclass *s, const double *v) {
+  if (s->d == 3) return rebuild(s, v, 3);
+  if (s->d == 2) return rebuild(s, v, 2);
+  if (s->d == 1) return rebuild(s, v, 1);
+  return rebuild(s, v, s->d);
 }
 
 int dsmc__sc_init(dsmc_speedclass *s, const double *v, size_t n, int d, double nu) {
