@@ -8,6 +8,11 @@
  * (the interval goes like f^2).  Measured on wn-hard-2d: see doc/results.md,
  * "Forced scenes". */
 #define DSMC_LAZY_MARGIN 0.5
+/* The radial flow's, likewise: its sweeps are cheaper (no deviate, no
+ * square root for theta = 2) and its drift is deterministic.  nf-theta2-hard
+ * (callgrind, 20 collisions per particle): 0.5, 0.25, 0.12, 0.06, 0.03 gave
+ * 448, 401, 357, 353, 424 M instructions. */
+#define DSMC_LAZY_RADIAL_MARGIN 0.1
 
 /* The drift bound in standard deviations: P(chi_d > 7 + sqrt(d)) < 1e-11
  * for every d. */
@@ -291,16 +296,89 @@ static inline DSMC_ALWAYS_INLINE_ double regs_expo(regs *h) {
   }
 }
 
+/* The refills take two deviates from each 64-bit draw, one per 32-bit
+ * half: the layer (7 bits for the Gaussian, 8 for the exponential), for the
+ * Gaussian the sign (1 bit), and a uniform of 24 bits, so again no bit is
+ * used twice.  24 bits put the deviates of a layer on a grid of x_i 2^-24
+ * (at most 2.3e-7 for the Gaussian, 5.2e-7 for the exponential): the
+ * fraction of probability moved by it is below 2^-24 = 6e-8, far under any
+ * statistical error a run can reach (it would take ~1e15 deviates to see),
+ * and the tails and wedges still draw fresh 53-bit uniforms.
+ * The fast test (about 99 % of the draws) runs first over the whole buffer
+ * with the generator in registers; the few draws that failed it are listed
+ * and finished afterwards by the slow path with their own layer and x,
+ * exactly as the one-at-a-time ziggurat would (a wedge that fails restarts
+ * with a fresh draw).  Which later draws finish which slot does not depend
+ * on those draws, so the slots stay i.i.d. */
+#define DSMC_HALF_M24_ (1.0 / 16777216.0)
+
+/* One half of a draw: the fast Gaussian candidate; *slow when it failed. */
+static inline DSMC_ALWAYS_INLINE_ double gauss_half(uint32_t w, unsigned *layer, int *slow) {
+  unsigned i = w & 127;
+  double U = (double)(w >> 8) * DSMC_HALF_M24_;
+  double sgn = 1.0 - (double)((w >> 6) & 2), x = U * dsmc_zig_x_[i];
+  *layer = i;
+  *slow = !(U < dsmc_zig_ratio_[i]);
+  return sgn * x;
+}
+
 void dsmc__lazy_fill_gauss(dsmc_lazy *lz) {
   regs h = regs_load(lz->rng);
-  for (int k = 0; k < DSMC_LAZY_BUF; k++) lz->gauss[k] = regs_gaussian(&h);
-  regs_store(lz->rng, &h);
+  double *out = lz->gauss;
+  unsigned char slow_k[DSMC_LAZY_BUF], slow_i[DSMC_LAZY_BUF];
+  unsigned nslow = 0;
+  for (int k = 0; k < DSMC_LAZY_BUF; k += 2) {
+    uint64_t u = regs_u64(&h);
+    unsigned i0, i1;
+    int s0, s1;
+    out[k] = gauss_half((uint32_t)u, &i0, &s0);
+    out[k + 1] = gauss_half((uint32_t)(u >> 32), &i1, &s1);
+    if (__builtin_expect(s0 | s1, 0)) { /* about 2 % of the pairs */
+      slow_k[nslow] = (unsigned char)k, slow_i[nslow] = (unsigned char)i0, nslow += s0;
+      slow_k[nslow] = (unsigned char)(k + 1), slow_i[nslow] = (unsigned char)i1, nslow += s1;
+    }
+  }
+  regs t = h; /* h's address is never taken: it stays in registers above */
+  for (unsigned s = 0; s < nslow; s++) {
+    double *o = out + slow_k[s], x = fabs(*o), sgn = signbit(*o) ? -1.0 : 1.0;
+    if (!gauss_slow(&t, slow_i[s], x, sgn, o)) *o = regs_gaussian(&t);
+  }
+  regs_store(lz->rng, &t);
+}
+
+/* One half of a draw: the fast exponential candidate; *slow when it failed. */
+static inline DSMC_ALWAYS_INLINE_ double expo_half(uint32_t w, unsigned *layer, int *slow) {
+  unsigned i = w & 255;
+  double U = (double)(w >> 8) * DSMC_HALF_M24_;
+  *layer = i;
+  *slow = !(U < dsmc_zig_exp_ratio_[i]);
+  return U * dsmc_zig_exp_x_[i];
 }
 
 void dsmc__lazy_fill_expo(dsmc_lazy *lz) {
   regs h = regs_load(lz->rng);
-  for (int k = 0; k < DSMC_LAZY_BUF; k++) lz->expo[k] = regs_expo(&h);
-  regs_store(lz->rng, &h);
+  double *out = lz->expo;
+  unsigned char slow_k[DSMC_LAZY_BUF], slow_i[DSMC_LAZY_BUF];
+  unsigned nslow = 0;
+  for (int k = 0; k < DSMC_LAZY_BUF; k += 2) {
+    uint64_t u = regs_u64(&h);
+    unsigned i0, i1;
+    int s0, s1;
+    out[k] = expo_half((uint32_t)u, &i0, &s0);
+    out[k + 1] = expo_half((uint32_t)(u >> 32), &i1, &s1);
+    if (__builtin_expect(s0 | s1, 0)) {
+      slow_k[nslow] = (unsigned char)k, slow_i[nslow] = (unsigned char)i0, nslow += s0;
+      slow_k[nslow] = (unsigned char)(k + 1), slow_i[nslow] = (unsigned char)i1, nslow += s1;
+    }
+  }
+  regs t = h;
+  for (unsigned s = 0; s < nslow; s++) {
+    double *o = out + slow_k[s];
+    unsigned i = slow_i[s];
+    if (i == 0) *o = DSMC_ZIG_EXP_R_ + regs_expo(&t); /* the tail: memoryless */
+    else if (!expo_wedge(&t, i, *o)) *o = regs_expo(&t);
+  }
+  regs_store(lz->rng, &t);
 }
 
 int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng) {
@@ -308,6 +386,27 @@ int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng) {
                     .next_sweep = INFINITY};
   lz->t_last = calloc(n ? n : 1, sizeof *lz->t_last);
   return lz->t_last ? 0 : DSMC_ENOMEM; /* buffers start empty */
+}
+
+int dsmc__lazy_init_radial(dsmc_lazy *lz, size_t n, double gamma, double theta, gsl_rng *rng) {
+  int st = dsmc__lazy_init(lz, n, 0, rng); /* rng: the gaps between candidates */
+  lz->radial = 1;
+  lz->gamma = gamma;
+  lz->theta = theta;
+  return st;
+}
+
+/* q(r) = r^(1-theta) / (1-theta): the flow adds g per unit internal time. */
+static double radial_q(double theta, double r) {
+  return theta == 2 ? -1 / r : pow(r, 1 - theta) / (1 - theta);
+}
+
+/* Radial, nu > 0: the margin covers the growth of a particle at speed vmax
+ * until the next sweep: q(vmax + margin) - q(vmax) = g sweep_every. */
+static void radial_schedule(dsmc_lazy *lz, double vmax) {
+  lz->margin = DSMC_LAZY_RADIAL_MARGIN * vmax;
+  lz->sweep_every = vmax > 0 ? (radial_q(lz->theta, vmax + lz->margin) - radial_q(lz->theta, vmax)) / lz->g
+                             : INFINITY;
 }
 
 void dsmc__lazy_free(dsmc_lazy *lz) {
@@ -321,6 +420,14 @@ void dsmc__lazy_free(dsmc_lazy *lz) {
  * a particle just touched, at speed <= vmax, stays below vmax + margin for
  * lag <= margin^2 / (z^2 kappa) but for P(chi_d > z): the sweep interval. */
 void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, double vmax) {
+  if (lz->radial) {
+    lz->g = lz->gamma * exp((lz->theta - 1 - nu) * log_scale);
+    lz->kappa = lz->zk = 0;
+    if (nu > 0) radial_schedule(lz, vmax);
+    else lz->margin = 0, lz->sweep_every = INFINITY; /* the majorant needs no speed bound */
+    lz->next_sweep = lz->sweep_every;
+    return;
+  }
   lz->kappa = 2 * lz->D * exp(-(2 + nu) * log_scale);
   lz->zk = drift_sigmas(d) * sqrt(lz->kappa);
   if (nu > 0) {
@@ -334,14 +441,31 @@ void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, dou
   }
 }
 
+/* The flush's pass, with d a compile-time constant (the row loops unroll). */
+static inline DSMC_ALWAYS_INLINE_ void flush_rows(dsmc_lazy_hot *h, double *v, size_t n, int d,
+                                                 double t) {
+  if (h->lz->radial)
+    for (size_t i = 0; i < n; i++) {
+      dsmc__lazy_touch_radial(h, v + i * (size_t)d, i, d, t);
+      h->t_last[i] = 0;
+    }
+  else
+    for (size_t i = 0; i < n; i++) {
+      dsmc__lazy_touch(h, v + i * (size_t)d, i, d, t);
+      h->t_last[i] = 0;
+    }
+}
+
 void dsmc__lazy_flush(dsmc_lazy *lz, dsmc_store *store, double t) {
   const int d = store->d;
   const size_t n = store->n;
   double *v = store->v;
   dsmc_lazy_hot h = dsmc__lazy_hot_load(lz);
-  for (size_t i = 0; i < n; i++) {
-    dsmc__lazy_touch(&h, v + i * (size_t)d, i, d, t);
-    h.t_last[i] = 0;
+  switch (d) {
+  case 1: flush_rows(&h, v, n, 1, t); break;
+  case 2: flush_rows(&h, v, n, 2, t); break;
+  case 3: flush_rows(&h, v, n, 3, t); break;
+  default: flush_rows(&h, v, n, d, t);
   }
   h.touches = 0; /* a flush is counted apart */
   dsmc__lazy_hot_store(lz, &h);
@@ -356,7 +480,46 @@ void dsmc__lazy_flush(dsmc_lazy *lz, dsmc_store *store, double t) {
  * touched now: then s <= vmax and T - now = sweep_every, which the margin
  * covers.  Most particles pass the first, square-root free test: speed at
  * most B/2 and lag at most (B/2)^2 / (z^2 kappa). */
+/* Radial: with B = vmax + margin and T = now + sweep_every, particle i
+ * (speed s at its touch t_i) stays below B up to T exactly if
+ * q(s) + g (T - t_i) <= q(B); those that fail are touched now.  A touched
+ * speed above vmax raises vmax, and with it B (by 1 + f) and T (earlier):
+ * every particle that passed still passes, and each touched one, at speed
+ * <= the new vmax, reaches at most the new B by the new T. */
+static void radial_sweep(dsmc_lazy *lz, dsmc_store *store, double *vmax) {
+  const int d = store->d;
+  const size_t n = store->n;
+  double *v = store->v;
+  const double now = lz->now, th = lz->theta, g = lz->g;
+  const double T = now + lz->sweep_every, qB = radial_q(th, *vmax + lz->margin);
+  double vm2 = *vmax * *vmax;
+  dsmc_lazy_hot h = dsmc__lazy_hot_load(lz);
+  const double inv_B = 1 / (*vmax + lz->margin);
+  for (size_t i = 0; i < n; i++) {
+    double *vi = v + i * (size_t)d, s2 = 0;
+    for (int k = 0; k < d; k++) s2 += vi[k] * vi[k];
+    if (th == 2) { /* q = -1/r: the test is s (1/B + g (T - t_i)) <= 1, squared */
+      double c = inv_B + g * (T - h.t_last[i]);
+      if (s2 * c * c <= 1) continue;
+    } else if (!(s2 > 0) || radial_q(th, sqrt(s2)) + g * (T - h.t_last[i]) <= qB)
+      continue;
+    dsmc__lazy_touch_radial(&h, vi, i, d, now);
+    double a2 = 0;
+    for (int k = 0; k < d; k++) a2 += vi[k] * vi[k];
+    if (a2 > vm2) vm2 = a2;
+  }
+  dsmc__lazy_hot_store(lz, &h);
+  *vmax = sqrt(vm2);
+  radial_schedule(lz, *vmax);
+  lz->sweeps++;
+  lz->next_sweep = now + lz->sweep_every;
+}
+
 void dsmc__lazy_sweep(dsmc_lazy *lz, dsmc_store *store, double *vmax) {
+  if (lz->radial) {
+    radial_sweep(lz, store, vmax);
+    return;
+  }
   const int d = store->d;
   const size_t n = store->n;
   double *v = store->v;

@@ -24,6 +24,14 @@ double dsmc__log_add(double a, double b) {
  * far below), when a forcing changed the velocities, or now and then to
  * remove the rounding drift of the total momentum. */
 static int needs_normalise(const dsmc_sim *sim) {
+  /* the radial flow (nf) is not Galilean invariant: a centre-of-mass
+   * velocity left in the gas grows under it (the particles moving with it
+   * are sped up more), so it is removed after every N/2 collisions (nf's
+   * sub-steps remove it at every step); left for 64 such batches, Maxwell
+   * molecules with theta = 0 drifted away from their steady state */
+  if (sim->lazy.active && sim->lazy.radial &&
+      (sim->store.dirty || dsmc__store_batches_since(&sim->store) >= 1))
+    return 1;
   double low = sim->kinfo.nu > 0 ? 0.8 : sim->kinfo.nu < 0 ? 0.95 : 1e-6;
   /* the velocity cells' deepest bound holds while v0 >= 0.9 v0 at their
    * build (pairsel-cells.h: gcut_lo), i.e. down to 81 % of the energy, and
@@ -49,6 +57,7 @@ static int strang_for(dsmc_sim *sim, double duration, double until_cpp);
 static double normalise(dsmc_sim *sim) {
   dsmc_store *store = &sim->store;
   dsmc_lazy *lz = &sim->lazy;
+  if (sim->source.active) return dsmc__flows_source_normalise(sim);
   if (!lz->active) return dsmc__store_normalise(store);
   /* everybody up to date first; the centre-of-mass energy the noise gave
    * (a random walk of variance 2 D t / N) is removed here, and booked */
@@ -98,6 +107,27 @@ static double scale_flow_budget(const dsmc_sim *sim, double dt_phys, double ls0)
   return exp(log(dt_phys) + nu * ls0);
 }
 
+/* The radial flow's failures, as nf's sub-steps report them: a particle
+ * whose flow blew up before it was touched (theta > 1), and a thermal speed
+ * heating past e^300 (no steady state). */
+#define DSMC_RADIAL_LOG_V0_MAX 300.0
+static int radial_guard(dsmc_sim *sim) {
+  dsmc_lazy *lz = &sim->lazy;
+  if (lz->blowup)
+    return dsmc__fail(sim->err, DSMC_EUNSTABLE,
+                      "forcing: the flow dv/dt = gamma |v|^(theta-1) v (theta = %g > 1) blew up "
+                      "for a particle before its next collision, after %.6g collisions per "
+                      "particle: no steady state (b = 1 + nu - theta < 0)",
+                      lz->theta, 2 * sim->ncoll / sim->n);
+  double lv0 = dsmc__store_log_v0(&sim->store);
+  if (lv0 > DSMC_RADIAL_LOG_V0_MAX)
+    return dsmc__fail(sim->err, DSMC_EUNSTABLE,
+                      "forcing: heating without bound: ln v0 = %g exceeds %g (b = 1 + nu - theta "
+                      "< 0 has no steady state)",
+                      lv0, DSMC_RADIAL_LOG_V0_MAX);
+  return 0;
+}
+
 static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, double *used) {
   dsmc_store *store = &sim->store;
   dsmc_lazy *lz = &sim->lazy;
@@ -131,10 +161,18 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   double tau_max = sim->scale_kind ? scale_flow_budget(sim, dt_phys, ls0)
                    : isfinite(dt_phys) ? exp(log(dt_phys) + log_rate_factor)
                                        : INFINITY;
-  int capped = 0; /* the lazy flow's next sweep, not dt_phys, ends this batch */
+  int capped = 0; /* the lazy flow's next sweep or a source event, not dt_phys, ends this batch */
   if (lz->active && lz->next_sweep - lz->now < tau_max) {
     tau_max = lz->next_sweep - lz->now;
     capped = 1;
+  }
+  int event = 0; /* the source's next event ends this batch */
+  if (sim->source.active) {
+    double wait = dsmc__flows_source_wait(sim);
+    if (wait < tau_max) {
+      tau_max = wait;
+      capped = event = 1;
+    }
   }
   dsmc_collide_job job = {.struct_size = sizeof job,
                           .v = store->v,
@@ -182,6 +220,16 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
   if (lz->active) {
     lz->now += job.tau;
     dsmc__flows_book(sim);
+    if (lz->radial) {
+      int st4 = radial_guard(sim);
+      if (st4) return st4;
+    }
+  }
+  /* the batch reached the event (not stopped before it by its collision
+   * budget: then the event is simply redrawn, the process being memoryless) */
+  if (event && job.tau >= job.tau_max) {
+    int st3 = dsmc__flows_source_event(sim);
+    if (st3) return st3;
   }
   if (sim->scale_kind) {
     /* energies: the collisions' loss at the mean scale of the batch (second
