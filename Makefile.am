@@ -149,7 +149,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-scene-format tests/test-step-collisions tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
 	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
-	tests/test-pairsel tests/test-pairsel-cost
+	tests/test-pairsel tests/test-pairsel-cost tests/test-stall
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
@@ -163,6 +163,9 @@ tests_test_snapshot_LDADD = $(LDADD) $(ZLIB_LIBS)
 PAIRSEL_SOURCES = libdsmc/pairsel.c libdsmc/pairsel-speedclass.c libdsmc/collide-speedclass.c \
 	libdsmc/pairsel-cells.c libdsmc/collide-cells.c libdsmc/bigalloc.c
 tests_test_pairsel_SOURCES = tests/test-pairsel.c $(PAIRSEL_SOURCES)
+# the loops' stop flag and candidate cap, read inside each loop
+tests_test_stall_SOURCES = tests/test-stall.c $(PAIRSEL_SOURCES) libdsmc/collide.c \
+	libdsmc/lazy-forcing.c
 # the lazy flow's deviates are internal too
 tests_test_forcing_exact_flows_SOURCES = tests/test-forcing-exact-flows.c libdsmc/lazy-forcing.c
 tests_test_forcing_lazy_pairs_SOURCES = tests/test-forcing-lazy-pairs.c libdsmc/lazy-forcing.c

@@ -9,7 +9,8 @@
  *   dsmc --help | --version
  * Errors are one line on stderr, "dsmc: ...", with the reason; rc 2 for a
  * bad command line or scene, 1 for a failed run, 128 + signal when SIGINT or
- * SIGTERM stopped a run (its complete rows are kept).  The built-in plugins
+ * SIGTERM stopped a run (its complete rows are kept; also for a run that
+ * could make no progress, rc 1: DSMC_ESTALLED).  The built-in plugins
  * are preloaded, so the driver works uninstalled. */
 #include <dsmc.h>
 #include <ltdl.h>
@@ -221,7 +222,7 @@ static int report(const char *what, const char *outdir, dsmc_sim *sim, int st, c
   dsmc_log_format(s.log_time, tb, sizeof tb);
   dsmc_log_format(2 * s.log_v0 - M_LN2, Tb, sizeof Tb);
   if (isatty(2) && st && s.accepted > 0) fputc('\n', stderr);
-  if (st == DSMC_EINTERRUPTED)
+  if (st == DSMC_EINTERRUPTED || st == DSMC_ESTALLED) /* the rows so far are kept */
     fprintf(stderr, "dsmc: %s: %s; output in %s/\n", what, msg, outdir);
   else if (st) fprintf(stderr, "dsmc: %s: %s\n", what, msg);
   else

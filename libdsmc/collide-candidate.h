@@ -33,8 +33,33 @@ static inline DSMC_ALWAYS_INLINE_ void dsmc__prefetch_row(const double *row, int
  * only in that case and bias the clock (time runs ~1% slow per stop at
  * batches of N/2 collisions, measured by test-maxwell-cooling). */
 static inline double dsmc__time_of_kth(gsl_rng *r, uint64_t k, uint64_t K, double w) {
+  if (k == 0) return 0; /* stopped before the window's first candidate */
   if (k > K || K == 0) return w;
   return w * gsl_ran_beta(r, (double)k, (double)(K - k + 1));
+}
+
+/* Candidates between two looks at the host's stop flag and the batch's
+ * candidate cap: a countdown and one predictable branch per candidate. */
+#define DSMC_POLL_EVERY 65536u
+
+/* What a loop checks every DSMC_POLL_EVERY candidates (ncand: the batch's
+ * so far): DSMC_EINTERRUPTED once the host's flag is set, DSMC_ESTALLED
+ * past the batch's cap (dsmc_collide_job.max_cand), else 0.  The loop then
+ * ends the batch at its last candidate's exact time, as when it stops for
+ * its collision budget.  Out of the hot path: it never draws, so a run that
+ * is not stopped takes the same draws as without it. */
+static inline int dsmc__cand_poll(const dsmc_collide_job *job, uint64_t ncand) {
+  if (job->stop && *job->stop) return DSMC_EINTERRUPTED;
+  if (job->max_cand && ncand > job->max_cand) return DSMC_ESTALLED;
+  return 0;
+}
+
+/* The countdown itself: 0, or the status of dsmc__cand_poll when one is due. */
+static inline DSMC_ALWAYS_INLINE_ int dsmc__cand_due(const dsmc_collide_job *job, uint32_t *poll,
+                                                    uint64_t ncand) {
+  if (__builtin_expect(--*poll != 0, 1)) return 0;
+  *poll = DSMC_POLL_EVERY;
+  return dsmc__cand_poll(job, ncand);
 }
 
 /* A loop's running totals, kept in locals (stores through the job would

@@ -58,8 +58,13 @@ loop(dsmc_cells *c, dsmc_collide_job *job, const int d, const double nu, const d
   double tau = job->tau;
   dsmc_cand_tally t = {.ncoll = job->ncoll, .gn2_sum = 0, .vmax = job->vmax};
   uint64_t ncand = 0, over = 0, k = 0;
+  uint32_t poll = DSMC_POLL_EVERY;
   int st = 0;
   while (tau < tau_max && t.ncoll < max_coll) {
+    if ((st = dsmc__cand_due(job, &poll, ncand + k))) { /* the clock to the last candidate */
+      if (k) tau = fmin(tau_max, tau + gsl_ran_gamma(r, (double)k, 1.0) / (beta_sigma * c->total));
+      break;
+    }
     if (++k > DSMC_CELLS_RUN) { /* a long run of rejections: its last candidate's time */
       tau += gsl_ran_gamma(r, (double)(k - 1), 1.0) / (beta_sigma * c->total);
       ncand += k - 1;

@@ -48,6 +48,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
   dsmc_cand_tally t = {.ncoll = job->ncoll, .gn2_sum = 0, .vmax = job->vmax};
   uint64_t ncand = 0, over = 0;
   int st = 0;
+  uint32_t poll = DSMC_POLL_EVERY;
   proposal ring[RING];
   unsigned head = 0; /* next proposal to use */
   for (int k = 0; k < RING; k++) draw(s, r, v, d, &ring[k]);
@@ -68,6 +69,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
     uint64_t K = gsl_ran_poisson(r, rate * w), k = 0;
     int stop = 0;
     while (k < K) {
+      if ((st = dsmc__cand_due(job, &poll, ncand + k))) break; /* ends at the k-th's time */
       k++;
       proposal q = ring[head];
       { /* refill this entry; look into the one half way */

@@ -77,6 +77,8 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
   double tau = job->tau;
   dsmc_cand_tally t = {.ncoll = job->ncoll, .gn2_sum = 0, .vmax = job->vmax};
   uint64_t ncand = 0, over = 0;
+  uint32_t poll = DSMC_POLL_EVERY;
+  int halt = 0; /* DSMC_EINTERRUPTED or DSMC_ESTALLED (dsmc__cand_poll) */
   const uint64_t max_coll = job->max_coll;
   const double tau_max = job->tau_max;
   /* candidate pairs are drawn DSMC_PREFETCH ahead and their rows prefetched,
@@ -134,6 +136,10 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     int stop = 0;
     double tw = 0, gap = 1 / rate; /* lazy: the current candidate's time in the window */
     while (k < K) {
+      if ((halt = dsmc__cand_due(job, &poll, ncand + k))) {
+        stop = 1; /* at the k-th candidate's time, as for a full budget */
+        break;
+      }
       if (lazy) {
         if (stop) break; /* a touch raised vmax on a rejected candidate */
         tw += dsmc__lazy_expo(&h) * gap;
@@ -218,6 +224,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       tau += w;
       if (last_window) tau = tau_max; /* exact end, no rounding drift */
     }
+    if (halt) break;
   }
   if (lazy) dsmc__lazy_hot_store(lz, &h);
   rng_give(shared, r);
@@ -227,7 +234,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
   job->gn2_sum += t.gn2_sum;
   job->vmax = t.vmax;
   if (lazy) lz->over_bound += over;
-  return 0;
+  return halt;
 }
 
 /* The loop with the lazy hook, one instance per common (d, nu, sigma). */

@@ -105,6 +105,17 @@ typedef struct dsmc_collide_job {
   uint64_t ncand;    /* candidate pairs tried */
   uint64_t ncoll;    /* collisions performed */
   double gn2_sum;    /* sum of (g.n)^2 over collisions: energy loss / (2pq) */
+  /* ---- appended ---- */
+  const volatile sig_atomic_t *stop; /* in, may be NULL: the host's stop flag
+                      * (dsmc_run_options.stop).  A long collide may look at it
+                      * now and then (the library's loops: every 2^16
+                      * candidates) and, once *stop is non-zero, return
+                      * DSMC_EINTERRUPTED with tau, ncoll, ncand, gn2_sum and
+                      * vmax consistent with the velocities */
+  uint64_t max_cand; /* in, 0: none.  A batch that has tried more candidates
+                      * than this cannot make progress (doc/design.md, "A run
+                      * that cannot end"): return DSMC_ESTALLED, consistent
+                      * as above */
 } dsmc_collide_job;
 
 /* ---- forcing steps ------------------------------------------------------ */

@@ -54,7 +54,9 @@ enum {
   DSMC_ENUMERIC = -8,  /* numerical failure (non-finite value, no root) */
   DSMC_EVERSION = -9,  /* header / library version mismatch */
   DSMC_EUNSTABLE = -10, /* the dynamics has no steady state (b < 0) */
-  DSMC_EINTERRUPTED = -11 /* stopped by the host (dsmc_run_options.stop) */
+  DSMC_EINTERRUPTED = -11, /* stopped by the host (dsmc_run_options.stop) */
+  DSMC_ESTALLED = -12   /* the run cannot make progress (free cooling at nu < 0
+                         * past its collapse): the state is kept as it stood */
 };
 const char *dsmc_strerror(int status);
 
@@ -125,6 +127,12 @@ const char *dsmc_sim_errmsg(const dsmc_sim *sim);
  * a full step stops there too, and then (only if the count is reached in
  * its first half, a many-sigma fluctuation of a few collisions) the
  * forcings have run ahead of the collisions by less than half a step. */
+/* A step that cannot make progress (free cooling at nu < 0 past its
+ * collapse: its collisions take less than a rounding unit of t, or one
+ * batch tries thousands of times the candidates per collision the sim
+ * needed so far) returns DSMC_ESTALLED with t, T and the remedy in the
+ * message; the sim keeps the state it reached (doc/design.md, "A run that
+ * cannot end"). */
 int dsmc_sim_step(dsmc_sim *sim, double duration);
 int dsmc_sim_step_collisions(dsmc_sim *sim, double per_particle);
 
@@ -304,7 +312,7 @@ typedef struct dsmc_run_options {
   dsmc_progress_fn progress;  /* called after each observation (may be NULL) */
   void *user_data;
   /* may be NULL; when it becomes non-zero (a signal handler may set it) the
-   * run stops at the next collision batch (free cooling) or splitting step,
+   * run stops within 2^16 collision candidates or at the next splitting step,
    * or inside a long forcing sub-step of a plugin that looks at the flag
    * (dsmc_forcing_job.stop; the source forcing does), writes the rows complete so far with status "interrupted" in run.tsv
    * and returns DSMC_EINTERRUPTED */

@@ -27,6 +27,7 @@ const char *dsmc_strerror(int status) {
   case DSMC_EVERSION: return "header and library versions differ";
   case DSMC_EUNSTABLE: return "no steady state (unstable dynamics)";
   case DSMC_EINTERRUPTED: return "interrupted";
+  case DSMC_ESTALLED: return "the run cannot make progress";
   default: return "unknown status";
   }
 }

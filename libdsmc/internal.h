@@ -148,6 +148,9 @@ struct dsmc_sim {
   gsl_rng *obs_rng;   /* observation stream (pair sampling) */
   /* counters */
   double ncoll, ncand;
+  /* the same for each loop a batch may take (0: uniform, lazy or the
+   * kernel's own; 1: speed classes or cells): a stalled batch's yardstick */
+  double path_coll[2], path_cand[2];
   double energy_lost, energy_injected;
   dsmc_work work;
   dsmc_plan plan;

@@ -92,7 +92,8 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
     give_up_cells(ps);
     return 0;
   }
-  if (st) release(ps);
+  /* a stopped batch (host's flag, or no progress) left the tables consistent */
+  if (st && st != DSMC_EINTERRUPTED && st != DSMC_ESTALLED) release(ps);
   /* a collision left a speed beyond the cell keys: the batch ends there,
    * and the next one rebuilds */
   return st == DSMC_ERANGE ? 0 : st;

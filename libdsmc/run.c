@@ -327,7 +327,10 @@ static int run_to_end(run_ctx *c) {
   int run_st = observe_rest(c, scratch);
   sim->stop = NULL;
   char status[DSMC_ERRLEN + 128] = "complete";
-  if (run_st == DSMC_EINTERRUPTED) {
+  /* stopped by the host, or unable to go on (DSMC_ESTALLED): the rows so
+   * far are kept and run.tsv says why the run ended there */
+  const int kept = run_st == DSMC_EINTERRUPTED || run_st == DSMC_ESTALLED;
+  if (kept) {
     snprintf(status, sizeof status, "%s; the rows so far are complete", sim->err);
     if (pl->checkpoint_every && c->rows_len) /* a checkpoint of this run is there */
       snprintf(status + strlen(status), sizeof status - strlen(status),
@@ -362,14 +365,15 @@ static int run_to_end(run_ctx *c) {
     }
   /* a finished run needs no checkpoint; a stopped one keeps its last (its
    * rows are now the start of timeseries.tsv) */
-  if (run_st != DSMC_EINTERRUPTED || !c->rows_len) dsmc__checkpoint_remove(outdir);
-  if (run_st == DSMC_EINTERRUPTED) {
+  if (!kept || !c->rows_len) dsmc__checkpoint_remove(outdir);
+  if (kept) {
     st = run_st;
     dsmc__fail(sim->err, st, "%s", status);
   }
 done:
   /* a failed run is over: its rows, and a checkpoint that needs them, go */
-  if (st && st != DSMC_EINTERRUPTED && c->rows_len) dsmc__checkpoint_remove(outdir);
+  if (st && st != DSMC_EINTERRUPTED && st != DSMC_ESTALLED && c->rows_len)
+    dsmc__checkpoint_remove(outdir);
   if (c->old_rows[0]) unlink(c->old_rows);
   c->old_rows[0] = 0;
   sim->stop = NULL;

@@ -9,6 +9,7 @@
  * dt at all and collisions run as the exact jump process. */
 #include "internal.h"
 
+#include <inttypes.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -98,6 +99,57 @@ static double scale_flow_budget(const dsmc_sim *sim, double dt_phys, double ls0)
   return exp(log(dt_phys) + nu * ls0);
 }
 
+/* A batch that cannot make progress (doc/design.md, "A run that cannot
+ * end"): one that has tried 2^12 times the candidates this sim's loop
+ * (path: 0 the uniform loop, the lazy flow's or the kernel's own; 1 the
+ * speed classes or the cells) needed per collision so far, for its
+ * collision budget, and at least 2^26.  No cap before 64 collisions of
+ * history.  A batch of m collisions at acceptance a takes about m / a
+ * candidates (sd sqrt(m) / a): the cap is thousands of sigmas out, so only a
+ * gas whose acceptance fell thousands of times inside one batch meets it. */
+#define DSMC_STALL_FACTOR 4096.0
+#define DSMC_STALL_MIN 67108864.0
+static uint64_t stall_cap(const dsmc_sim *sim, int path, uint64_t max_coll) {
+  if (!(sim->path_coll[path] >= 64)) return 0;
+  double cap = fmax(DSMC_STALL_MIN, DSMC_STALL_FACTOR * (double)max_coll * sim->path_cand[path] /
+                                        sim->path_coll[path]);
+  return cap < 1e19 ? (uint64_t)cap : 0;
+}
+
+/* The state a stalled batch names, and what to do about it. */
+static int stalled(dsmc_sim *sim, const char *what) {
+  return dsmc__fail(sim->err, DSMC_ESTALLED,
+                    "no progress: %s at t = %.6g, T = %.3g, %.6g collisions per particle "
+                    "(kernel '%s', nu = %g, gcut = %g)%s",
+                    what, exp(sim->log_time), 0.5 * exp(2 * dsmc__store_log_v0(&sim->store)),
+                    2 * sim->ncoll / sim->n, sim->kernel->name, sim->kinfo.nu, sim->kinfo.gcut,
+                    sim->kinfo.nu < 0 && !sim->nforcings
+                        ? "; free cooling with nu < 0 reaches T = 0 after a finite time, with "
+                          "infinitely many collisions: give a shorter run.duration, or "
+                          "run.collisions (dsmc check shows the collapse time)"
+                        : "; the state at the stop is kept");
+}
+
+/* The message of a batch that ended early, once it is booked. */
+static int batch_halted(dsmc_sim *sim, const dsmc_collide_job *job, int halt) {
+  if (halt == DSMC_EINTERRUPTED)
+    return dsmc__fail(sim->err, halt, "interrupted after %.6g collisions per particle",
+                      2 * sim->ncoll / sim->n);
+  char what[256];
+  if (job->max_cand && (double)job->ncand > (double)job->max_cand)
+    snprintf(what, sizeof what,
+             "a collision batch tried %.3g candidate pairs for %" PRIu64 " of its %" PRIu64
+             " collisions, over %g times what this sim needed per collision so far (the "
+             "acceptance fell inside the batch: nearly all pairs are under the cut-off)",
+             (double)job->ncand, job->ncoll, job->max_coll, DSMC_STALL_FACTOR);
+  else
+    snprintf(what, sizeof what,
+             "time stands still: %" PRIu64 " collisions took %.3g of physical time, "
+             "below the rounding of t",
+             job->ncoll, exp(log(job->tau) - sim->kinfo.nu * job->log_scale));
+  return stalled(sim, what);
+}
+
 static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, double *used) {
   dsmc_store *store = &sim->store;
   dsmc_lazy *lz = &sim->lazy;
@@ -146,8 +198,10 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
                           .vmax = vmax,
                           .v0 = sqrt(2 * store->u2 / sim->d),
                           .rng = sim->kernel_rng,
-                          .log_scale = store->log_scale};
-  int st = 0;
+                          .log_scale = store->log_scale,
+                          .stop = sim->stop,
+                          .max_cand = stall_cap(sim, 0, max_coll)};
+  int st = 0, path = 0;
   if (sim->kernel->collide)
     st = sim->kernel->collide(sim->kernel_state, &job);
   else if (lz->active)
@@ -165,14 +219,24 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
       dsmc__pairsel_invalidate(&sim->pairsel);
       sim->pairsel.epoch = store->epoch;
     }
+    job.max_cand = stall_cap(sim, 1, max_coll);
     st = dsmc__pairsel_collide(&sim->pairsel, &job, sim->kinfo.nu, sim->kinfo.sigma,
                                sim->kinfo.gcut, sim->beta_sigma, &handled);
-    if (!st && !handled) st = dsmc__collide_powerlaw(&job, &sim->kinfo, sim->beta_sigma, NULL);
+    path = handled;
+    if (!st && !handled) {
+      job.max_cand = stall_cap(sim, 0, max_coll);
+      st = dsmc__collide_powerlaw(&job, &sim->kinfo, sim->beta_sigma, NULL);
+    }
   }
   sim->work.batches++;
-  if (st)
+  /* stopped by the host or stalled: the batch is consistent up to where it
+   * stopped, so it is booked like any other before the status is returned */
+  int halt = st == DSMC_EINTERRUPTED || st == DSMC_ESTALLED ? st : 0;
+  if (st && !halt)
     return dsmc__fail(sim->err, st < 0 ? st : DSMC_ENUMERIC, "kernel '%s' failed (status %d)",
                       sim->kernel->name, st);
+  sim->path_coll[path] += (double)job.ncoll;
+  sim->path_cand[path] += (double)job.ncand;
   store->vmax = job.vmax;
   dsmc__store_batch_done(store, job.ncoll);
   double du2 = 2 * sim->p * (1 - sim->p) * job.gn2_sum / (double)sim->n;
@@ -196,7 +260,7 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
     *used = job.tau >= job.tau_max && isfinite(dt_phys) ? dt_phys : t;
     sim->log_time = dsmc__log_add(sim->log_time, log(*used));
     if (store->u2 > 0) dsmc__monitor_record(sim, ls1 + 0.5 * log(2 * store->u2 / sim->d));
-    return 0;
+    return halt ? batch_halted(sim, &job, halt) : 0;
   }
   double s2 = exp(2 * store->log_scale);
   sim->energy_lost += du2 * s2;
@@ -205,6 +269,10 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
     sim->log_time = dsmc__log_add(sim->log_time, log(dt_phys));
   } else {
     double log_used = log(job.tau) - log_rate_factor;
+    /* time stands still: the collisions of this batch took less than a
+     * rounding unit of t (a collapse: the rate grew without bound) */
+    if (!halt && log_used < sim->log_time - 36.8 && job.ncoll) /* 2^-53 = e^-36.7 */
+      halt = DSMC_ESTALLED;
     *used = exp(log_used);
     sim->log_time = dsmc__log_add(sim->log_time, log_used);
   }
@@ -212,7 +280,7 @@ static int collide_batch(dsmc_sim *sim, double dt_phys, uint64_t max_coll, doubl
    * tracked exactly through sum (g.n)^2, no extra pass over v */
   if (sim->advance != strang_for && store->u2 > 0)
     dsmc__monitor_record(sim, store->log_scale + 0.5 * log(2 * store->u2 / sim->d));
-  return 0;
+  return halt ? batch_halted(sim, &job, halt) : 0;
 }
 
 /* A target in collisions per particle is met to the nearest collision. */

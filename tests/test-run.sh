@@ -133,12 +133,14 @@ interrupted() { # signal, outdir, scene, extra args
   done
   sleep 1
   kill -s "$sig" $pid
+  signalled=$(date +%s)
   # a run that ignores the signal must not hang the suite; one that obeys
-  # stops within a collision batch or ~2^20 source events (milliseconds)
+  # stops within 2^16 collision candidates or ~2^20 source events (milliseconds)
   (sleep 300 && kill -s KILL $pid) >/dev/null 2>&1 &
   watchdog=$!
   wait $pid
   rc=$?
+  waited=$(($(date +%s) - signalled))
   kill $watchdog 2>/dev/null
   show "$tmp/out"
   echo "# rc $rc"
@@ -158,6 +160,19 @@ check "run.force = yes runs it too; SIGTERM stops it with rc 143, no temporary l
 interrupted INT "$tmp/srcint" "$tmp/src.ini" --force
 check "SIGINT inside one long source sub-step stops it: rc 130, says where" \
   "[ $rc -eq 130 ] && grep -q \"inside a sub-step of forcing 'source'\" '$tmp/out' && grep -q '^status	interrupted' '$tmp/srcint/run.tsv'"
+
+# a run that cannot end (d = 1, nu = -2 free cooling past its collapse, the
+# collapse.ini above, forced) and one long collision batch (nu = -2 on the
+# uniform loop at gcut = 0.001: one batch of N/2 collisions is ~1e9
+# candidates, ~10 s): SIGINT reaches inside the batch.  Before the stop
+# flag was read inside the loops both waited for their batch to end.
+interrupted INT "$tmp/collint" "$tmp/collapse.ini" system.dim=1 kernel.nu=-2 --force
+check "d = 1, nu = -2 past its collapse with --force: SIGINT stops it within 5 s (rc 130, rows kept)" \
+  "[ $rc -eq 130 ] && [ $waited -le 5 ] && grep -q '^status	interrupted' '$tmp/collint/run.tsv' && [ \$(wc -l <'$tmp/collint/timeseries.tsv') -ge 2 ]"
+printf '[system]\ndim = 2\nparticles = 20000\n[kernel custom]\nalpha = 0.5\nnu = -2\nsigma = 1\ngcut = 0.001\n[run]\ncollisions = 10\ncell_memory = 0\n' >"$tmp/longbatch.ini"
+interrupted INT "$tmp/batchint" "$tmp/longbatch.ini" --force
+check "SIGINT inside one collision batch of ~1e9 candidates stops it within 5 s (rc 130, status interrupted)" \
+  "[ $rc -eq 130 ] && [ $waited -le 5 ] && grep -q '^status	interrupted' '$tmp/batchint/run.tsv' && awk -F'\\t' '\$1 == \"collisions\" && \$2 < 1 { ok = 1 } END { exit !ok }' '$tmp/batchint/run.tsv'"
 
 # ---- 17b. a run in collisions with split forcings is as accurate as the
 # exact flow: its last step was a Lie step C(tau) F(tau), so with a row every

@@ -13,15 +13,16 @@ See doc/python.md for the reference."""
 from . import _capi, theory
 from .errors import (ABIError, DsmcError, FileError, Interrupted, InvalidArgument,
                      NumericError, OutOfMemory, PluginError, RangeError, SceneError, SceneInvalidError,
-                     SceneRangeError, UnstableError, VersionError, strerror)
+                     SceneRangeError, Stalled, UnstableError, VersionError, strerror)
 from .plugins import Param, Plugin, plugin, plugins
 from .scene import Scene
 from .sim import Histogram, Model, Sim, Stability, State, Work
 
 OK, EINVAL, ENOMEM, ESCENE, ERANGE, ENOPLUGIN, EABI, EIO, ENUMERIC, EVERSION, EUNSTABLE, \
-    EINTERRUPTED = (_capi.OK, _capi.EINVAL, _capi.ENOMEM, _capi.ESCENE, _capi.ERANGE,
-                    _capi.ENOPLUGIN, _capi.EABI, _capi.EIO, _capi.ENUMERIC, _capi.EVERSION,
-                    _capi.EUNSTABLE, _capi.EINTERRUPTED)
+    EINTERRUPTED, ESTALLED = (_capi.OK, _capi.EINVAL, _capi.ENOMEM, _capi.ESCENE, _capi.ERANGE,
+                              _capi.ENOPLUGIN, _capi.EABI, _capi.EIO, _capi.ENUMERIC,
+                              _capi.EVERSION, _capi.EUNSTABLE, _capi.EINTERRUPTED,
+                              _capi.ESTALLED)
 
 #: Path of the libdsmc shared library in use.
 library_path = _capi.LIBRARY_PATH
@@ -41,4 +42,4 @@ __all__ = ["Scene", "Sim", "State", "Work", "Model", "Stability", "Histogram", "
            "plugins", "plugin", "theory", "version", "strerror", "DsmcError",
            "InvalidArgument", "OutOfMemory", "SceneError", "SceneRangeError",
            "SceneInvalidError", "RangeError", "PluginError", "ABIError", "FileError",
-           "NumericError", "VersionError", "UnstableError", "Interrupted"]
+           "NumericError", "VersionError", "UnstableError", "Interrupted", "Stalled"]

@@ -100,7 +100,7 @@ class dsmc_model(Structure):
 
 # ---- status codes and enums ------------------------------------------------
 OK, EINVAL, ENOMEM, ESCENE, ERANGE, ENOPLUGIN, EABI, EIO, ENUMERIC, EVERSION, \
-    EUNSTABLE, EINTERRUPTED = 0, -1, -2, -3, -4, -5, -6, -7, -8, -9, -10, -11
+    EUNSTABLE, EINTERRUPTED, ESTALLED = 0, -1, -2, -3, -4, -5, -6, -7, -8, -9, -10, -11, -12
 STABILITY_VERDICTS = {0: "undetermined", 1: "steady", 2: "cooling", 3: "heating"}
 THEORY_METHODS = {0: "zero", 1: "closed form", 2: "Gauss sum", 3: "GSL 2F1",
                   4: "quadrature"}

@@ -77,9 +77,15 @@ class Interrupted(DsmcError):
     status = _capi.EINTERRUPTED
 
 
+class Stalled(DsmcError):
+    """The run cannot make progress (free cooling at nu < 0 past its
+    collapse): it stopped where it stood, the rows so far are written."""
+    status = _capi.ESTALLED
+
+
 _BY_STATUS = {c.status: c for c in (InvalidArgument, OutOfMemory, SceneError, RangeError,
                                     PluginError, ABIError, FileError, NumericError,
-                                    VersionError, UnstableError, Interrupted)}
+                                    VersionError, UnstableError, Interrupted, Stalled)}
 _SCENE = {_capi.ERANGE: SceneRangeError, _capi.EINVAL: SceneInvalidError}
 
 

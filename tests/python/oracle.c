@@ -1,6 +1,7 @@
 /* The C side of the Python tests (tests/python): prints what the Python
  * package must agree with, straight from the public headers.
  *   oracle layout   size, field offsets and field sizes of every struct Python mirrors
+ *   oracle status   the status codes Python names, from the header
  *   oracle theory   theory functions on a fixed grid, %a (exact doubles)
  * The layout check is what keeps python/dsmc/_capi.py honest when a struct
  * in dsmc.h or dsmc-theory.h changes. */
@@ -118,11 +119,21 @@ static void theory(void) {
     }
 }
 
+/* The status codes Python names, as the header defines them. */
+static void statuses(void) {
+#define STATUS(x) printf("%s %d\n", #x, DSMC_##x)
+  STATUS(OK); STATUS(EINVAL); STATUS(ENOMEM); STATUS(ESCENE); STATUS(ERANGE);
+  STATUS(ENOPLUGIN); STATUS(EABI); STATUS(EIO); STATUS(ENUMERIC); STATUS(EVERSION);
+  STATUS(EUNSTABLE); STATUS(EINTERRUPTED); STATUS(ESTALLED);
+#undef STATUS
+}
+
 int main(int argc, char **argv) {
   if (argc == 2 && strcmp(argv[1], "layout") == 0) layout();
+  else if (argc == 2 && strcmp(argv[1], "status") == 0) statuses();
   else if (argc == 2 && strcmp(argv[1], "theory") == 0) theory();
   else {
-    fprintf(stderr, "usage: oracle layout|theory\n");
+    fprintf(stderr, "usage: oracle layout|status|theory\n");
     return 2;
   }
   return 0;

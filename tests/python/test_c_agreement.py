@@ -39,6 +39,16 @@ class StructLayout(unittest.TestCase):
         self.assertEqual("dsmc_model" in seen, _capi.has("dsmc_sim_kernel_info_sized"))
 
 
+class StatusCodes(unittest.TestCase):
+    def test_every_status_python_names_is_the_headers(self):
+        out = common.run([common.ORACLE, "status"], check=True).stdout
+        codes = dict(line.split() for line in out.splitlines())
+        self.assertIn("ESTALLED", codes)
+        for name, value in codes.items():
+            self.assertEqual(getattr(_capi, name), int(value), name)
+            self.assertEqual(getattr(dsmc, name), int(value), name)
+
+
 class SizedOutStructs(unittest.TestCase):
     def test_library_writes_no_more_than_the_callers_size(self):
         # what lets the mirrors lag behind a library whose structs have grown

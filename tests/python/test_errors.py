@@ -242,9 +242,22 @@ class PluginErrors(unittest.TestCase):
             dsmc.plugin("badabi")
 
 
+class Stalled(unittest.TestCase):
+    def test_a_step_past_a_collapse_raises_stalled_in_bounded_time(self):
+        # two particles at nu = -2: the rate grows as alpha^-2k, the collision
+        # times sum to a finite t*, and time stands still after ~30 collisions
+        with dsmc.Sim({"system": {"dim": 1, "particles": 2, "seed": 4},
+                       "kernel custom": {"alpha": 0.5, "nu": -2, "gcut": 0.01}}) as sim:
+            with self.assertRaises(dsmc.Stalled) as cm:
+                sim.step(100)
+            self.assertEqual(cm.exception.status, dsmc.ESTALLED)
+            self.assertIn("time stands still", str(cm.exception))
+            self.assertLess(sim.state.time, 100)
+
+
 class StatusMapping(unittest.TestCase):
     def test_every_status_has_its_class_and_the_library_text(self):
-        for st in range(-10, 0):
+        for st in range(-12, 0):
             e = dsmc.errors.error(st, "m")
             self.assertEqual(e.status, st)
             self.assertIsInstance(e, dsmc.DsmcError)
