@@ -24,6 +24,12 @@ int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut, double max_byt
   return kind;
 }
 
+void dsmc__pairsel_fix(dsmc_pairsel *ps, int d, size_t n, double nu, double gcut,
+                       double max_bytes) {
+  ps->max_bytes = max_bytes;
+  ps->choice = dsmc__pairsel_choose(d, n, nu, gcut, max_bytes, &ps->choice_bytes, &ps->choice_why);
+}
+
 static void release(dsmc_pairsel *ps) {
   if (ps->kind == DSMC_PAIRSEL_SPEEDCLASS) dsmc__sc_free(&ps->sc);
   if (ps->kind == DSMC_PAIRSEL_CELLS) {
@@ -44,7 +50,7 @@ static void give_up_cells(dsmc_pairsel *ps) {
 
 int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, double sigma,
                           double gcut, double beta_sigma, int *used) {
-  int why, kind = dsmc__pairsel_choose(job->dim, job->n, nu, gcut, ps->max_bytes, NULL, &why);
+  int why = ps->choice_why, kind = ps->choice;
   *used = 0;
   if (kind == DSMC_PAIRSEL_CELLS && ps->fallback == DSMC_CELLS_NO_MEMORY) {
     ps->fallback_batches++;

@@ -39,6 +39,10 @@ typedef struct dsmc_pairsel {
   uint64_t fallback_batches; /* batches the uniform loop ran in place of the cells */
   uint64_t cell_updates;     /* table refilings by collisions, over all builds */
   uint64_t cell_builds;      /* times the cells' tables were built */
+  /* the scheme the scene asks for (dsmc__pairsel_choose), fixed by
+   * dsmc__pairsel_fix: it depends only on d, N, the kernel and max_bytes */
+  int choice, choice_why;
+  double choice_bytes;
 } dsmc_pairsel;
 
 /* The scheme a kernel and N ask for, before any size check. */
@@ -50,7 +54,13 @@ int dsmc__pairsel_wanted(int d, size_t n, double nu, double gcut);
 int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut, double max_bytes,
                          double *bytes, int *fallback);
 
-/* One batch through the scheme chosen for (nu, gcut): returns 0 or a
+/* Sets max_bytes (run.cell_memory) and fixes the scheme for (d, n, nu,
+ * gcut): once at sim creation, instead of a size estimate (a log, a sqrt,
+ * a loop over levels) twice per batch. */
+void dsmc__pairsel_fix(dsmc_pairsel *ps, int d, size_t n, double nu, double gcut,
+                       double max_bytes);
+
+/* One batch through the scheme fixed by dsmc__pairsel_fix: returns 0 or a
  * negative status; *used is 0 when the uniform loop must run instead (also
  * when the cells' tables cannot be allocated: ps->fallback says so, and
  * the cells are not tried again). */

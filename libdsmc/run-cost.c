@@ -187,9 +187,10 @@ static double loop_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
   const double nu = sim->kinfo.nu, gcut = sim->kinfo.gcut;
   const int d = sim->d;
   int kind = DSMC_PAIRSEL_UNIFORM;
-  if (!sim->kernel->collide && !sim->lazy.active)
-    kind = dsmc__pairsel_choose(d, sim->n, nu, gcut, sim->pairsel.max_bytes, &c->cell_bytes,
-                                NULL);
+  if (!sim->kernel->collide && !sim->lazy.active) {
+    kind = sim->pairsel.choice; /* fixed at creation (dsmc__pairsel_fix) */
+    c->cell_bytes = sim->pairsel.choice_bytes;
+  }
   if (sim->pairsel.fallback == DSMC_CELLS_NO_MEMORY) kind = DSMC_PAIRSEL_UNIFORM;
   c->pair_selection = kind == DSMC_PAIRSEL_CELLS        ? DSMC_LOOP_CELLS
                       : kind == DSMC_PAIRSEL_SPEEDCLASS ? DSMC_LOOP_SPEED_CLASSES
@@ -257,9 +258,8 @@ int dsmc__run_cost_left(const dsmc_sim *sim, double length, double rows, dsmc_ru
 
 void dsmc__pairsel_describe(const dsmc_sim *sim, char *buf, size_t len) {
   const dsmc_pairsel *ps = &sim->pairsel;
-  double bytes;
-  int kind = dsmc__pairsel_choose(sim->d, sim->n, sim->kinfo.nu, sim->kinfo.gcut, ps->max_bytes,
-                                  &bytes, NULL);
+  double bytes = ps->choice_bytes;
+  int kind = ps->choice;
   if (sim->kernel->collide) snprintf(buf, len, "the kernel's own collide");
   else if (sim->lazy.active) snprintf(buf, len, "uniform candidate loop (exact forcing flow)");
   else if (ps->fallback == DSMC_CELLS_NO_MEMORY)

@@ -32,8 +32,7 @@ static int needs_normalise(const dsmc_sim *sim) {
    * Decided from the scene, not from the state built so far, so that a
    * restored snapshot (which has none yet) renormalises as the saved sim */
   if (!sim->kernel->collide && !sim->lazy.active && sim->pairsel.fallback != DSMC_CELLS_NO_MEMORY &&
-      dsmc__pairsel_choose(sim->d, sim->n, sim->kinfo.nu, sim->kinfo.gcut, sim->pairsel.max_bytes,
-                           NULL, NULL) == DSMC_PAIRSEL_CELLS)
+      sim->pairsel.choice == DSMC_PAIRSEL_CELLS)
     low = DSMC_CELLS_RENORMALISE;
   /* nu > 0, uniform loop: vmax only grows between passes, and a stale record
    * lowers the acceptance; a pass every 8 batches of N/2 collisions costs ~2% and keeps it
@@ -611,7 +610,6 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
   if ((st = dsmc_scene_format(sc, &sim->scene_text)))
     return dsmc__fail(sim->err, st, "cannot keep the scene's text for snapshots and run records");
   sim->dt = sim->plan.dt;
-  sim->pairsel.max_bytes = sim->plan.cell_memory;
   sim->dt_collisions = sim->plan.dt_collisions;
   if (dsmc__store_init(&sim->store, sim->d, sim->n))
     return dsmc__fail(sim->err, DSMC_ENOMEM, "cannot allocate %zu particles in d = %d", sim->n,
@@ -652,6 +650,9 @@ static int sim_create(dsmc_scene *sc, dsmc_sim *sim) {
       if (!f->rng) return DSMC_ENOMEM;
     }
   }
+  /* the scheme depends on nothing that changes during the sim's life */
+  dsmc__pairsel_fix(&sim->pairsel, sim->d, sim->n, sim->kinfo.nu, sim->kinfo.gcut,
+                    sim->plan.cell_memory);
   int exact = sim->nforcings ? dsmc__flows_choose(sim, sc) : 0;
   if (exact < 0) return DSMC_ENOMEM;
   sim->advance = !sim->nforcings ? collide_for : exact ? exact_for : strang_for;
