@@ -224,7 +224,32 @@ static int file_checksum(const char *path, uint64_t *h, char *err) {
   return 0;
 }
 
-/* campaign.ini: written by the first run, compared by every rerun. */
+/* The value of campaign.ini's line "key = value" in text (empty if none). */
+static void campaign_value(const char *text, const char *key, char *out, size_t len) {
+  size_t k = strlen(key);
+  out[0] = 0;
+  for (const char *l = text; l && *l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : NULL)
+    if (strncmp(l, key, k) == 0 && strncmp(l + k, " = ", 3) == 0) {
+      size_t n = strcspn(l + k + 3, "\n");
+      snprintf(out, len, "%.*s", (int)(n < len ? n : len - 1), l + k + 3);
+      return;
+    }
+}
+
+/* Removes the line "scene = PATH": a campaign is its scene's content (the
+ * checksum), not where the scene file lies, so that a campaign folder copied
+ * to another checkout, with its scene, resumes there. */
+static void drop_scene_path(char *text) {
+  for (char *l = text; l && *l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : NULL)
+    if (strncmp(l, "scene = ", 8) == 0) {
+      char *end = strchr(l, '\n');
+      memmove(l, end ? end + 1 : l + strlen(l), strlen(end ? end + 1 : l + strlen(l)) + 1);
+      return;
+    }
+}
+
+/* campaign.ini: written by the first run, compared by every rerun (all but
+ * the scene's path: its content is compared through its checksum). */
 static int campaign_file(const ensemble *e, char *err) {
   const campaign *c = &e->c;
   uint64_t h;
@@ -254,17 +279,39 @@ static int campaign_file(const ensemble *e, char *err) {
   int st = 0;
   FILE *fp = fopen(path, "r");
   if (fp) {
-    char *old = malloc(len + 2);
-    size_t n = old ? fread(old, 1, len + 1, fp) : 0;
+    enum { MAX_CAMPAIGN = 1 << 20 };
+    char *old = malloc(MAX_CAMPAIGN + 1);
+    size_t n = old ? fread(old, 1, MAX_CAMPAIGN, fp) : 0;
     fclose(fp);
-    if (!old || n != len || memcmp(old, text, len)) {
+    char was[64], now[64], where[4200];
+    if (old) {
+      old[n] = 0;
+      campaign_value(old, "scene_fnv1a", was, sizeof was);
+      campaign_value(old, "scene", where, sizeof where);
+      campaign_value(text, "scene_fnv1a", now, sizeof now);
+      drop_scene_path(old);
+    }
+    char *mine = strdup(text);
+    if (mine) drop_scene_path(mine);
+    if (!old || !mine) {
+      snprintf(err, ERRLEN, "%s: out of memory", path);
+      st = -1;
+    } else if (strcmp(was, now) != 0) {
       snprintf(err, ERRLEN,
-               "%s: the folder holds another campaign (different scene, "
-               "overrides, sweep or replicas); use a new -o folder",
+               "%s: the folder holds a campaign of another scene: %s differs in content from "
+               "the scene it ran (%s, FNV-1a %s; now %s); use a new -o folder, or the "
+               "campaign's own scene",
+               path, c->scene_path, where, was, now);
+      st = -1;
+    } else if (strcmp(old, mine) != 0) {
+      snprintf(err, ERRLEN,
+               "%s: the folder holds another campaign (different overrides, sweep, replicas "
+               "or libdsmc version); use a new -o folder",
                path);
       st = -1;
     }
     free(old);
+    free(mine);
   } else {
     atomic_file f;
     if (!atomic_open(&f, path, err, ERRLEN))

@@ -167,6 +167,22 @@ check "a finished replica of an unfinished point is reused (1 job), same files" 
 ensemble 1 "$tmp/wn.ini" -o "$tmp/res" --replicas 3 >"$tmp/other.log" 2>&1
 rc=$?
 check "another campaign in the same folder is refused (exit 2, says why)" "[ $rc -eq 2 ] && grep -q 'holds another campaign' '$tmp/other.log'"
+# the folder and its scene copied elsewhere (another checkout): it resumes
+# there, since a campaign is its scene's content, not the scene's path
+mkdir -p "$tmp/copy"
+cp -r "$tmp/res" "$tmp/copy/res"
+cp "$tmp/wn.ini" "$tmp/copy/wn.ini"
+ensemble 1 "$tmp/copy/wn.ini" -o "$tmp/copy/res" $rargs >"$tmp/copy.log" 2>&1
+rc=$?
+sed 's/^/# /' "$tmp/copy.log"
+check "a campaign folder copied with its scene resumes from the new place (0 jobs)" \
+  "[ $rc -eq 0 ] && grep -q '0 jobs to run' '$tmp/copy.log'"
+printf '# edited\n' >>"$tmp/copy/wn.ini"
+ensemble 1 "$tmp/copy/wn.ini" -o "$tmp/copy/res" $rargs >"$tmp/copy2.log" 2>&1
+rc=$?
+sed 's/^/# /' "$tmp/copy2.log"
+check "a scene whose content differs is refused, naming both scenes (exit 2)" \
+  "[ $rc -eq 2 ] && grep -q 'differs in content from the scene it ran ($tmp/wn.ini' '$tmp/copy2.log'"
 ensemble 1 "$tmp/wn.ini" -o "$tmp/bad" --sweep kernel.alpah=0.1,0.2 >"$tmp/bad.log" 2>&1
 rc=$?
 check "a misspelt sweep key is refused before any run" "[ $rc -eq 2 ] && grep -q 'kernel.alpah.*unknown key' '$tmp/bad.log' && [ ! -e '$tmp/bad/point-0000' ]"
