@@ -11,7 +11,7 @@
 
 /* The drift bound in standard deviations: P(chi_d > 7 + sqrt(d)) < 1e-11
  * for every d. */
-static double drift_sigmas(int d) { return 7 + sqrt((double)d); }
+static double drift_sigmas(int d) { return dsmc__lazy_drift_sigmas(d); }
 
 /* The exponential ziggurat of Marsaglia and Tsang (256 layers), in the
  * form of dsmc-sdk.h's Gaussian: one 64-bit draw gives the layer (low 8

@@ -49,6 +49,9 @@ typedef struct dsmc_lazy {
 } dsmc_lazy;
 
 /* Allocates t_last (zeroed); returns 0 or DSMC_ENOMEM. */
+/* The drift bound in standard deviations (zk = z sqrt(kappa)) in d dimensions. */
+static inline double dsmc__lazy_drift_sigmas(int d) { return 7 + sqrt((double)d); }
+
 int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng);
 void dsmc__lazy_free(dsmc_lazy *lz);
 

@@ -6,6 +6,7 @@
  * the per-item costs are round numbers measured on a 2020s x86 core. */
 #include "internal.h"
 
+#include <gsl/gsl_cdf.h>
 #include <gsl/gsl_integration.h>
 #include <string.h>
 
@@ -123,6 +124,55 @@ static double collisions_in(const dsmc_sim *sim, double duration) {
   return y > -1 ? log1p(y) / x : INFINITY;
 }
 
+/* nu < 0 under the lazy Brownian flow: the fraction of candidates whose
+ * rows are touched.  A candidate is first thinned against max(gcut, g -
+ * m)^nu from its stale rows (dsmc__lazy_pair_g_below), m = z sqrt(kappa
+ * (lag_i + lag_j)) the drift the two may have had: it passes (and is
+ * touched) with probability F(m) = E[max(1, (chi - m) / gcut)^nu] over the
+ * Maxwellian's relative speeds chi (internal v0 = 1).  The lags depend on
+ * the touches: a particle is touched at rate r = p beta M (p the pass
+ * rate, M = gcut^nu the majorant), so lag_i + lag_j ~ Gamma(2, 1 / r),
+ * whose root has mean Gamma(5/2) / sqrt(r); p = F(m(p)) is solved by
+ * bisection (F falls as p grows).  Counts the touches within ~1.5x
+ * (test-pairsel-cost); 2 per candidate (what it was) was 4-100x high. */
+static double pass_fraction(int d, double nu, double gcut, double m) {
+  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(20);
+  if (!t) return 1;
+  const double lo = log(gcut + m), hi = log(m + 12);
+  double below = gsl_cdf_chisq_P((gcut + m) * (gcut + m), d), sum = 0;
+  int sign;
+  const double norm = (1 - 0.5 * d) * M_LN2 - lgamma_r(0.5 * d, &sign);
+  const int pieces = 48;
+  for (int k = 0; k < pieces && hi > lo; k++) {
+    double a = lo + (hi - lo) * k / pieces, b = lo + (hi - lo) * (k + 1) / pieces;
+    for (size_t i = 0; i < t->n; i++) {
+      double u, w;
+      gsl_integration_glfixed_point(a, b, i, &u, &w, t);
+      double chi = exp(u);
+      sum += w * exp(nu * (log(chi - m) - log(gcut)) + d * u - 0.5 * chi * chi + norm);
+    }
+  }
+  gsl_integration_glfixed_table_free(t);
+  return fmin(1, below + sum);
+}
+
+static double lazy_touched_fraction(const dsmc_sim *sim) {
+  const int d = sim->d;
+  const double nu = sim->kinfo.nu, gcut = sim->kinfo.gcut;
+  if (!(nu < 0)) return 1;
+  const double ls = sim->store.log_scale;
+  const double zk = dsmc__lazy_drift_sigmas(d) * sqrt(2 * sim->lazy.D * exp(-(2 + nu) * ls));
+  const double M = exp(nu * log(gcut)), mean_root = 0.75 * sqrt(M_PI); /* Gamma(5/2) */
+  double lo = log(cut_moment(d, nu, gcut)), hi = 0; /* p between the acceptance and 1 */
+  for (int k = 0; k < 40; k++) {
+    double p = exp(0.5 * (lo + hi));
+    double m = zk * mean_root / sqrt(p * sim->beta_sigma * M);
+    if (pass_fraction(d, nu, gcut, m) > p) lo = log(p);
+    else hi = log(p);
+  }
+  return exp(0.5 * (lo + hi));
+}
+
 /* The forcings' sub-steps and the particle updates they make.  Each
  * forcing advances over the run's physical time T in two sub-steps per
  * splitting step (the step shortened to the forcings' stability limits)
@@ -135,7 +185,9 @@ static double collisions_in(const dsmc_sim *sim, double duration) {
 static void forcing_cost(const dsmc_sim *sim, double cpp, double length, dsmc_run_cost *c) {
   const dsmc_plan *pl = &sim->plan;
   if (sim->lazy.active || sim->scale_kind) {
-    c->forcing_updates = (sim->lazy.active ? 2 * c->candidates : 0) + c->rows * (double)sim->n;
+    c->forcing_updates =
+        (sim->lazy.active ? 2 * c->candidates * lazy_touched_fraction(sim) : 0) +
+        c->rows * (double)sim->n;
     return;
   }
   double rate = rate_at(sim, dsmc__store_log_v0(&sim->store)); /* the present one */

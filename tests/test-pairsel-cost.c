@@ -16,7 +16,8 @@
  *    of real runs (fixed seeds, so the numbers are deterministic): cells
  *    d = 1, 2, 3 at gcut 0.01 and 0.001, speed classes nu = 2, 3, the
  *    uniform loop at gcut = 0.05; within a factor 1.25 (measured:
- *    0.90-1.06), and the estimate names the scheme. */
+ *    0.90-1.06), and the estimate names the scheme.
+ * 4. The exact flow's touches at nu = -2 (estimate_touches below). */
 #include <dsmc.h>
 #include <gsl/gsl_integration.h>
 #include <stdio.h>
@@ -183,6 +184,32 @@ static void estimate_counts(int d, double n, double nu, double gcut, double alph
   dsmc_sim_free(sim);
 }
 
+/* The exact Brownian flow at nu = -2 (white noise at the threshold of the
+ * seed's Fig. 2, d = 2): the touches the estimate counts (forcing_updates
+ * less the observations' passes, rows x N) against dsmc_work.flow_touches
+ * after a step of the run's duration, within 1.5x.  Counting two touches
+ * per candidate (before the stale-row pre-test was modelled) gives
+ * 10x (gcut 0.05) to 570x (gcut 0.001) here. */
+static void estimate_touches(double gcut) {
+  char text[512];
+  snprintf(text, sizeof text,
+           "[system]\ndim=2\nparticles=4000\nseed=3\n[kernel custom]\nalpha=0.5\nnu=-2\n"
+           "sigma=1\ngcut=%g\n[forcing wn]\nD=0.0198944\n[run]\nduration=0.2\ndt=0.2\n",
+           gcut);
+  dsmc_sim *sim = test_sim(text);
+  dsmc_run_cost c;
+  int st = dsmc_sim_run_cost(sim, &c);
+  st = st ? st : dsmc_sim_step(sim, 0.2);
+  dsmc_work w;
+  dsmc_sim_work(sim, &w);
+  double est = c.forcing_updates - c.rows * 4000, ratio = est / (double)w.flow_touches;
+  tap_ok(st == 0 && ratio > 1 / 1.5 && ratio < 1.5,
+         "exact flow, wn at nu = -2, gcut = %g: estimated/counted touches %.3f (%.3g / %llu; "
+         "within 1.5x)",
+         gcut, ratio, est, (unsigned long long)w.flow_touches);
+  dsmc_sim_free(sim);
+}
+
 int main(void) {
   fallback_is_exact();
   run_record_names_the_limit();
@@ -196,5 +223,8 @@ int main(void) {
   estimate_counts(3, 20000, 2, 0, 1, 2, DSMC_LOOP_SPEED_CLASSES);
   estimate_counts(2, 20000, 3, 0, 1, 2, DSMC_LOOP_SPEED_CLASSES);
   estimate_counts(2, 4000, -2, 0.05, 0.9, 2, DSMC_LOOP_UNIFORM);
+  estimate_touches(0.05);
+  estimate_touches(0.01);
+  estimate_touches(0.001);
   return tap_done();
 }
