@@ -52,6 +52,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
   dsmc_cand_tally t = {.ncoll = job->ncoll, .gn2_sum = 0, .vmax = job->vmax};
   uint64_t ncand = 0, over = 0;
   int st = 0;
+  uint32_t poll = DSMC_POLL_EVERY;
   proposal ring[RING];
   unsigned head = 0; /* next proposal to use */
   for (int k = 0; k < RING; k++) draw(s, r, v, d, &ring[k]);
@@ -74,6 +75,7 @@ loop(dsmc_speedclass *s, dsmc_collide_job *job, const int d, const double nu, co
     dsmc__rng_take(shared, r);
     int stop = 0;
     while (k < K) {
+      if ((st = dsmc__cand_due(job, &poll, ncand + k))) break; /* ends at the k-th's time */
       k++;
       proposal q = ring[head];
       { /* refill this entry; look into the one half way */
