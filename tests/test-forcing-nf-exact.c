@@ -14,6 +14,7 @@
  *    theta = 2): physical <v^2>(t) - <v^2>(0) = energy_injected - energy_lost.
  * 4. A flow that blows up (theta = 3 on Maxwell molecules, b < 0) is an
  *    error that says so. */
+#include "energy-identity.h"
 #include "tap.h"
 #include "test-forcing-util.h"
 #include "testutil.h"
@@ -96,19 +97,9 @@ static void identity(const char *kernel, double theta) {
            "[forcing nf]\ngamma = 0.1\ntheta = %g\n[run]\nduration = 1\ndt = 0.1\n",
            kernel, theta);
   dsmc_sim *sim = test_sim(scene);
-  dsmc_state a, b;
-  dsmc_sim_state(sim, &a);
-  int st = dsmc_sim_step_collisions(sim, 30);
-  dsmc_sim_state(sim, &b);
-  dsmc_work w;
-  dsmc_sim_work(sim, &w);
-  double dE = 0.5 * b.dim * (exp(2 * b.log_v0) - exp(2 * a.log_v0));
-  double bal = b.energy_injected - b.energy_lost;
-  double scale = fmax(b.energy_injected, b.energy_lost);
-  tap_ok(st == 0 && w.forcing_calls == 0 && b.energy_injected > 0 &&
-             fabs(dE - bal) < 1e-9 * scale,
-         "%s + nf theta = %g: d<v^2> = %.12g, injected - lost = %.12g (injected %.6g)", kernel,
-         theta, dE, bal, b.energy_injected);
+  char label[64];
+  snprintf(label, sizeof label, "%s + nf theta = %g", kernel, theta);
+  tf_energy_identity(sim, label);
   dsmc_sim_free(sim);
 }
 

@@ -13,6 +13,7 @@
  *    hard disks (nu = 1: an event may raise the speed bound):
  *    physical <v^2>(t) - <v^2>(0) = energy_injected - energy_lost.
  * 4. A bulk that has overtaken V is an error that says so. */
+#include "energy-identity.h"
 #include "tap.h"
 #include "test-forcing-util.h"
 #include "testutil.h"
@@ -66,21 +67,8 @@ static void identity(int relative) {
            "dt = 0.1\n",
            relative ? 6.0 : 8.0, relative);
   dsmc_sim *sim = test_sim(scene);
-  dsmc_state a, b;
-  dsmc_sim_state(sim, &a);
-  int st = dsmc_sim_step_collisions(sim, 30);
-  dsmc_sim_state(sim, &b);
-  dsmc_work w;
-  dsmc_sim_work(sim, &w);
-  double dE = 0.5 * b.dim * (exp(2 * b.log_v0) - exp(2 * a.log_v0));
-  double bal = b.energy_injected - b.energy_lost;
-  double scale = fmax(b.energy_injected, b.energy_lost);
-  tap_ok(st == 0 && w.forcing_calls == 0 && b.energy_injected > 0 &&
-             fabs(dE - bal) < 1e-9 * scale,
-         "hard disks + source (%s): d<v^2> = %.12g, injected - lost = %.12g (injected %.6g), "
-         "over_bound %llu",
-         relative ? "relative" : "absolute", dE, bal, b.energy_injected,
-         (unsigned long long)w.over_bound);
+  dsmc_work w = tf_energy_identity(
+      sim, relative ? "hard disks + source (relative)" : "hard disks + source (absolute)");
   tap_ok(w.over_bound == 0, "  no candidate exceeded its bound");
   dsmc_sim_free(sim);
 }
