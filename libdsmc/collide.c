@@ -26,16 +26,6 @@ static inline double majorant(double nu, double vmax, double gcut) {
   return pow(gcut, nu);
 }
 
-/* The loop's local copy of the generator state and the shared one: `give`
- * before anything out of line draws from the shared generator, `take`
- * after (no-ops when the loop draws from the shared one itself). */
-static inline __attribute__((always_inline)) void rng_give(gsl_rng *shared, gsl_rng *r) {
-  if (r != shared) *(dsmc_xoshiro_state *)shared->state = *(dsmc_xoshiro_state *)r->state;
-}
-static inline __attribute__((always_inline)) void rng_take(gsl_rng *shared, gsl_rng *r) {
-  if (r != shared) *(dsmc_xoshiro_state *)r->state = *(dsmc_xoshiro_state *)shared->state;
-}
-
 /* The candidate loop of the Kac/Bird process, exact in continuous time.
  * Candidates form a Poisson process of rate N M / 2 (M = majorant of
  * g^nu); each is a uniform distinct pair, accepted with g^nu / M.  Time is
@@ -129,7 +119,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
       if (isinf(remaining)) {
         if (lazy) dsmc__lazy_hot_store(lz, &h);
-        rng_give(shared, r);
+        dsmc__rng_give(shared, r);
         return DSMC_ENUMERIC;
       }
       tau = tau_max;
@@ -144,9 +134,9 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     }
     uint64_t K = UINT64_MAX;
     if (!lazy) {
-      rng_give(shared, r);
+      dsmc__rng_give(shared, r);
       K = gsl_ran_poisson(shared, rate * w);
-      rng_take(shared, r);
+      dsmc__rng_take(shared, r);
     }
     uint64_t k = 0;
     int stop = 0;
@@ -191,8 +181,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
         if (nu == 1) { /* the same test with one square root: uM >= |g| + a iff
                         * uM - a >= 0 and (uM - a)^2 >= g^2 (the uniform is drawn
                         * also when B >= M, and then cannot reject) */
-          double g2s = 0, a = dsmc__lazy_pair_drift(&h, i, j, now);
-          for (int c = 0; c < d; c++) g2s += (v1[c] - v2[c]) * (v1[c] - v2[c]);
+          double g2s = dsmc__pair_g2(v1, v2, d), a = dsmc__lazy_pair_drift(&h, i, j, now);
           double x = dsmc_rng_u01(r) * M - a;
           if (x >= 0 && x * x >= g2s) continue;
           double B = sqrt(g2s) + a;
@@ -255,9 +244,9 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
       if (lazy) {
         tau += tw;
       } else {
-        rng_give(shared, r);
+        dsmc__rng_give(shared, r);
         tau += dsmc__time_of_kth(shared, k, K, w);
-        rng_take(shared, r);
+        dsmc__rng_take(shared, r);
       }
     } else {
       tau += w;
@@ -266,7 +255,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
     if (halt) break;
   }
   if (lazy) dsmc__lazy_hot_store(lz, &h);
-  rng_give(shared, r);
+  dsmc__rng_give(shared, r);
   job->tau = tau;
   job->ncoll = t.ncoll;
   job->ncand += ncand;
@@ -276,8 +265,7 @@ collide_powerlaw(dsmc_collide_job *job, const int d, const double nu, const doub
   return halt;
 }
 
-/* The loop with the lazy hook, one instance per common (d, nu, sigma). */
-/* The loop with the radial flow (nu >= 0), likewise. */
+/* The loop with the radial flow (nu >= 0), one instance per common (d, nu, sigma). */
 static __attribute__((noinline)) int collide_radial(dsmc_collide_job *job,
                                                     const dsmc_kernel_info *k, double beta_sigma,
                                                     dsmc_lazy *lz) {
@@ -291,6 +279,7 @@ static __attribute__((noinline)) int collide_radial(dsmc_collide_job *job,
   return collide_powerlaw(job, job->dim, nu, sigma, gcut, beta_sigma, lz, 2);
 }
 
+/* The loop with the lazy hook, likewise. */
 static __attribute__((noinline)) int collide_lazy(dsmc_collide_job *job, const dsmc_kernel_info *k,
                                                   double beta_sigma, dsmc_lazy *lz) {
   const double nu = k->nu, sigma = k->sigma, gcut = k->gcut;

@@ -14,10 +14,6 @@
  * 448, 401, 357, 353, 424 M instructions. */
 #define DSMC_LAZY_RADIAL_MARGIN 0.1
 
-/* The drift bound in standard deviations: P(chi_d > 7 + sqrt(d)) < 1e-11
- * for every d. */
-static double drift_sigmas(int d) { return dsmc__lazy_drift_sigmas(d); }
-
 /* The exponential ziggurat of Marsaglia and Tsang (256 layers), in the
  * form of dsmc-sdk.h's Gaussian: one 64-bit draw gives the layer (low 8
  * bits) and the uniform (top 53 bits).  Tables (generated once with mpmath):
@@ -429,9 +425,9 @@ void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, dou
     return;
   }
   lz->kappa = 2 * lz->D * exp(-(2 + nu) * log_scale);
-  lz->zk = drift_sigmas(d) * sqrt(lz->kappa);
+  lz->zk = dsmc__lazy_drift_sigmas(d) * sqrt(lz->kappa);
   if (nu > 0) {
-    double z = drift_sigmas(d);
+    double z = dsmc__lazy_drift_sigmas(d);
     lz->margin = DSMC_LAZY_MARGIN * vmax;
     lz->sweep_every = lz->margin * lz->margin / (z * z * lz->kappa);
     lz->next_sweep = lz->sweep_every;
@@ -524,7 +520,7 @@ void dsmc__lazy_sweep(dsmc_lazy *lz, dsmc_store *store, double *vmax) {
   const size_t n = store->n;
   double *v = store->v;
   const double now = lz->now, T = now + lz->sweep_every, B = *vmax + lz->margin;
-  const double z = drift_sigmas(d), c2 = z * z * lz->kappa;
+  const double z = dsmc__lazy_drift_sigmas(d), c2 = z * z * lz->kappa;
   const double half2 = 0.25 * B * B, t_quick = T - half2 / c2;
   double vm2 = *vmax * *vmax;
   dsmc_lazy_hot h = dsmc__lazy_hot_load(lz);

@@ -21,7 +21,7 @@
  * dv/dt = gamma |v|^(theta-1) v (`radial`, theta != 1, nu >= 0): in
  * internal units dr/dtau = g r^theta, g = gamma s^(theta-1-nu), so
  * q(r) = r^(1-theta) / (1-theta) grows by g per unit time: the flow is a
- * translation of q and a touch is exact (dsmc__radial_factor).  The drift is
+ * translation of q and a touch is exact (dsmc__lazy_touch_radial).  The drift is
  * deterministic and grows with r, so its sweeps bound every speed outright
  * (no tail probability), see dsmc__lazy_sweep.  Not installed. */
 #ifndef DSMC_LAZY_FORCING_H
@@ -59,10 +59,11 @@ typedef struct dsmc_lazy {
   unsigned ngauss, nexpo;      /* how many are left (0 after every step: snapshots) */
 } dsmc_lazy;
 
-/* Allocates t_last (zeroed); returns 0 or DSMC_ENOMEM. */
-/* The drift bound in standard deviations (zk = z sqrt(kappa)) in d dimensions. */
+/* The drift bound in standard deviations (zk = z sqrt(kappa)) in d
+ * dimensions: P(chi_d > 7 + sqrt(d)) < 1e-11 for every d. */
 static inline double dsmc__lazy_drift_sigmas(int d) { return 7 + sqrt((double)d); }
 
+/* Allocates t_last (zeroed); returns 0 or DSMC_ENOMEM. */
 int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng);
 /* The same for the radial flow dv/dt = gamma |v|^(theta-1) v. */
 int dsmc__lazy_init_radial(dsmc_lazy *lz, size_t n, double gamma, double theta, gsl_rng *rng);
@@ -127,6 +128,16 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_expo(dsmc_lazy_hot *h) {
   return h->lz->expo[--h->nexpo];
 }
 
+/* |v1 - v2|^2, the squared relative speed of a pair as its rows stand. */
+static inline DSMC_ALWAYS_INLINE_ double dsmc__pair_g2(const double *v1, const double *v2, int d) {
+  double g2 = 0;
+  for (int k = 0; k < d; k++) {
+    double x = v1[k] - v2[k];
+    g2 += x * x;
+  }
+  return g2;
+}
+
 /* nu > 0: a bound of the rate g^nu of the pair (i, j) at time t, from its
  * rows as they are (not brought up to date): the increments since the two
  * touches are w_i - w_j ~ N(0, kappa (lag_i + lag_j)) per component, so
@@ -137,11 +148,7 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_bound(const dsmc_lazy_h
                                                                const double *v1, const double *v2,
                                                                size_t i, size_t j, int d, double t,
                                                                double nu) {
-  double g2 = 0;
-  for (int k = 0; k < d; k++) {
-    double x = v1[k] - v2[k];
-    g2 += x * x;
-  }
+  double g2 = dsmc__pair_g2(v1, v2, d);
   double lag = (t - h->t_last[i]) + (t - h->t_last[j]);
   double gb = sqrt(g2) + h->zk * sqrt(lag);
   if (nu == 1) return gb;
@@ -165,11 +172,7 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__lazy_pair_g_below(const dsmc_lazy
                                                                  const double *v1,
                                                                  const double *v2, size_t i,
                                                                  size_t j, int d, double t) {
-  double g2 = 0;
-  for (int k = 0; k < d; k++) {
-    double x = v1[k] - v2[k];
-    g2 += x * x;
-  }
+  double g2 = dsmc__pair_g2(v1, v2, d);
   double lag = (t - h->t_last[i]) + (t - h->t_last[j]);
   return sqrt(g2) - h->zk * sqrt(lag);
 }
@@ -259,11 +262,7 @@ static inline DSMC_ALWAYS_INLINE_ double dsmc__radial_pair_bound(const dsmc_lazy
   double li = t - h->t_last[i], lj = t - h->t_last[j], a = h->g * vmax;
   double ei = 1 - a * li, ej = 1 - a * lj;
   if (!(ei > 0 && ej > 0)) return INFINITY;
-  double g2 = 0;
-  for (int k = 0; k < d; k++) {
-    double x = v1[k] - v2[k];
-    g2 += x * x;
-  }
+  double g2 = dsmc__pair_g2(v1, v2, d);
   double gb = sqrt(g2) + a * vmax * (li * ej + lj * ei) / (ei * ej);
   if (nu == 1) return gb;
   if (nu == 2) return gb * gb;
