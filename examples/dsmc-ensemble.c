@@ -224,28 +224,37 @@ static int file_checksum(const char *path, uint64_t *h, char *err) {
   return 0;
 }
 
+/* The start of campaign.ini's line "key = ..." in text, or NULL. */
+static char *campaign_line(const char *text, const char *key) {
+  size_t k = strlen(key);
+  for (const char *l = text; *l;) {
+    if (strncmp(l, key, k) == 0 && strncmp(l + k, " = ", 3) == 0) return (char *)l;
+    const char *next = strchr(l, '\n');
+    if (!next) break;
+    l = next + 1;
+  }
+  return NULL;
+}
+
 /* The value of campaign.ini's line "key = value" in text (empty if none). */
 static void campaign_value(const char *text, const char *key, char *out, size_t len) {
-  size_t k = strlen(key);
+  const char *l = campaign_line(text, key);
   out[0] = 0;
-  for (const char *l = text; l && *l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : NULL)
-    if (strncmp(l, key, k) == 0 && strncmp(l + k, " = ", 3) == 0) {
-      size_t n = strcspn(l + k + 3, "\n");
-      snprintf(out, len, "%.*s", (int)(n < len ? n : len - 1), l + k + 3);
-      return;
-    }
+  if (!l) return;
+  l += strlen(key) + 3;
+  size_t n = strcspn(l, "\n");
+  snprintf(out, len, "%.*s", (int)(n < len ? n : len - 1), l);
 }
 
 /* Removes the line "scene = PATH": a campaign is its scene's content (the
  * checksum), not where the scene file lies, so that a campaign folder copied
  * to another checkout, with its scene, resumes there. */
 static void drop_scene_path(char *text) {
-  for (char *l = text; l && *l; l = strchr(l, '\n') ? strchr(l, '\n') + 1 : NULL)
-    if (strncmp(l, "scene = ", 8) == 0) {
-      char *end = strchr(l, '\n');
-      memmove(l, end ? end + 1 : l + strlen(l), strlen(end ? end + 1 : l + strlen(l)) + 1);
-      return;
-    }
+  char *l = campaign_line(text, "scene");
+  if (!l) return;
+  char *end = strchr(l, '\n');
+  const char *rest = end ? end + 1 : l + strlen(l);
+  memmove(l, rest, strlen(rest) + 1);
 }
 
 /* campaign.ini: written by the first run, compared by every rerun (all but

@@ -135,9 +135,8 @@ static double collisions_in(const dsmc_sim *sim, double duration) {
  * whose root has mean Gamma(5/2) / sqrt(r); p = F(m(p)) is solved by
  * bisection (F falls as p grows).  Counts the touches within ~1.5x
  * (test-pairsel-cost); 2 per candidate (what it was) was 4-100x high. */
-static double pass_fraction(int d, double nu, double gcut, double m) {
-  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(20);
-  if (!t) return 1;
+static double pass_fraction(const gsl_integration_glfixed_table *t, int d, double nu, double gcut,
+                            double m) {
   const double lo = log(gcut + m), hi = log(m + 12);
   double below = gsl_cdf_chisq_P((gcut + m) * (gcut + m), d), sum = 0;
   int sign;
@@ -152,7 +151,6 @@ static double pass_fraction(int d, double nu, double gcut, double m) {
       sum += w * exp(nu * (log(chi - m) - log(gcut)) + d * u - 0.5 * chi * chi + norm);
     }
   }
-  gsl_integration_glfixed_table_free(t);
   return fmin(1, below + sum);
 }
 
@@ -163,13 +161,16 @@ static double lazy_touched_fraction(const dsmc_sim *sim) {
   const double ls = sim->store.log_scale;
   const double zk = dsmc__lazy_drift_sigmas(d) * sqrt(2 * sim->lazy.D * exp(-(2 + nu) * ls));
   const double M = exp(nu * log(gcut)), mean_root = 0.75 * sqrt(M_PI); /* Gamma(5/2) */
+  gsl_integration_glfixed_table *t = gsl_integration_glfixed_table_alloc(20);
+  if (!t) return 1; /* two touches per candidate: the old, high estimate */
   double lo = log(cut_moment(d, nu, gcut)), hi = 0; /* p between the acceptance and 1 */
   for (int k = 0; k < 40; k++) {
     double p = exp(0.5 * (lo + hi));
     double m = zk * mean_root / sqrt(p * sim->beta_sigma * M);
-    if (pass_fraction(d, nu, gcut, m) > p) lo = log(p);
+    if (pass_fraction(t, d, nu, gcut, m) > p) lo = log(p);
     else hi = log(p);
   }
+  gsl_integration_glfixed_table_free(t);
   return exp(0.5 * (lo + hi));
 }
 
