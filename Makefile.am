@@ -181,7 +181,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
 	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
 	tests/test-pairsel tests/test-pairsel-cost tests/test-stall tests/test-scene-keys \
-	tests/test-plugin-share
+	tests/test-plugin-share tests/test-tiny-gas
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
@@ -198,6 +198,7 @@ INTERNAL_LDADD = libdsmc/libdsmc-internal.la $(INTERNAL_LIBS)
 tests_test_pairsel_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_merge_LDADD = $(INTERNAL_LDADD)
 tests_test_stall_LDADD = $(INTERNAL_LDADD)
+tests_test_tiny_gas_LDADD = $(INTERNAL_LDADD)
 tests_test_scene_keys_LDADD = $(INTERNAL_LDADD)
 tests_test_plugin_share_LDADD = $(INTERNAL_LDADD)
 tests_test_scene_keys_CPPFLAGS = $(AM_CPPFLAGS) -DDSMC_DOC_DIR='"$(abs_top_srcdir)/doc"'

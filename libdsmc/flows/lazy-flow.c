@@ -20,26 +20,34 @@ static void book(dsmc_lazy *lz, const dsmc_flow_ctx *c) {
   lz->dE = 0;
 }
 
-static void lazy_sync(void *flow, const dsmc_flow_ctx *c) {
-  dsmc_lazy *lz = flow;
+/* Everybody up to date and their energy booked; nothing pending, so that a
+ * snapshot then holds the whole state. */
+static void lazy_flush(dsmc_lazy *lz, const dsmc_flow_ctx *c) {
   dsmc__lazy_flush(lz, c->store, lz->now);
   book(lz, c);
-  /* nothing pending between steps: a snapshot then holds the whole state */
   lz->ngauss = lz->nexpo = 0;
-  /* the flushed speeds may exceed the old bound by up to the margin */
-  if (c->nu > 0) c->store->dirty = 1;
 }
 
-/* Everybody up to date first; the centre-of-mass energy the noise gave (a
- * random walk of variance 2 D t / N) is removed by the pass, and booked. */
+/* Everybody up to date first; the centre-of-mass energy the flow gave (the
+ * noise's random walk of variance 2 D t / N per component; the radial
+ * flow's unequal speed-ups) is removed by the pass, and booked. */
 static double lazy_normalise(void *flow, const dsmc_flow_ctx *c) {
   dsmc_store *store = c->store;
-  lazy_sync(flow, c);
+  lazy_flush(flow, c);
   double before = store->u2 * exp(2 * store->log_scale);
   double vmax = dsmc__store_normalise(store);
   *c->energy_injected += store->u2 * exp(2 * store->log_scale) - before;
   return vmax;
 }
+
+/* Between steps: observations and snapshots see the centre of mass at rest,
+ * as the forcings' own sub-steps leave it.  The noise's centre of mass holds
+ * 1/N of the energy it gave since the last pass: at N = 2 as much as the
+ * relative motion got, so left in, it doubles what T reads.  (Collisions see
+ * only relative velocities: for the noise, when the pass removes it changes
+ * nothing else; for nu > 0 the flush makes vmax stale, and a pass would
+ * follow it at the next batch anyway.) */
+static void lazy_sync(void *flow, const dsmc_flow_ctx *c) { (void)lazy_normalise(flow, c); }
 
 static void lazy_begin(void *flow, const dsmc_flow_ctx *c, double *vmax) {
   dsmc_lazy *lz = flow;
@@ -47,7 +55,7 @@ static void lazy_begin(void *flow, const dsmc_flow_ctx *c, double *vmax) {
    * scale as it is now, also after the host set the velocities */
   if (lz->now == 0) dsmc__lazy_set_scale(lz, c->d, c->nu, c->store->log_scale, *vmax);
   /* nu > 0: the majorant's margin for the untouched particles' drift */
-  if (lz->now >= lz->next_sweep) {
+  if (c->nu > 0 && lz->now >= lz->next_sweep) {
     dsmc__lazy_sweep(lz, c->store, vmax);
     c->store->vmax = *vmax;
   }
@@ -84,6 +92,8 @@ static int lazy_end(void *flow, const dsmc_flow_ctx *c, dsmc_flow_batch *b) {
   dsmc_lazy *lz = flow;
   lz->now += b->tau;
   book(lz, c);
+  /* nu < 0: the epoch is over: the next batch's pass starts a new one */
+  if (c->nu < 0 && lz->now >= lz->next_sweep) c->store->dirty = 1;
   return lz->radial ? radial_guard(lz, c) : 0;
 }
 

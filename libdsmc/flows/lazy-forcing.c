@@ -14,6 +14,9 @@
  * (callgrind, 20 collisions per particle): 0.5, 0.25, 0.12, 0.06, 0.03 gave
  * 448, 401, 357, 353, 424 M instructions. */
 #define DSMC_LAZY_RADIAL_MARGIN 0.1
+/* The Brownian margin's floor (nu > 0): at most this many sweep intervals
+ * per mean time between a particle's candidates (see noise_margin). */
+#define DSMC_LAZY_SWEEPS_PER_CANDIDATE 64.0
 
 int dsmc__lazy_init(dsmc_lazy *lz, size_t n, double D, gsl_rng *rng) {
   *lz = (dsmc_lazy){.active = 1, .D = D, .rng = rng, .sweep_every = INFINITY,
@@ -48,6 +51,32 @@ void dsmc__lazy_free(dsmc_lazy *lz) {
   lz->t_last = NULL;
 }
 
+/* nu < 0: an epoch of the Brownian flow ends (the next batch renormalises)
+ * once the noise has added this variance per component, in units of the
+ * v0^2 = 1 the pass at its start left (below). */
+#define DSMC_LAZY_EPOCH_VARIANCE 16.0
+
+/* The smallest Brownian margin m for which a sweep interval, m^2 / (z^2
+ * kappa), is at least 1/K of a particle's mean time between candidates under
+ * a majorant of speeds up to m, 1 / (beta (2 m)^nu):
+ *     m = (z^2 kappa / (K beta 2^nu))^(1 / (2 + nu)).
+ * A margin proportional to vmax alone makes the physical sweep interval go
+ * like vmax_phys^2 / D: when the noise outruns the collisions, as it does
+ * whenever the gas is cold for its D, batches shrink with the gas.  In a
+ * large gas that never lasts, but the relative velocities of N particles in
+ * d dimensions move as a Brownian motion of dimension (N - 1) d between
+ * collisions, and for (N - 1) d <= 2 its radius comes arbitrarily close to
+ * 0 (for N = 2, d = 1 it hits 0: g changes sign): with such a margin the
+ * batches then shrink without bound, the run stalls or its physical time
+ * stops below the rounding of t.  With the floor the physical sweep interval
+ * is at least (2 z^2 D)^(-1/3) (2 K beta)^(-2/3) for hard spheres, whatever
+ * the scale, and has a floor for every nu > 0.  0 when beta is unset. */
+static double noise_margin(const dsmc_lazy *lz, double z, double nu) {
+  if (!(lz->beta > 0)) return 0;
+  return pow(z * z * lz->kappa / (DSMC_LAZY_SWEEPS_PER_CANDIDATE * lz->beta * exp2(nu)),
+             1 / (2 + nu));
+}
+
 /* Internal variance per internal time: physical v = s u and physical time
  * t = tau s^-nu, so Var(du) = 2 D dt / s^2 = 2 D s^-(2+nu) dtau.
  * nu > 0: an untouched particle moves by |w|, |w|^2 ~ kappa lag chi^2_d;
@@ -66,12 +95,22 @@ void dsmc__lazy_set_scale(dsmc_lazy *lz, int d, double nu, double log_scale, dou
   lz->zk = dsmc__lazy_drift_sigmas(d) * sqrt(lz->kappa);
   if (nu > 0) {
     double z = dsmc__lazy_drift_sigmas(d);
-    lz->margin = DSMC_LAZY_MARGIN * vmax;
+    lz->margin = fmax(DSMC_LAZY_MARGIN * vmax, noise_margin(lz, z, nu));
     lz->sweep_every = lz->margin * lz->margin / (z * z * lz->kappa);
     lz->next_sweep = lz->sweep_every;
   } else {
+    /* nu < 0: the majorant (gcut v0)^nu holds for any speeds, but the v0 it
+     * was taken at goes stale as the noise heats the gas, and with it the
+     * acceptance (by (v0'/v0)^nu): in a gas cold for its D (a few particles
+     * whose relative speed came near 0), a batch that waits for its
+     * collisions could heat by 10^7 and take 10^7 candidates.  Ending the
+     * epoch after a variance 16 v0^2 (v0 grown by at most ~6, the
+     * acceptance down by at most 6^|nu|) keeps it; the expected change of
+     * ln g over such an epoch of noise alone is > 0 even for N = 2, d = 1
+     * (E ln|1 + 4 Z| = 0.75), so the epochs cannot shrink without bound.  A
+     * large steady gas gains far less than v0^2 per batch: never binding. */
     lz->margin = 0;
-    lz->sweep_every = lz->next_sweep = INFINITY;
+    lz->sweep_every = lz->next_sweep = nu < 0 ? DSMC_LAZY_EPOCH_VARIANCE / lz->kappa : INFINITY;
   }
 }
 

@@ -39,11 +39,13 @@ typedef struct dsmc_lazy {
   double D;         /* physical noise strength: variance 2 D per unit physical time */
   double kappa;     /* internal variance per component per unit internal time */
   double zk;        /* nu > 0: z sqrt(kappa), z the drift bound in standard deviations */
+  double beta;      /* the kernel's rate prefactor: pair rate beta g^nu (0: unset) */
   double *t_last;   /* per particle: internal time of its last update since the epoch */
   double now;       /* internal time since the epoch at the start of the batch */
   double margin;    /* nu > 0: the majorant uses vmax + margin (untouched particles) */
-  double sweep_every; /* nu > 0: internal time between sweeps (INFINITY: none) */
-  double next_sweep;  /* nu > 0: internal time of the next sweep */
+  double sweep_every; /* nu > 0: internal time between sweeps (INFINITY: none);
+                       * nu < 0: the epoch's length (Brownian) */
+  double next_sweep;  /* nu > 0: internal time of the next sweep; nu < 0: of the epoch's end */
   double dE;        /* sum of |v|^2 changes by increments since its last reading (internal) */
   uint64_t touches; /* particles brought up to date by the loop and by sweeps */
   uint64_t flushes; /* passes that brought everyone up to date */

@@ -26,6 +26,7 @@ int dsmc__flows_choose(dsmc_sim *sim) {
   case DSMC_FLOW_BROWNIAN:
     if (sim->kernel->collide || !(info.a > 0) || !isfinite(info.a)) return 0;
     if (dsmc__lazy_init(&sim->lazy, sim->n, info.a, f->rng)) return -1;
+    sim->lazy.beta = sim->beta_sigma;
     dsmc__lazy_set_scale(&sim->lazy, sim->d, sim->kinfo.nu, sim->store.log_scale,
                          sim->store.vmax);
     return use(sim, &dsmc__flow_lazy_ops, &sim->lazy);
