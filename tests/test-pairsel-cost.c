@@ -17,7 +17,17 @@
  *    d = 1, 2, 3 at gcut 0.01 and 0.001, speed classes nu = 2, 3, the
  *    uniform loop at gcut = 0.05; within a factor 1.25 (measured:
  *    0.90-1.06), and the estimate names the scheme.
- * 4. The exact flow's touches at nu = -2 (estimate_touches below). */
+ * 4. The exact flow's touches at nu = -2 (estimate_touches below).
+ * 5. The pairs stuck under the cut-off (run-cost.c, cell_stuck_candidates):
+ *    d = 2, nu = -2, alpha = 1/2, N = 2000 free cooling, whose measured
+ *    candidates per collision are 33, 1300 and 7.8e4 at gcut = 1e-3, 1e-4,
+ *    1e-5 (the Maxwellian bound alone gives 15 at each): the estimate grows
+ *    by more than 50x from 1e-4 to 1e-5 (the model: as gcut^nu over the
+ *    cut moment, 79x), as 1/N (N = 500: 3.5x - 4x of N = 2000 at 1e-5), and
+ *    not at all for an elastic gas (no stuck pairs: within 1.2x); a run
+ *    whose estimate is over the limits (gcut = 1e-6, 100 collisions per
+ *    particle, ~3 CPU hours) is refused with DSMC_ERANGE, and the message
+ *    names kernel.gcut. */
 #include <dsmc.h>
 #include <gsl/gsl_integration.h>
 #include <stdio.h>
@@ -210,6 +220,39 @@ static void estimate_touches(double gcut) {
   dsmc_sim_free(sim);
 }
 
+/* Estimated candidates per collision of a free-cooling cells run. */
+static double cells_per_collision(double n, double gcut, double alpha) {
+  dsmc_sim *sim = cell_sim(2, n, -2, gcut, alpha, NULL, 5);
+  dsmc_run_cost c;
+  int st = dsmc_sim_run_cost(sim, &c);
+  dsmc_sim_free(sim);
+  return st || c.pair_selection != DSMC_LOOP_CELLS ? NAN : c.candidates / c.collisions;
+}
+
+static void stuck_pairs(void) {
+  double a = cells_per_collision(2000, 1e-4, 0.5), b = cells_per_collision(2000, 1e-5, 0.5);
+  double small = cells_per_collision(500, 1e-5, 0.5);
+  double ea = cells_per_collision(2000, 1e-4, 1), eb = cells_per_collision(2000, 1e-5, 1);
+  tap_ok(b / a > 50 && small / b > 3.5 && small / b < 4 && eb / ea < 1.2 && eb / ea > 1 / 1.2,
+         "cells, nu = -2, d = 2, alpha = 1/2: estimated candidates per collision %.3g at gcut "
+         "1e-4, %.3g at 1e-5 (x%.3g), %.3g at N = 500 (x%.3g); elastic %.3g and %.3g",
+         a, b, b / a, small, small / b, ea, eb);
+  char dir[] = "/tmp/dsmc-cellcost-XXXXXX";
+  if (!mkdtemp(dir)) {
+    tap_ok(0, "mkdtemp");
+    return;
+  }
+  dsmc_sim *sim = test_sim("[system]\ndim = 2\nparticles = 2000\nseed = 1\n[kernel custom]\n"
+                           "alpha = 0.5\nnu = -2\nsigma = 1\ngcut = 1e-6\n[run]\ncollisions = 100\n");
+  int st = dsmc_sim_run(sim, dir, NULL, NULL);
+  const char *msg = dsmc_sim_errmsg(sim);
+  tap_ok(st == DSMC_ERANGE && strstr(msg, "refusing") && strstr(msg, "kernel.gcut"),
+         "gcut = 1e-6, 100 collisions per particle: refused, naming kernel.gcut (status %d: %s)",
+         st, msg);
+  dsmc_sim_free(sim);
+  test_rm_run(dir);
+}
+
 int main(void) {
   fallback_is_exact();
   run_record_names_the_limit();
@@ -226,5 +269,6 @@ int main(void) {
   estimate_touches(0.05);
   estimate_touches(0.01);
   estimate_touches(0.001);
+  stuck_pairs();
   return tap_done();
 }

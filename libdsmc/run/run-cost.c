@@ -18,6 +18,7 @@
 #define COST_CANDIDATE 1.5e-8   /* one candidate pair of the uniform loop */
 #define COST_SC_CANDIDATE 2e-8  /* one candidate of the speed classes */
 #define COST_CELL_CANDIDATE 3e-8 /* one candidate of the velocity cells */
+#define COST_CELL_STUCK 1.5e-8  /* one rejected at the cut-off, before its bound */
 #define COST_CELL_UPDATE 5e-7   /* one cell-table refiling (out and in: cache misses) */
 #define COST_CELL_FILING 3e-8   /* one (particle, grid, level) of a table build */
 /* accepted / modelled acceptance of the cells (the count buckets' rounding
@@ -239,6 +240,44 @@ static double cell_bound(int d, double nu, double gcut) {
   return W;
 }
 
+/* The pairs under the cut-off.  A collision leaves its pair at about
+ * alpha g; when the pair's own rate beta g^nu is most of its particles'
+ * rates, the pair collides again, and again, until g falls under gcut v0,
+ * where its rate is 0: it is stuck until one of the two collides with a
+ * third.  In the cells it shares a cell in the grids of every level down
+ * to the deepest, so it is proposed with about W0 gcut^nu, W0 = w_-1 +
+ * 2^d sum_l w_l (pairsel-cells.h), and always rejected: s N stuck pairs add
+ *     2 s W0' / (N m)     candidates per collision,
+ * W0' their mean bound, m the Maxwellian E[(g/gcut)^nu; g >= gcut] over
+ * pairs (cut_moment).  They grow as gcut^nu / N: at nu = -2, d = 2,
+ * N = 2000, alpha = 1/2 they are 18 of 33 per collision at gcut = 1e-3 and
+ * 7.8e4 of 7.8e4 at 1e-5.  s W0' is measured (doc/design.md, "What a run
+ * costs"): 0.16 ln(1/alpha) at d + nu = 0 (d = 2, nu = -2, alpha 0.2 -
+ * 0.9, N 500 - 8000, gcut 1e-3 - 1e-5: within 30 %), 0.015 at d + nu = 1/2
+ * and 0.0035 at d + nu = 1 (alpha = 1/2): about exp(-3.5 (d + nu)) times
+ * the first.  d + nu < 0 is taken as 0.  An elastic gas has none, and
+ * neither has one under split white noise, whose kicks (sqrt(2 D dt) >>
+ * gcut v0) part every stuck pair at every step (d = 2, N = 2000, D = 0.1,
+ * dt = 0.01, gcut = 1e-6: 1.4 CPU s for 2 collisions per particle); the
+ * scale flows and nonlinear friction move a stuck pair's two velocities
+ * alike and keep it. */
+static int noise_unsticks(const dsmc_sim *sim) {
+  for (size_t k = 0; k < sim->nforcings; k++) {
+    const dsmc_forcing_inst *f = &sim->forcings[k];
+    dsmc_flow_info info = {.struct_size = sizeof info, .kind = DSMC_FLOW_NONE};
+    if (f->desc->flow && !f->desc->flow(f->state, &info) && info.kind == DSMC_FLOW_BROWNIAN)
+      return 1;
+  }
+  return 0;
+}
+
+static double cell_stuck_candidates(const dsmc_sim *sim, int d, double nu, double gcut) {
+  const double alpha = sim->alpha;
+  if (!(alpha < 1) || noise_unsticks(sim)) return 0;
+  double sW0 = 0.16 * (alpha > 0 ? -log(alpha) : 40) * exp(-3.5 * fmax(0, d + nu));
+  return 2 * sW0 / ((double)sim->n * cut_moment(d, nu, gcut));
+}
+
 /* The collision loop's candidates and CPU time for c->collisions, through
  * the scheme the library's loop takes (pairsel.h): candidates per
  * collision are the scheme's bound over <<g^nu>> for the Maxwellian. */
@@ -264,16 +303,17 @@ static double loop_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
     return c->candidates * COST_SC_CANDIDATE;
   }
   if (kind == DSMC_PAIRSEL_CELLS) {
+    double stuck = c->collisions * cell_stuck_candidates(sim, d, nu, gcut);
     c->candidates = c->collisions * cell_bound(d, nu, gcut) / cut_moment(d, nu, gcut) /
-                    CELL_ACCEPT_FACTOR;
+                        CELL_ACCEPT_FACTOR + stuck;
     /* collisions follow g^nu: the mean refilings over that law */
     cell_walk w = {.d = d, .levels = dsmc__cells_levels(gcut), .p = sim->p};
     c->cell_updates = c->collisions * cut_integral(d, nu, gcut, &w) / cut_moment(d, nu, gcut);
     /* the tables are built anew at every step (each observation: a snapshot
      * between steps must continue exactly) */
     double builds = c->rows + 1, filings = (double)sim->n * (1 << d) * w.levels;
-    return c->candidates * COST_CELL_CANDIDATE + c->cell_updates * COST_CELL_UPDATE +
-           builds * filings * COST_CELL_FILING;
+    return (c->candidates - stuck) * COST_CELL_CANDIDATE + stuck * COST_CELL_STUCK +
+           c->cell_updates * COST_CELL_UPDATE + builds * filings * COST_CELL_FILING;
   }
   /* the uniform loop's majorant of g^nu: (2 vmax)^nu, 1, or gcut^nu */
   if (nu < 0) c->candidates = c->collisions / cut_moment(d, nu, gcut);

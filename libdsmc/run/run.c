@@ -213,14 +213,21 @@ static int check_cost(dsmc_sim *sim, int force, const dsmc_run_cost *cost) {
                       dsmc__sim_plan(sim)->length, sim->kinfo.nu, t_star);
   if (cost->cpu_seconds > DSMC_RUN_MAX_CPU_SECONDS || cost->bytes > DSMC_RUN_MAX_BYTES ||
       cost->memory_bytes > DSMC_RUN_MAX_MEMORY) {
-    char buf[DSMC_ERRLEN];
+    char buf[DSMC_ERRLEN], hint[200] = "";
     dsmc_run_cost_format(cost, buf, sizeof buf);
+    /* the cells' candidates grow as gcut^nu / N (run-cost.c: the pairs
+     * stuck under the cut-off) */
+    if (cost->pair_selection == DSMC_LOOP_CELLS)
+      snprintf(hint, sizeof hint,
+               "; the velocity cells' candidates grow as gcut^nu / N: a larger kernel.gcut "
+               "(now %g) or more system.particles lowers them",
+               sim->kinfo.gcut);
     return dsmc__fail(sim->err, DSMC_ERANGE,
                       "refusing a run over the limits (%.3g CPU hours, %.3g GB of output, %.3g "
-                      "GB of weighted particles): estimated %s; set run.force = yes (dsmc run "
+                      "GB of weighted particles): estimated %s%s; set run.force = yes (dsmc run "
                       "--force) to run it anyway",
                       DSMC_RUN_MAX_CPU_SECONDS / 3600, DSMC_RUN_MAX_BYTES / 1e9,
-                      DSMC_RUN_MAX_MEMORY / 1e9, buf);
+                      DSMC_RUN_MAX_MEMORY / 1e9, buf, hint);
   }
   return 0;
 }

@@ -55,7 +55,7 @@ int main(int argc, char **argv) {
   double acc = s1.accepted - s0.accepted, cand = s1.candidates - s0.candidates;
   /* cost per unit physical time, in units of the thermal time 1/v0 (elastic: v0 = 1) */
   double dt = s1.time - s0.time;
-  printf("%s\t%s\t%s\t%.3g\t%.4g\t%.4g\t%.4f\t%.4f\t%.4g\n", argv[1], argc > 5 ? argv[5] : "-",
+  printf("%s\t%s\t%s\t%.3g\t%.4g\t%.4g\t%.4g\t%.4f\t%.4g\n", argv[1], argc > 5 ? argv[5] : "-",
          argv[2], atof(argv[3]), acc / cpu / 1e6, 1e9 * cpu / acc, cand > 0 ? acc / cand : 0, cpu,
          dt > 0 ? cpu / dt : 0);
   dsmc_sim_free(sim);
