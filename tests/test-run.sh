@@ -67,8 +67,10 @@ printf '[system]\ndim = 2\nparticles = 1000\n[kernel custom]\nalpha = 0.5\nnu = 
 check "nu = -2, gcut = 1e-6 on the uniform loop (weeks) is refused with its estimate" \
   "refused '$tmp/gcut.ini' && grep -q 'over run.cell_memory' '$tmp/out'"
 $dsmc check "$tmp/gcut.ini" run.cell_memory=4e9 >"$tmp/out" 2>&1
-check "with the velocity cells the same scene is estimated in CPU seconds" \
-  "grep -qE '^estimated cost: .* CPU seconds .*velocity cells' '$tmp/out'"
+# minutes, not seconds: the pairs stuck under the cut-off cost gcut^nu / N
+# candidates per collision (doc/design.md, "What a run costs")
+check "with the velocity cells the same scene is estimated in CPU minutes" \
+  "grep -qE '^estimated cost: .* CPU minutes .*velocity cells' '$tmp/out'"
 check "collisions = 1e15 is refused" "refused '$base' run.collisions=1e15"
 check "observe.every = 1e-12 (a TSV of 1e14 bytes) is refused" \
   "refused '$base' run.collisions=10 observe.every=1e-12"
