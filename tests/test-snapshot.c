@@ -14,10 +14,14 @@
  *   or wrong-byte-order file is refused with a message that names the file
  *   and the problem, and no sim.
  * - Writing is atomic: no temporary file is left beside the snapshot, and a
- *   snapshot into a missing folder fails clearly and creates nothing. */
+ *   snapshot into a missing folder fails clearly and creates nothing.
+ * - A FIFO at the path is refused at once as "not a regular file", with no
+ *   writer at its other end (a blocking open would wait for one: an alarm
+ *   after 2 s interrupts it, and the test fails instead of hanging). */
 #define _GNU_SOURCE /* memmem */
 #include <dirent.h>
 #include <dsmc.h>
+#include <signal.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -256,6 +260,26 @@ static void bad_files(const char *dir) {
   free(b);
 }
 
+static void on_alarm(int sig) { (void)sig; }
+
+static void fifo_refused(const char *dir) {
+  char path[4200], err[512] = "";
+  snprintf(path, sizeof path, "%s/fifo.dsmc", dir);
+  if (mkfifo(path, 0600) != 0) {
+    tap_ok(0, "mkfifo %s", path);
+    return;
+  }
+  struct sigaction sa = {.sa_handler = on_alarm}; /* no SA_RESTART: the open returns EINTR */
+  sigaction(SIGALRM, &sa, NULL);
+  alarm(2);
+  dsmc_sim *sim = NULL;
+  int st = dsmc_sim_restore(path, &sim, err, sizeof err);
+  alarm(0);
+  tap_ok(st == DSMC_EIO && !sim && strstr(err, "not a regular file") && strstr(err, path),
+         "a FIFO is refused at once (status %d: %s)", st, err);
+  unlink(path);
+}
+
 int main(void) {
   char dir[] = "/tmp/dsmc-test-snapshot-XXXXXX";
   if (!mkdtemp(dir)) {
@@ -264,6 +288,7 @@ int main(void) {
   }
   split_runs(dir);
   bad_files(dir);
+  fifo_refused(dir);
   rmdir(dir);
   return tap_done();
 }

@@ -59,18 +59,6 @@ static int get_text(reader *r, char **out) {
   return memchr(*out, 0, n) ? -1 : 0;
 }
 
-/* The folder's files are read whole: a FIFO, device or folder there is
- * refused at once (opened non-blocking, then its type), never waited on. */
-static int read_regular(const char *path, unsigned char **buf, size_t *len, char *err) {
-  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
-  if (fd < 0) return dsmc__fail(err, DSMC_EIO, "%s: cannot read: %s", path, strerror(errno));
-  struct stat sb;
-  int regular = fstat(fd, &sb) == 0 && S_ISREG(sb.st_mode);
-  close(fd);
-  if (!regular) return dsmc__fail(err, DSMC_EIO, "%s: not a regular file", path);
-  return dsmc__read_whole_file(path, buf, len, err);
-}
-
 /* A file's length (NO_TEXT when it does not exist) and CRC-32. */
 static int fingerprint(const char *path, uint64_t *len, uint32_t *crc, char *err) {
   unsigned char *buf;
@@ -79,7 +67,7 @@ static int fingerprint(const char *path, uint64_t *len, uint32_t *crc, char *err
   *len = NO_TEXT;
   *crc = 0;
   if (access(path, F_OK) != 0 && errno == ENOENT) return 0;
-  int st = read_regular(path, &buf, &n, err ? err : ignored);
+  int st = dsmc__read_whole_file(path, &buf, &n, err ? err : ignored);
   if (st) return st;
   *len = n;
   *crc = crc32_of(buf, n);
@@ -404,7 +392,7 @@ int dsmc__checkpoint_load(run_ctx *c, char *err) {
   size_t len = 0;
   reader r;
   char *rows_name = NULL;
-  st = read_regular(path, &buf, &len, err);
+  st = dsmc__read_whole_file(path, &buf, &len, err);
   if (!st) st = check_envelope(buf, len, path, err, &r);
   if (st) goto done;
   if ((st = get_record(&r, c, &rows_name, path, err))) goto done;
@@ -470,7 +458,7 @@ void dsmc__checkpoint_remove(const char *outdir) {
   run_ctx c;
   memset(&c, 0, sizeof c);
   /* the rows temporary it names too, if the file is whole */
-  if (!read_regular(path, &buf, &len, err) && !check_envelope(buf, len, path, err, &r) &&
+  if (!dsmc__read_whole_file(path, &buf, &len, err) && !check_envelope(buf, len, path, err, &r) &&
       !get_record(&r, &c, &rows_name, path, err)) {
     char tmp[DSMC_RUN_PATH_MAX];
     if (!dsmc__run_path(tmp, outdir, rows_name, err)) unlink(tmp);

@@ -114,7 +114,8 @@ int dsmc__snapshot_decode(const unsigned char *buf, size_t len, const char *path
 /* Writes buf to a mkstemp temporary beside path, syncs, renames over path:
  * path holds the old bytes or the new ones, never a mix. */
 int dsmc__write_atomically(const char *path, const char *buf, size_t len, char *err);
-/* A regular file's bytes into *buf (malloc'd, one spare byte). */
+/* A regular file's bytes into *buf (malloc'd, one spare byte); anything else at
+ * path (a FIFO, a device, a folder) is refused without waiting on it. */
 int dsmc__read_whole_file(const char *path, unsigned char **buf, size_t *len, char *err);
 
 /* ---- closed-form flows (flows.c) ---- */

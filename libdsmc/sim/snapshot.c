@@ -250,13 +250,17 @@ static int apply_state(dsmc_sim *sim, reader *r, char *err, const char *path) {
   return 0;
 }
 
+/* Opened non-blocking and its type checked before anything is read: a FIFO
+ * at path would hold a blocking open until a writer came, a device or a
+ * folder is no snapshot; all are refused at once. */
 int dsmc__read_whole_file(const char *path, unsigned char **buf, size_t *len, char *err) {
   *buf = NULL;
-  FILE *fp = fopen(path, "rb");
-  if (!fp) return dsmc__fail(err, DSMC_EIO, "%s: cannot read: %s", path, strerror(errno));
+  int fd = open(path, O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+  if (fd < 0) return dsmc__fail(err, DSMC_EIO, "%s: cannot read: %s", path, strerror(errno));
   struct stat sb;
-  if (fstat(fileno(fp), &sb) != 0 || !S_ISREG(sb.st_mode)) {
-    fclose(fp);
+  FILE *fp = fstat(fd, &sb) == 0 && S_ISREG(sb.st_mode) ? fdopen(fd, "rb") : NULL;
+  if (!fp) {
+    close(fd);
     return dsmc__fail(err, DSMC_EIO, "%s: not a regular file", path);
   }
   *len = (size_t)sb.st_size;
