@@ -114,6 +114,7 @@ examples_dsmc_dsmc_CPPFLAGS = $(AM_CPPFLAGS) -DDSMC_PYTHON='"$(PYTHON)"' \
 # dsmc ensemble (on MPI when configure found it)
 ENSEMBLE_SOURCES = examples/dsmc/dsmc-ensemble.c examples/dsmc/dsmc-ensemble-cmd.h \
 	examples/dsmc/ensemble.h examples/dsmc/ensemble-files.c examples/dsmc/ensemble-check.c examples/dsmc/ensemble-merge.c \
+	examples/dsmc/ensemble-campaign.c \
 	examples/dsmc/ensemble-schedule.c examples/dsmc/ensemble-sweep.c examples/dsmc/ensemble-tsv.c
 examples_dsmc_dsmc_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
 examples_dsmc_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) $(MPI_LIBS) -lm

@@ -77,4 +77,15 @@ rc=$?
 show "$tmp/said"
 check "a NUL byte in a scene line is refused with file:line (rc 2)" \
   "[ $rc -eq 2 ] && grep -q 'nul.ini:5: a NUL byte in the line' '$tmp/said'"
+printf '[system]\ndim = 2\nparticles = 100\n[kernel hard]\n[run]\ncollisions = 2\n[observe]\npair_moments = 1\npairs = 1000.7\n' >"$tmp/pairs.ini"
+$dsmc check "$tmp/pairs.ini" >"$tmp/said" 2>&1
+rc=$?
+show "$tmp/said"
+check "observe.pairs = 1000.7 is refused as not an integer, with file:line (rc 2)" \
+  "[ $rc -eq 2 ] && grep -q 'pairs.ini:9: observe.pairs = 1000.7 must be an integer' '$tmp/said'"
+long=$tmp/$(printf '%04000d' 0)
+$dsmc ensemble "$tmp/pairs.ini" -o "$long" --replicas 1 >"$tmp/said" 2>&1
+rc=$?
+check "dsmc ensemble -o with a too long folder name: the reason, no usage text (rc 2)" \
+  "[ $rc -eq 2 ] && grep -q 'characters long, over the limit' '$tmp/said' && ! grep -q '^usage:' '$tmp/said'"
 echo "1..$n"

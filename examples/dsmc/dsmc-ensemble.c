@@ -94,7 +94,7 @@ static int parse_args(int argc, char **argv, campaign *c, char *err) {
     snprintf(err, ERRLEN, "%s", !c->scene_path ? "no scene given" : "-o DIR is required");
     return -1;
   }
-  return campaign_dir_check(c->dir, err, ERRLEN);
+  return 0;
 }
 
 /* The scene of point k: file, overrides, then the sweep's values; stream
@@ -227,39 +227,6 @@ static int file_checksum(const char *path, uint64_t *h, char *err) {
   return 0;
 }
 
-/* The start of campaign.ini's line "key = ..." in text, or NULL. */
-static char *campaign_line(const char *text, const char *key) {
-  size_t k = strlen(key);
-  for (const char *l = text; *l;) {
-    if (strncmp(l, key, k) == 0 && strncmp(l + k, " = ", 3) == 0) return (char *)l;
-    const char *next = strchr(l, '\n');
-    if (!next) break;
-    l = next + 1;
-  }
-  return NULL;
-}
-
-/* The value of campaign.ini's line "key = value" in text (empty if none). */
-static void campaign_value(const char *text, const char *key, char *out, size_t len) {
-  const char *l = campaign_line(text, key);
-  out[0] = 0;
-  if (!l) return;
-  l += strlen(key) + 3;
-  size_t n = strcspn(l, "\n");
-  snprintf(out, len, "%.*s", (int)(n < len ? n : len - 1), l);
-}
-
-/* Removes the line "scene = PATH": a campaign is its scene's content (the
- * checksum), not where the scene file lies, so that a campaign folder copied
- * to another checkout, with its scene, resumes there. */
-static void drop_scene_path(char *text) {
-  char *l = campaign_line(text, "scene");
-  if (!l) return;
-  char *end = strchr(l, '\n');
-  const char *rest = end ? end + 1 : l + strlen(l);
-  memmove(l, rest, strlen(rest) + 1);
-}
-
 /* campaign.ini: written by the first run, compared by every rerun (all but
  * the scene's path: its content is compared through its checksum). */
 static int campaign_file(const ensemble *e, char *err) {
@@ -294,41 +261,14 @@ static int campaign_file(const ensemble *e, char *err) {
     char *old = malloc(MAX_CAMPAIGN + 1);
     size_t n = old ? fread(old, 1, MAX_CAMPAIGN, fp) : 0;
     fclose(fp);
-    char old_hash[64], new_hash[64], where[CAMPAIGN_PATH_MAX];
-    if (old) {
-      old[n] = 0;
-      campaign_value(old, "scene_fnv1a", old_hash, sizeof old_hash);
-      campaign_value(old, "scene", where, sizeof where);
-      campaign_value(text, "scene_fnv1a", new_hash, sizeof new_hash);
-      drop_scene_path(old);
-    }
-    char *mine = strdup(text);
-    if (mine) drop_scene_path(mine);
-    if (!old || !mine) {
+    if (!old) {
       snprintf(err, ERRLEN, "%s: out of memory", path);
       st = -1;
-    } else if (!old_hash[0] || !where[0]) {
-      snprintf(err, ERRLEN,
-               "%s: truncated or damaged (%zu bytes, no '%s = ' line): it cannot tell which "
-               "campaign the folder holds; use a new -o folder",
-               path, n, old_hash[0] ? "scene" : "scene_fnv1a");
-      st = -1;
-    } else if (strcmp(old_hash, new_hash) != 0) {
-      snprintf(err, ERRLEN,
-               "%s: the folder holds a campaign of another scene: %s differs in content from "
-               "the scene it ran (%s, FNV-1a %s; now %s); use a new -o folder, or the "
-               "campaign's own scene",
-               path, c->scene_path, where, old_hash, new_hash);
-      st = -1;
-    } else if (strcmp(old, mine) != 0) {
-      snprintf(err, ERRLEN,
-               "%s: the folder holds another campaign (different overrides, sweep, replicas "
-               "or libdsmc version); use a new -o folder",
-               path);
-      st = -1;
+    } else {
+      old[n] = 0;
+      st = campaign_ini_compare(old, n, text, path, c->scene_path, err, ERRLEN);
     }
     free(old);
-    free(mine);
   } else {
     atomic_file f;
     if (!atomic_open(&f, c->dir, "campaign.ini", err, ERRLEN))
@@ -472,9 +412,12 @@ int dsmc_ensemble_command(int argc, char **argv) {
     usage(stdout);
     return 0;
   }
-  if (parse_args(argc, argv, &e.c, err)) {
+  /* a command line that is not one prints the usage; a folder it cannot
+   * use (its name too long) is not a usage error */
+  int bad_args = parse_args(argc, argv, &e.c, err);
+  if (bad_args || campaign_dir_check(e.c.dir, err, ERRLEN)) {
     fprintf(stderr, "dsmc ensemble: %s\n", err);
-    usage(stderr);
+    if (bad_args) usage(stderr);
     free(e.c.overrides);
     sweep_free(&e.c.sw);
     return 2;

@@ -3,6 +3,7 @@
  *   ensemble-sweep.c     KEY=LIST arguments and the grid of points
  *   ensemble-tsv.c       reading the TSV files a run writes
  *   ensemble-files.c     atomic files, folder names, replica.tsv
+ *   ensemble-campaign.c  campaign.ini against what a rerun asks
  *   ensemble-merge.c     replicas -> one point folder, points -> summary.tsv
  *   ensemble-schedule.c  spreading (point, replica) jobs over MPI ranks
  *   dsmc-ensemble.c      the command: campaign folder, resume, one replica
@@ -78,6 +79,14 @@ int atomic_commit(atomic_file *f, char *err, size_t errlen);
 int make_folder(const char *dir, char *err, size_t errlen);
 /* Copies text into a TSV field: tabs and newlines become spaces, "" becomes "-". */
 void tsv_field(char *dst, size_t len, const char *text);
+
+/* ---- campaign.ini ---- */
+/* old: the folder's campaign.ini (n bytes read, terminated; its "scene = "
+ * line is removed in place), text: the one this run would write.  0 when
+ * they ask the same (the scene's path aside: its content counts, through
+ * scene_fnv1a), or -1 with a message naming path in err. */
+int campaign_ini_compare(char *old, size_t n, const char *text, const char *path,
+                         const char *scene_path, char *err, size_t errlen);
 
 /* ---- the campaign ---- */
 typedef struct campaign {

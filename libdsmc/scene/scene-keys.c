@@ -89,7 +89,7 @@ const dsmc_key_spec dsmc__scene_keys[] = {
      AT(pair_moments), NULL, "list of s for <<g^s>> (scaled pair moments)", "none",
      "list of s > -d", "record `<<g^s>>` (scaled pair moments) and their errors"},
     /* a count read as a real: a fraction is truncated */
-    {"observe", "pairs", DSMC_KEY_REAL, 1e5, 0, 2, 1e12, NULL, DSMC_AS_SIZE, AT(pairs), NULL,
+    {"observe", "pairs", DSMC_KEY_INT, 1e5, 0, 2, 1e12, NULL, DSMC_AS_SIZE, AT(pairs), NULL,
      "random pairs per pair-moment estimate, default 100000", "100000", "[2, 1e12]",
      "random pairs per `<<g^s>>` estimate"},
     {"observe", "a2", DSMC_KEY_YESNO, 0, 0, 0, 0, "no|yes", DSMC_AS_INT, AT(a2), NULL,
