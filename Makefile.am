@@ -259,7 +259,8 @@ tests_test_loader_paths_LDADD = $(LDADD) -ldl
 # ---- the scene-parser fuzzer (clang + libFuzzer; see tests/fuzz-scene.c) ----
 # The library's sources are compiled into it with FUZZ_CC so that libFuzzer's
 # coverage reaches the parser; plugins are loaded from the build's plugins/.
-EXTRA_DIST += tests/fuzz-scene.c tests/fuzz-scene.dict tests/tap-progress.sh tests/tap.sh
+EXTRA_DIST += tests/fuzz-scene.c tests/fuzz-scene.dict tests/tap-progress.sh tests/tap.sh \
+	tests/fuzz-campaign.c tests/fuzz-checkpoint.c
 FUZZ_SECONDS = 600
 if HAVE_FUZZER
 check_SCRIPTS = tests/fuzz-scene
@@ -269,7 +270,18 @@ tests/fuzz-scene: $(srcdir)/tests/fuzz-scene.c $(libdsmc_libdsmc_internal_la_SOU
 	$(FUZZ_CC) $(FUZZ_FLAGS) -std=gnu11 $(AM_CPPFLAGS) \
 	  -DFUZZ_PLUGIN_DIR='"$(abs_top_builddir)/plugins"' $(GSL_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) -pthread \
 	  -o $@ $(srcdir)/tests/fuzz-scene.c $$srcs $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) -lpthread -lm
-CLEANFILES += tests/fuzz-scene
+# campaign.ini (the driver's comparison) and run checkpoints: the same way
+check_SCRIPTS += tests/fuzz-campaign tests/fuzz-checkpoint
+tests/fuzz-campaign: $(srcdir)/tests/fuzz-campaign.c $(srcdir)/examples/dsmc/ensemble-campaign.c
+	$(AM_V_GEN)$(FUZZ_CC) $(FUZZ_FLAGS) -std=gnu11 -I$(srcdir)/examples/dsmc -o $@ \
+	  $(srcdir)/tests/fuzz-campaign.c $(srcdir)/examples/dsmc/ensemble-campaign.c
+tests/fuzz-checkpoint: $(srcdir)/tests/fuzz-checkpoint.c $(libdsmc_libdsmc_internal_la_SOURCES) libdsmc/dsmc-version.h
+	$(AM_V_GEN)srcs=; for f in $(libdsmc_libdsmc_internal_la_SOURCES); do \
+	  case $$f in *.c) srcs="$$srcs $(srcdir)/$$f" ;; esac; done; \
+	$(FUZZ_CC) $(FUZZ_FLAGS) -std=gnu11 $(AM_CPPFLAGS) \
+	  -DFUZZ_PLUGIN_DIR='"$(abs_top_builddir)/plugins"' $(GSL_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) -pthread \
+	  -o $@ $(srcdir)/tests/fuzz-checkpoint.c $$srcs $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) -lpthread -lm
+CLEANFILES += tests/fuzz-scene tests/fuzz-campaign tests/fuzz-checkpoint
 # the long run, with a corpus kept in fuzz-corpus/: make fuzz FUZZ_SECONDS=3600
 fuzz: tests/fuzz-scene $(BUILTIN_PLUGINS)
 	$(MKDIR_P) fuzz-corpus
