@@ -47,7 +47,8 @@ RUN_SOURCES = libdsmc/run/run.h libdsmc/run/run.c libdsmc/run/run-files.c libdsm
 	libdsmc/run/run-cost.c
 THEORY_SOURCES = libdsmc/theory/theory.h libdsmc/theory/theory.c \
 	libdsmc/theory/theory-lambda.c libdsmc/theory/theory-roots.c \
-	libdsmc/theory/theory-tails.c libdsmc/theory/theory-maxwell.c \
+	libdsmc/theory/theory-tails.c libdsmc/theory/theory-subleading.c \
+	libdsmc/theory/theory-maxwell.c \
 	libdsmc/theory/theory-sonine.c libdsmc/theory/theory-cooling.c
 libdsmc_libdsmc_internal_la_SOURCES = $(CORE_SOURCES) $(PLUGIN_SOURCES) $(SCENE_SOURCES) \
 	$(FLOWS_SOURCES) $(COLLIDE_SOURCES) $(WEIGHTS_SOURCES) $(SIM_SOURCES) $(RUN_SOURCES) \

@@ -90,7 +90,7 @@ int dsmc_theory_classify(double b, dsmc_theory_stability *out);
  * <c^2> = d/2.  Inputs g_moment = <<g^(nu+2)>> (pair average) and, for NF,
  * c_moment = <c^(theta+1)>, both measured in the same units. */
 typedef enum dsmc_theory_regime {
-  DSMC_THEORY_SIGMA_BELOW_1 = -1, /* b' = b (1 - sigma)/2, chi = 0, beta' ~ beta K_sigma */
+  DSMC_THEORY_SIGMA_BELOW_1 = -1, /* b' = b (1 - sigma)/2, beta' and chi from the series below */
   DSMC_THEORY_SIGMA_1 = 0,        /* beta' = 0, chi from seed Eq. (chi) */
   DSMC_THEORY_SIGMA_ABOVE_1 = 1   /* beta' = 0, chi_WN = (1-d)/2 - nu/4, chi_NF = 1 - d - theta */
 } dsmc_theory_regime;
@@ -109,11 +109,14 @@ typedef struct dsmc_theory_tail {
   double beta_b;
   double beta;                     /* beta_b / b */
   double b_prime;                  /* b' (sigma < 1, d >= 2), NaN where there is no such term */
-  int beta_prime_zero;             /* 1: beta' = 0; 0: beta' != 0, value not known (~ beta K_sigma) */
+  int beta_prime_zero;             /* 1: beta' = 0; 0: beta' != 0, given by dsmc_theory_terms_* */
   /* coefficient of ln c: the prediction of the large-c analysis in
-   * doc/theory.md.  It equals the seed's value everywhere except WN at
-   * sigma = 1 in d >= 2, where the seed's Eq. (chi) has the q-term with the
-   * wrong sign (and the project's runs exclude the seed's value). */
+   * doc/theory.md.  It equals the seed's value except in d >= 2 at
+   * sigma = 1 for WN, where the seed's Eq. (chi) has the q-term with the
+   * wrong sign (and the project's runs exclude the seed's value), and at
+   * sigma < 1, where the seed prints chi = 0 and the analysis gives
+   * (2-d-b)/2 (WN) or 1-d-theta (NF), plus a resonant part when
+   * 2/(sigma+1) is an integer (dsmc_theory_terms_*). */
   double chi;
   double chi_seed;                 /* the seed's printed value, for comparison */
 } dsmc_theory_tail;
@@ -129,6 +132,23 @@ int dsmc_theory_tail_wn(int d, double sigma, double alpha, double nu, double g_m
                         dsmc_theory_tail *out);
 int dsmc_theory_tail_nf(int d, double sigma, double alpha, double nu, double theta,
                         double g_moment, double c_moment, dsmc_theory_tail *out);
+
+/* The sub-leading series of a stable tail t (from dsmc_theory_tail_wn/_nf
+ * with the same d, sigma, alpha and, for NF, theta):
+ *   ln f(c) = -beta c^b + sum_j beta_j c^(b_j) + chi ln c + O(1),
+ *   b_j = b (1 - j (sigma+1)/2) > 0,  j = 1, 2, ...
+ * The terms exist for sigma < 1 in d >= 2 (beta_1 c^(b_1) is the seed's
+ * beta' c^b'); they come from repeated grazing gains, in closed form by
+ * Lagrange inversion (doc/theory.md).  Writes the first min(cap, *n)
+ * exponents and coefficients; *n is the number of terms there are, *chi
+ * the coefficient of ln c, including the resonant part that appears when
+ * 2/(sigma+1) is an integer (sigma = 1: the q-term; sigma = -1/2: Fig. 1
+ * left's).  b_j and beta_j may be NULL when cap = 0. */
+int dsmc_theory_terms_wn(const dsmc_theory_tail *t, int d, double sigma, double alpha, size_t cap,
+                         double *b_j, double *beta_j, size_t *n, double *chi);
+int dsmc_theory_terms_nf(const dsmc_theory_tail *t, int d, double sigma, double alpha,
+                         double theta, size_t cap, double *b_j, double *beta_j, size_t *n,
+                         double *chi);
 
 /* chi for WN at sigma = 1, from the large-c analysis (doc/theory.md):
  *   chi_WN = -nu/4 + (d-1) q^2 / (2 (1-q^2)).

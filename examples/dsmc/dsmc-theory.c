@@ -91,8 +91,33 @@ static void print_root(FILE *out, const char *what, int st, const dsmc_theory_ro
           law, r->a, fabs(r->residual));
 }
 
+/* The stretched terms beta_j c^(b_j) of sigma < 1 and chi with where it
+ * comes from; theta is NaN for WN. */
+static void print_subleading(FILE *out, const model *m, const dsmc_theory_tail *t, double theta) {
+  int wn = isnan(theta);
+  double bj[8], betaj[8], chi;
+  size_t n = 0;
+  if (wn) dsmc_theory_terms_wn(t, m->d, m->sigma, m->alpha, 8, bj, betaj, &n, &chi);
+  else dsmc_theory_terms_nf(t, m->d, m->sigma, m->alpha, theta, 8, bj, betaj, &n, &chi);
+  if (t->beta_prime_zero) fprintf(out, "  beta' = 0\n");
+  for (size_t j = 0; j < n && j < 8; j++)
+    fprintf(out, "  %s = %.6g at b%s = %.10g   [repeated grazing gains, doc/theory.md]\n",
+            j ? "beta_j" : "beta'", betaj[j], j ? "_j" : "'", bj[j]);
+  if (n > 8) fprintf(out, "  ... %zu stretched terms in all\n", n);
+  if (t->regime == DSMC_THEORY_SIGMA_1 && wn && m->d > 1)
+    fprintf(out, "  chi = %.10g   [large-c analysis, doc/theory.md; favoured by DSMC, "
+            "doc/results.md]\n  chi = %.10g is the seed's Eq. chi (q-term of the other sign)\n",
+            t->chi, t->chi_seed);
+  else if (t->regime == DSMC_THEORY_SIGMA_BELOW_1)
+    fprintf(out, "  chi = %.10g   [large-c analysis, doc/theory.md; the seed prints chi = 0 for "
+            "sigma < 1]\n", t->chi);
+  else
+    fprintf(out, "  chi = %.10g   [%s; the large-c analysis agrees]\n", t->chi,
+            t->regime == DSMC_THEORY_SIGMA_1 ? "seed Eq. chi" : "seed, sigma > 1");
+}
+
 static void print_tail(FILE *out, const model *m, const dsmc_theory_tail *t, int st,
-                       const char *moments, int wn) {
+                       const char *moments, double theta) {
   if (st == DSMC_ERANGE && m->alpha == 1.0) {
     fprintf(out, "  elastic collisions: the steady state is Maxwellian; no tail predictions\n");
     return;
@@ -103,20 +128,7 @@ static void print_tail(FILE *out, const model *m, const dsmc_theory_tail *t, int
   fprintf(out, "  beta b = %.6g, beta = %.6g   [seed Eq. beta%s; %s]\n", t->beta_b, t->beta,
           t->regime == DSMC_THEORY_SIGMA_1 ? "" : " extended to sigma != 1 (doc/theory.md)",
           moments);
-  if (t->beta_prime_zero) fprintf(out, "  beta' = 0\n");
-  else fprintf(out, "  b' = b (1 - sigma)/2 = %.10g, beta' != 0 (~ beta K_sigma, not given by the seed)\n",
-               t->b_prime);
-  if (wn && t->regime == DSMC_THEORY_SIGMA_1 && m->d > 1) {
-    /* the one place where the seed's printed value and the analysis differ */
-    fprintf(out, "  chi = %.10g   [large-c analysis, doc/theory.md; favoured by DSMC, doc/results.md]\n",
-            t->chi);
-    fprintf(out, "  chi = %.10g is the seed's Eq. chi (q-term of the other sign)\n", t->chi_seed);
-  } else {
-    const char *src = t->regime == DSMC_THEORY_SIGMA_1 ? "seed Eq. chi"
-                      : t->regime == DSMC_THEORY_SIGMA_ABOVE_1 ? "seed, sigma > 1"
-                                                               : "seed, sigma < 1";
-    fprintf(out, "  chi = %.10g   [%s; the large-c analysis agrees]\n", t->chi, src);
-  }
+  print_subleading(out, m, t, theta);
 }
 
 /* Hard spheres: the first Sonine approximation of a2 (van Noije and Ernst). */
@@ -201,7 +213,8 @@ static void predict_wn(FILE *out, const model *m, double D) {
     double g = maxwell_g_moment(m->d, m->nu + 2);
     char note[128];
     snprintf(note, sizeof note, "Maxwellian <<g^(nu+2)>> = %.6g; use the measured value", g);
-    print_tail(out, m, &t, dsmc_theory_tail_wn(m->d, m->sigma, m->alpha, m->nu, g, &t), note, 1);
+    print_tail(out, m, &t, dsmc_theory_tail_wn(m->d, m->sigma, m->alpha, m->nu, g, &t), note,
+               NAN);
     fprintf(out, "  power law: does not apply (b > 0)\n");
   } else if (c == DSMC_THEORY_MARGINAL) {
     dsmc_theory_root r;
@@ -231,7 +244,8 @@ static void predict_nf(FILE *out, const model *m, double theta) {
     snprintf(note, sizeof note,
              "Maxwellian <<g^(nu+2)>> = %.6g, <c^(theta+1)> = %.6g; use measured values", g, cm);
     print_tail(out, m, &t,
-               dsmc_theory_tail_nf(m->d, m->sigma, m->alpha, m->nu, theta, g, cm, &t), note, 0);
+               dsmc_theory_tail_nf(m->d, m->sigma, m->alpha, m->nu, theta, g, cm, &t), note,
+               theta);
     fprintf(out, "  power law: does not apply (b > 0)\n");
   } else if (c == DSMC_THEORY_MARGINAL) {
     /* Gamma(1) = 1 exactly; otherwise only a run knows it */

@@ -42,7 +42,7 @@ static int tail_start(int d, double sigma, double alpha, double nu, double b, do
 static void tail_subleading(int d, double sigma, dsmc_theory_tail *out) {
   if (out->regime == DSMC_THEORY_SIGMA_BELOW_1 && d > 1) {
     out->b_prime = 0.5 * out->b * (1.0 - sigma);
-    out->beta_prime_zero = 0; /* beta' ~ beta K_sigma; K_sigma is not given in the seed */
+    out->beta_prime_zero = 0; /* beta' = beta_1 of dsmc_theory_terms_* */
   } else {
     out->b_prime = GSL_NAN; /* no c^b' term */
     out->beta_prime_zero = 1;
@@ -65,7 +65,11 @@ int dsmc_theory_tail_wn(int d, double sigma, double alpha, double nu, double g_m
     dsmc_theory_chi_wn_seed(d, alpha, nu, &out->chi_seed);
     break;
   case DSMC_THEORY_SIGMA_ABOVE_1: out->chi = out->chi_seed = 0.5 * (1 - d) - 0.25 * nu; break;
-  case DSMC_THEORY_SIGMA_BELOW_1: out->chi = out->chi_seed = 0.0; break;
+  case DSMC_THEORY_SIGMA_BELOW_1: {
+    size_t n;
+    out->chi_seed = 0.0; /* the seed's "chi = 0" for sigma < 1 */
+    return dsmc_theory_terms_wn(out, d, sigma, alpha, 0, NULL, NULL, &n, &out->chi);
+  }
   }
   return 0;
 }
@@ -85,9 +89,13 @@ int dsmc_theory_tail_nf(int d, double sigma, double alpha, double nu, double the
   switch (out->regime) {
   case DSMC_THEORY_SIGMA_1: out->chi = -theta + (d - 1) * q * q / (1.0 - q * q); break;
   case DSMC_THEORY_SIGMA_ABOVE_1: out->chi = 1.0 - d - theta; break;
-  case DSMC_THEORY_SIGMA_BELOW_1: out->chi = 0.0; break;
+  case DSMC_THEORY_SIGMA_BELOW_1: {
+    size_t n;
+    out->chi_seed = 0.0; /* the seed's "chi = 0" for sigma < 1 */
+    return dsmc_theory_terms_nf(out, d, sigma, alpha, theta, 0, NULL, NULL, &n, &out->chi);
   }
-  out->chi_seed = out->chi; /* the large-c analysis agrees with the seed for NF */
+  }
+  out->chi_seed = out->chi; /* the large-c analysis agrees with the seed for NF at sigma >= 1 */
   return 0;
 }
 

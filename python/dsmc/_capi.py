@@ -213,6 +213,9 @@ _PROTOTYPES = {
     "dsmc_theory_chi_wn_seed": (i, [i, d, d, pd]),
     "dsmc_theory_chi_wn_alt": (i, [i, d, d, pd]),
     "dsmc_theory_k_sigma": (i, [i, d, d, d, pd]),
+    "dsmc_theory_terms_wn": (i, [POINTER(dsmc_theory_tail), i, d, d, z, pd, pd, POINTER(z), pd]),
+    "dsmc_theory_terms_nf": (i, [POINTER(dsmc_theory_tail), i, d, d, d, z, pd, pd, POINTER(z),
+                                 pd]),
     "dsmc_theory_sonine_a2_cooling": (i, [i, d, pd]),
     "dsmc_theory_sonine_a2_wn": (i, [i, d, pd]),
     "dsmc_theory_te_wn": (i, [i, d, d, d, pd]),
@@ -234,7 +237,8 @@ _OPTIONAL = {"dsmc_sim_scaled_velocities", "dsmc_scene_format", "dsmc_scene_kern
              "dsmc_sim_run_with", "dsmc_run_resume", "dsmc_sim_run_cost_sized",
              "dsmc_run_cost_format", "dsmc_log_format", "dsmc_sim_velocities_internal",
              "dsmc_sim_set_velocities_internal", "dsmc_theory_maxwell_c_moment",
-             "dsmc_theory_maxwell_g_moment", "dsmc_theory_haff", "dsmc_theory_wn_temperature"}
+             "dsmc_theory_maxwell_g_moment", "dsmc_theory_haff", "dsmc_theory_wn_temperature",
+             "dsmc_theory_terms_wn", "dsmc_theory_terms_nf"}
 
 for _name, (_res, _args) in _PROTOTYPES.items():
     try:

@@ -371,8 +371,39 @@ wn_temperature = _optional_scalar_fn(
     "Steady temperature under white noise of strength D, (4 d D / (lambda_2 <<g^(nu+2)>>))^"
     "(2/(nu+2)) / 2; 2 D / lambda_2 for nu = 0.")
 
+
+def tail_terms(d, sigma, alpha, nu, g_moment, theta=None, c_moment=None):
+    """The sub-leading series of a stable tail, ln f = -beta c^b + sum_j beta_j
+    c^(b_j) + chi ln c: a dict with b, beta, b_j, beta_j (lists) and chi.
+    White noise without theta, negative friction with theta and c_moment
+    (doc/theory.md, "The sub-leading series").  Scalars only."""
+    _capi.need("dsmc_theory_terms_wn")
+    nf = theta is not None
+    if nf and c_moment is None:
+        raise TypeError("tail_terms: negative friction needs c_moment with theta")
+    t = _capi.dsmc_theory_tail()
+    d, sigma, alpha, nu, g_moment = (int(d), float(sigma), float(alpha), float(nu),
+                                     float(g_moment))
+    st = (lib.dsmc_theory_tail_nf(d, sigma, alpha, nu, float(theta), g_moment,
+                                  float(c_moment), ctypes.byref(t)) if nf else
+          lib.dsmc_theory_tail_wn(d, sigma, alpha, nu, g_moment, ctypes.byref(t)))
+    if st:
+        raise error(st, "tail_terms: no stretched tail for d=%d, sigma=%r, alpha=%r, nu=%r: %s"
+                    % (d, sigma, alpha, nu, strerror(st)))
+    cap = 64
+    bj, betaj = (ctypes.c_double * cap)(), (ctypes.c_double * cap)()
+    n, chi = ctypes.c_size_t(), ctypes.c_double()
+    args = (ctypes.byref(t), d, sigma, alpha) + ((float(theta),) if nf else ())
+    fn = lib.dsmc_theory_terms_nf if nf else lib.dsmc_theory_terms_wn
+    st = fn(*args, cap, bj, betaj, ctypes.byref(n), ctypes.byref(chi))
+    if st:
+        raise error(st, "tail_terms: %s" % strerror(st))
+    m = min(n.value, cap)
+    return {"b": t.b, "beta": t.beta, "b_j": list(bj[:m]), "beta_j": list(betaj[:m]),
+            "chi": chi.value}
+
 __all__ = ["beta_s", "lambda2", "lambda_s", "lambda_ex", "lambda_quad", "b_wn", "b_nf",
-           "classify", "check_model", "tail_wn", "tail_nf", "chi_wn", "chi_wn_seed",
+           "classify", "check_model", "tail_wn", "tail_nf", "tail_terms", "chi_wn", "chi_wn_seed",
            "chi_wn_alt", "k_sigma", "sonine_a2_cooling", "sonine_a2_wn", "te_wn", "te_nf",
            "root_wn", "root_nf", "root_source", "root_reason", "maxwell_moments",
            "maxwell_c_moment", "maxwell_g_moment", "haff", "wn_temperature", "Cooling", "Tail", "Root",

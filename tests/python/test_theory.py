@@ -110,6 +110,24 @@ class Identities(unittest.TestCase):
                            / (p * (1 - p) * theory.beta_s(2, 3.0) * 2.0))
         self.assertAlmostEqual(t.beta_b[2], expect, delta=1e-12 * expect)
 
+    def test_tail_terms_fig1_left(self):
+        # d = 2, alpha = 1/2, sigma = nu = -1/2: three stretched terms and
+        # chi = -3/8 + K^4 beta b / 8 (the resonance 2/(sigma+1) = 4)
+        r = theory.tail_terms(2, -0.5, 0.5, -0.5, 1.5)
+        np.testing.assert_allclose(r["b_j"], [9 / 16, 3 / 8, 3 / 16], rtol=1e-14)
+        k1 = float(theory.k_sigma(2, -0.5, 0.5, 1.0))
+        self.assertAlmostEqual(r["chi"], -3 / 8 + k1 ** 4 / 8, delta=1e-13)
+        self.assertEqual(r["chi"], float(theory.tail_wn(2, -0.5, 0.5, -0.5, 1.5).chi))
+        # negative friction, sigma = 1: no stretched term, the seed's chi_NF
+        q = 0.25
+        r = theory.tail_terms(3, 1.0, 0.5, 1.5, 2.0, theta=0.7, c_moment=1.0)
+        self.assertEqual(r["b_j"], [])
+        self.assertAlmostEqual(r["chi"], -0.7 + 2 * q * q / (1 - q * q), delta=1e-13)
+        with self.assertRaises(dsmc.DsmcError):
+            theory.tail_terms(2, 1.0, 0.5, -3.0, 2.0)   # b < 0: no stretched tail
+        with self.assertRaises(TypeError):
+            theory.tail_terms(2, 1.0, 0.5, 1.0, 2.0, theta=1.0)
+
     def test_roots_solve_their_equations(self):
         alpha = np.array([0.2, 0.5, 0.8])
         r = theory.root_wn(3, 1.0, alpha)
