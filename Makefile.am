@@ -147,7 +147,7 @@ scenes_DATA = examples/scenes/demo-hcs-disks.ini examples/scenes/gaussian-maxwel
 dist_doc_DATA = doc/tutorial.md doc/scene.md doc/python.md doc/theory.md doc/forcings.md \
 	doc/plugins.md doc/campaigns.md
 
-EXTRA_DIST = quickstart README.md LICENSE doc examples/scenes examples/plot-demo.gp examples/figures \
+EXTRA_DIST = quickstart README.md LICENSE doc examples/scenes examples/plot-demo.gp examples/figures examples/tails \
 	examples/accuracy-cost examples/campaigns examples/weights \
 	examples/plugin-template
 
@@ -207,14 +207,14 @@ tests_test_forcing_lazy_pairs_LDADD = $(INTERNAL_LDADD)
 tests_test_forcing_nf_exact_LDADD = $(INTERNAL_LDADD)
 TESTS = $(DSMC_TESTS) tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh tests/test-resume.sh tests/test-figures.sh tests/test-house.sh tests/test-readme.sh tests/test-folders.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh tests/test-figures.sh tests/test-tails.sh tests/test-house.sh tests/test-readme.sh tests/test-folders.sh
 # what users meet beyond the engine: the plot, the theory command's
 # temperature laws, driver options, scene features, the campaign's doc table
 TESTS += tests/test-campaign-doc.sh tests/test-plot.sh tests/test-theory-cmd.sh \
 	tests/test-driver-users.sh tests/test-scene-users.sh
 dist_check_SCRIPTS = tests/test-host.sh tests/test-driver.sh tests/test-headers.sh \
 	tests/test-ensemble.sh tests/test-python.sh tests/test-run.sh tests/test-install.sh \
-	tests/test-fuzz-scene.sh tests/test-resume.sh tests/test-figures.sh tests/test-house.sh tests/test-readme.sh tests/test-folders.sh
+	tests/test-fuzz-scene.sh tests/test-resume.sh tests/test-figures.sh tests/test-tails.sh tests/test-house.sh tests/test-readme.sh tests/test-folders.sh
 dist_check_SCRIPTS += tests/test-campaign-doc.sh tests/test-plot.sh tests/test-theory-cmd.sh \
 	tests/test-driver-users.sh tests/test-scene-users.sh
 noinst_HEADERS = tests/beta-s.h tests/cauchy-1d.h tests/cells-check.h tests/cooling-windows.h tests/energy-identity.h tests/tap.h tests/testutil.h tests/test-forcing-util.h

@@ -5,12 +5,12 @@
 # BUILD_DIR/figures/work).  `make figures` runs it
 # with OUTDIR = BUILD/figures.  About 100 CPU minutes (measured, doc/results.md
 # "CPU used"): fig2 90 (its deep campaign 77 of them; FIG2_DEEP=no in the
-# environment skips it), replicas 4, source 3, others about 3.  The
+# environment skips it), tails 11, replicas 4, source 3, others about 3.  The
 # `dsmc ensemble` campaigns (fig2, hard, source) resume: rerun into the same
 # OUTDIR, finished ones cost nothing, so a stage cut off is continued by
 # running it again.
 # Usage: examples/figures/regenerate.sh BUILD_DIR OUTDIR [STAGE ...]
-#   stages: demo accuracy hard figures inset replicas fig2 local source weights campaign
+#   stages: demo accuracy hard figures inset replicas fig2 local source weights tails campaign
 #   (default: all, in this order; local reads what replicas and fig2 made)
 set -e
 B=${1:?usage: regenerate.sh build_dir outdir [stage ...]}
@@ -23,10 +23,10 @@ DSMC=$B/examples/dsmc/dsmc
 PY=/usr/bin/python3              # Debian's, which has numpy
 [ -x "$PY" ] || PY=python3
 [ -x "$DSMC" ] || { echo "regenerate.sh: $DSMC not found: build first" >&2; exit 1; }
-STAGES=${*:-demo accuracy hard figures inset replicas fig2 local source weights campaign}
+STAGES=${*:-demo accuracy hard figures inset replicas fig2 local source weights tails campaign}
 for st in $STAGES; do        # all known before anything is written
   case $st in demo|accuracy|hard|figures|inset|replicas|fig2|local|source|weights|campaign) ;;
-  *) echo "regenerate.sh: unknown stage '$st' (stages: demo accuracy hard figures inset replicas fig2 local source weights campaign)" >&2
+  *) echo "regenerate.sh: unknown stage '$st' (stages: demo accuracy hard figures inset replicas fig2 local source weights tails campaign)" >&2
      exit 2 ;;
   esac
 done
@@ -57,6 +57,10 @@ for st in $STAGES; do
   inset)    sh examples/figures/fig2-inset.sh "$B" "$O/results/fig2-inset.tsv" ;;
   replicas) sh examples/figures/replicas.sh "$DSMC" "$WK/figures" 4 ;;
   weights)  sh examples/weights/run.sh "$B" "$WK/weights" "$O/results" "$O/figures" ;;
+  tails)    # the tracked campaigns live in doc/campaigns (small files), so
+            # that later runs add blocks of replicas to them
+            CA=$WK/campaigns; [ "$O" = "$TOP/doc" ] && CA=$TOP/doc/campaigns
+            sh examples/tails/run.sh "$B" "$CA" "$O/results" "$O/figures" "${TAILS_BLOCKS:-2}" ;;
   fig2)     sh examples/figures/fig2-campaign.sh "$DSMC" "$WK/figures/fig2/main"
             [ "${FIG2_DEEP:-yes}" = no ] || sh examples/figures/fig2-deep.sh "$DSMC" "$WK/figures/fig2/deep"
             sh examples/figures/fig2-cost.sh "$DSMC" "$WK/figures/fig2/cost" ;;

@@ -1,0 +1,84 @@
+"""Seed Fig. 1 left (WN, d = 2, alpha = 1/2, sigma = nu = -1/2) against the
+full sub-leading series of doc/theory.md.  With beta and the stretched terms
+beta_j c^(b_j) from the theory module at the measured <<g^1.5>>,
+    R(c) = ln f + beta c^b - sum_j beta_j c^(b_j)
+must approach C + chi ln c.  For each window of c, C and chi are fitted to
+every replica's histogram (weights from its own f_err) and chi is reported
+as the mean over the replicas with its standard error, beside the
+prediction and the seed's chi = 0.
+
+usage: fig1l-series.py OUT.tsv POINT_FOLDER ...
+Each POINT_FOLDER is a finished `dsmc ensemble` point (rNN/ replica folders
+with histogram.tsv and timeseries.tsv); several campaigns (blocks) pool."""
+import glob
+import math
+import os
+import sys
+
+import numpy as np
+
+from dsmc import theory
+
+D, SIGMA, NU, ALPHA, T_FROM = 2, -0.5, -0.5, 0.5, 60
+WINDOWS = [(lo, hi) for lo in (2, 3, 4, 5, 6, 8) for hi in (8, 10, 14, 20)
+           if hi >= lo + 4]
+
+
+def table(path):
+    rows = [l.rstrip("\n").split("\t") for l in open(path) if not l.startswith("#")]
+    head = rows[0]
+    return head, np.array([[float(x) for x in r] for r in rows[1:] if len(r) == len(head)])
+
+
+def g_moment(folder):
+    head, ts = table(os.path.join(folder, "timeseries.tsv"))
+    return ts[ts[:, head.index("t")] >= T_FROM, head.index("g^1.5")].mean()
+
+
+def residual(folder, terms):
+    """(c, R, err of R) over the bins with a usable estimate."""
+    head, h = table(os.path.join(folder, "histogram.tsv"))
+    c, f, fe = (h[:, head.index(k)] for k in ("c", "f", "f_err"))
+    ok = (f > 0) & (fe > 0) & (fe < 0.5 * f)
+    c, f, fe = c[ok], f[ok], fe[ok]
+    R = np.log(f) + terms["beta"] * c ** terms["b"]
+    for bj, betaj in zip(terms["b_j"], terms["beta_j"]):
+        R -= betaj * c ** bj
+    return c, R, fe / f
+
+
+def fit_chi(c, R, err):
+    """Weighted least squares of R = C + chi ln c: chi."""
+    X = np.column_stack([np.ones_like(c), np.log(c)])
+    w = 1 / err ** 2
+    return np.linalg.solve(X.T @ (X * w[:, None]), X.T @ (w * R))[1]
+
+
+def main():
+    out = open(sys.argv[1], "w")
+    reps = sorted(r for p in sys.argv[2:] for r in glob.glob(os.path.join(p, "r[0-9]*")))
+    if len(reps) < 2:
+        sys.exit("fig1l-series.py: need at least two replica folders under %s" % sys.argv[2:])
+    gm = np.array([g_moment(r) for r in reps])
+    terms = theory.tail_terms(D, SIGMA, ALPHA, NU, gm.mean())
+    res = [residual(r, terms) for r in reps]
+    print("# %d replicas; <<g^1.5>> = %.5f +- %.5f; beta = %.5f; b_j = %s; beta_j = %s; "
+          "chi: %.4f (large-c series), 0 (seed)"
+          % (len(reps), gm.mean(), gm.std(ddof=1) / math.sqrt(len(reps)), terms["beta"],
+             ", ".join("%.4f" % x for x in terms["b_j"]),
+             ", ".join("%.4f" % x for x in terms["beta_j"]), terms["chi"]), file=out)
+    print("c_lo\tc_hi\treplicas\tchi\tchi_se\tchi_theory\tchi_seed", file=out)
+    for lo, hi in WINDOWS:
+        chis = []
+        for c, R, e in res:
+            sel = (c >= lo) & (c <= hi)
+            # a replica counts only when it fills the window to its end
+            if sel.sum() >= 4 and c[sel].max() >= hi / 1.15:
+                chis.append(fit_chi(c[sel], R[sel], e[sel]))
+        if len(chis) >= 2:
+            print("%g\t%g\t%d\t%.4f\t%.4f\t%.4f\t0" % (lo, hi, len(chis), np.mean(chis),
+                  np.std(chis, ddof=1) / math.sqrt(len(chis)), terms["chi"]), file=out)
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,35 @@
+#!/bin/sh
+# The seed's open tail predictions in the weighted mode.  Each case runs in
+# blocks of 8 replicas; a block is a `dsmc ensemble` campaign of its own
+# (system.stream = 8 x block) in CAMPAIGNS/CASE/bNN, so rerunning resumes
+# it and raising BLOCKS adds replicas without touching the finished ones.
+# Usage: run.sh BUILD CAMPAIGNS RESULTS FIGURES [BLOCKS]   (BLOCKS default 2)
+# Cases: fig1l (Fig. 1 left, chi of the sub-leading series): about 40 CPU s
+# per replica, 5.5 CPU minutes per block.
+set -e
+B=${1:?usage: run.sh BUILD CAMPAIGNS RESULTS FIGURES [BLOCKS]}
+C=${2:?campaigns folder}; R=${3:?results folder}; F=${4:?figures folder}; NB=${5:-2}
+HERE=$(cd "$(dirname "$0")" && pwd)
+B=$(cd "$B" && pwd)
+DSMC=$B/examples/dsmc/dsmc
+# the analysis uses the theory module through the source tree's package
+export PYTHONPATH="$HERE/../../python${PYTHONPATH:+:$PYTHONPATH}"
+export DSMC_LIBRARY="$B/libdsmc/.libs/libdsmc.so"
+PY=/usr/bin/python3
+[ -x "$PY" ] || PY=python3
+mkdir -p "$C/fig1l" "$R" "$F"
+points=
+b=0
+while [ $b -lt "$NB" ]; do
+  name=$(printf b%02d $b)
+  scene=$C/fig1l/scene-$name.ini
+  # the block's scene: the case with its own stream (written once, so a
+  # resumed campaign finds the same text)
+  [ -f "$scene" ] || sed "s/^seed = 3$/seed = 3\nstream = $((8 * b))/" \
+    "$HERE/fig1l-weighted-2d.ini" > "$scene"
+  (cd "$C/fig1l" && "$DSMC" ensemble "scene-$name.ini" -o "$name" --replicas 8 >/dev/null)
+  points="$points $C/fig1l/$name/point-0000"
+  b=$((b + 1))
+done
+"$PY" "$HERE/fig1l-series.py" "$R/fig1l-series.tsv" $points
+gnuplot -e "res='$R'; out='$F'" "$HERE/fig1l-series.gp"
