@@ -20,8 +20,8 @@ import numpy as np
 from dsmc import theory
 
 D, SIGMA, NU, ALPHA, T_FROM = 2, -0.5, -0.5, 0.5, 60
-WINDOWS = [(lo, hi) for lo in (2, 3, 4, 5, 6, 8) for hi in (8, 10, 14, 20)
-           if hi >= lo + 4]
+# windows end where most replicas still have bins of 50 % error or better
+WINDOWS = [(lo, hi) for lo in (2, 3, 4, 5, 6, 7) for hi in (8, 10, 12) if hi >= lo + 3]
 
 
 def table(path):
@@ -75,7 +75,7 @@ def main():
             # a replica counts only when it fills the window to its end
             if sel.sum() >= 4 and c[sel].max() >= hi / 1.15:
                 chis.append(fit_chi(c[sel], R[sel], e[sel]))
-        if len(chis) >= 2:
+        if len(chis) >= max(2, 0.75 * len(res)):
             print("%g\t%g\t%d\t%.4f\t%.4f\t%.4f\t0" % (lo, hi, len(chis), np.mean(chis),
                   np.std(chis, ddof=1) / math.sqrt(len(chis)), terms["chi"]), file=out)
 
