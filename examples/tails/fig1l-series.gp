@@ -10,5 +10,6 @@ th = real(system("awk -F'\t' 'NR > 2 { print $6; exit }' ".res."/fig1l-series.ts
 plot res."/fig1l-series.tsv" skip 2 u ($2 == 10 ? $1 - 0.05 : 1/0):4:5 w yerrorbars pt 7 \
        t "c_{hi} = 10 (replica mean +- SE)", \
      "" skip 2 u ($2 == 8 ? $1 + 0.05 : 1/0):4:5 w yerrorbars pt 5 t "c_{hi} = 8", \
+     "" skip 2 u ($2 == 12 ? $1 + 0.15 : 1/0):4:5 w yerrorbars pt 9 t "c_{hi} = 12", \
      th w l lw 2 dt 2 t sprintf("large-c series {/Symbol c} = %.3f", th), \
      0 w l lw 2 dt 3 t "seed: {/Symbol c} = 0"
