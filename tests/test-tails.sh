@@ -4,7 +4,9 @@
 # + chi_r ln c with the theory module's own terms (at the replicas' mean
 # <<g^1.5>>) and chi_r = chi0 +- delta, so every window's fit returns chi_r
 # to rounding, the replica mean chi0 and its standard error delta.  Also
-# the script's refusal of a campaign with one replica.
+# the script's refusal of a campaign with one replica, and
+# examples/tails/source-series.py on two exact power laws around the
+# theory's source exponent.
 # Run by `make check` from the top build directory.
 top=$(cd "$(dirname "$0")/.." && pwd)
 py=/usr/bin/python3
@@ -57,4 +59,31 @@ rm -rf "$tmp/camp/point-0000/r01"
 rc=$?
 check "one replica: refused (rc != 0) with a message naming the folder" \
   "[ $rc -ne 0 ] && grep -q 'need at least two replica folders' '$tmp/err1'"
+
+# source-series.py: two replicas with h = c^-(a -+ 0.02), a = the theory's
+# s* + d + nu for hard spheres in d = 3: mean a and SE 0.02 in every window
+"$py" - "$tmp" <<'PYEOF'
+import math, os, sys
+from dsmc import theory
+tmp = sys.argv[1]
+a = float(theory.root_source(3, 1.0, 0.5, 1.0).a)
+for i, ai in enumerate((a - 0.02, a + 0.02)):
+    r = os.path.join(tmp, "src", "point-0000", "r%02d" % i)
+    os.makedirs(r)
+    with open(os.path.join(r, "histogram.tsv"), "w") as f:
+        f.write("c_lo\tc_hi\tc\tf\tf_err\tcount\n")
+        for k in range(-20, 36):          # 20 bins a decade, c = 0.1 ... 60
+            c = 10 ** ((k + 0.5) / 20)
+            h = c ** -ai
+            f.write("%g\t%g\t%.17g\t%.17g\t%.17g\t1\n"
+                    % (10 ** (k / 20), 10 ** ((k + 1) / 20), c, h, 0.02 * h * (1 + c / 10)))
+open(os.path.join(tmp, "a"), "w").write("%.5f\n" % a)
+PYEOF
+"$py" "$top/examples/tails/source-series.py" "$tmp/src.tsv" "hard-3d:$tmp/src/point-0000" \
+  2>"$tmp/err2"
+rc=$?
+check "source-series.py runs on a two-replica campaign (rc 0)" "[ $rc -eq 0 ]"
+check "every window: mean a = s* + d + nu of hard spheres d = 3 (5.4377), SE 0.02" \
+  "awk -F'\t' -v a=\$(cat '$tmp/a') 'NR > 1 { n++; if (\$2 != a || (\$6 - a)^2 > 1e-9 ||
+     (\$7 - 0.02)^2 > 1e-9 || \$8^2 > 1e-4) bad++ } END { exit !(n == 5 && !bad && a > 5.43 && a < 5.44) }' '$tmp/src.tsv'"
 echo "1..$n"
