@@ -212,8 +212,14 @@ static void test_stability_and_tails(void) {
   /* seed Fig. 1 left: WN, d = 2, alpha = 1/2, sigma = nu = -1/2 */
   dsmc_theory_tail t;
   int st = dsmc_theory_tail_wn(2, -0.5, 0.5, -0.5, 1.3, &t);
-  tap_ok(st == 0 && t.b == 0.75 && t.b_prime == 0.5625 && t.chi == 0 && !t.beta_prime_zero,
-         "Fig. 1 left: b = 3/4, b' = 9/16, chi = 0, beta' != 0");
+  /* chi: the seed prints 0; the series gives -3/8 plus the resonant K^4 beta b / 8,
+   * K at beta b = 1 from its closed form (2/pi) Gamma(1/4) / (2 beta_(-1/2)) (2/(1-q^2))^(1/4) */
+  double bsm, Kt;
+  dsmc_theory_beta(2, -0.5, &bsm);
+  Kt = (2 / M_PI) * tgamma(0.25) / (2 * bsm) * pow(2 / (1 - 0.0625), 0.25);
+  tap_ok(st == 0 && t.b == 0.75 && t.b_prime == 0.5625 && !t.beta_prime_zero && t.chi_seed == 0 &&
+             fabs(t.chi - (-0.375 + pow(Kt, 4) / 8)) < 1e-13 && fabs(t.chi + 0.3141) < 1e-4,
+         "Fig. 1 left: b = 3/4, b' = 9/16, beta' != 0, chi = %.6f (seed: 0)", t.chi);
 
   /* sigma = 1: (beta b) is the seed's Eq. (beta) */
   double g = 2.7, cm = 1.9, a = 0.3, p = 0.65, q = 0.35;
