@@ -41,9 +41,10 @@ SIM_SOURCES = libdsmc/sim/sim.h libdsmc/sim/create.c libdsmc/sim/step.c libdsmc/
 	libdsmc/sim/weighted-observe.c
 WEIGHTS_SOURCES = libdsmc/weights/weights.h libdsmc/weights/fenwick.c \
 	libdsmc/weights/wstore.c libdsmc/weights/wcollide.c libdsmc/weights/wsplit.c \
-	libdsmc/weights/wmerge.c libdsmc/weights/wreduce.c libdsmc/weights/whist.c
+	libdsmc/weights/wmerge.c libdsmc/weights/wreduce.c libdsmc/weights/whist.c \
+	libdsmc/weights/wsave.c
 RUN_SOURCES = libdsmc/run/run.h libdsmc/run/run.c libdsmc/run/run-files.c libdsmc/run/run-lock.c \
-	libdsmc/run/run-checkpoint.c \
+	libdsmc/run/run-checkpoint.c libdsmc/run/run-checkpoint-hist.c \
 	libdsmc/run/run-cost.c
 THEORY_SOURCES = libdsmc/theory/theory.h libdsmc/theory/theory.c \
 	libdsmc/theory/theory-lambda.c libdsmc/theory/theory-roots.c \
@@ -192,6 +193,8 @@ check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
 tests_test_threads_LDADD = $(LDADD) -lpthread
 tests_test_snapshot_CFLAGS = $(AM_CFLAGS) $(ZLIB_CFLAGS)
 tests_test_snapshot_LDADD = $(LDADD) $(ZLIB_LIBS)
+tests_test_resume_api_CFLAGS = $(AM_CFLAGS) $(ZLIB_CFLAGS)
+tests_test_resume_api_LDADD = $(LDADD) $(ZLIB_LIBS)
 # the tests of internal modules link the convenience library (its
 # dsmc__ symbols are not exported by the installed one)
 INTERNAL_LDADD = libdsmc/libdsmc-internal.la $(INTERNAL_LIBS)

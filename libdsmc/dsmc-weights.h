@@ -2,7 +2,8 @@
  * A scene with a [weights] section (doc/scene.md) runs the stochastic
  * weighted particle method: particles carry weights, their number changes,
  * and the calls that read or set N velocities (dsmc_sim_velocities and its
- * kin, snapshots) refuse such a sim with a message; these read it. */
+ * kin) refuse such a sim with a message; these read it.  Snapshots and
+ * checkpoints carry its whole state. */
 #ifndef DSMC_WEIGHTS_PUBLIC_H
 #define DSMC_WEIGHTS_PUBLIC_H
 

@@ -13,14 +13,19 @@
  *   schedule's origin is not zero and must come from the checkpoint;
  * - the host's stop flag instead of a kill (DSMC_EINTERRUPTED, the
  *   checkpoint kept), then a resume.
+ * - a weighted run ([weights]: particles, weights, counters and the
+ *   histogram's batch-means errors travel in the checkpoint).
  * A folder without checkpoint is DSMC_EIO with no sim and a message naming
- * the file. */
+ * the file; a checkpoint edited after its snapshot (the CRC made valid
+ * again: a weighted run's bad batch-means record, bytes after a plain
+ * run's snapshot) is refused by name. */
 #include <dsmc.h>
 #include <signal.h>
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <zlib.h>
 
 #include "tap.h"
 #include "testutil.h"
@@ -40,23 +45,35 @@ static const struct {
      "[system]\ndim = 2\nparticles = 400\nseed = 13\n[kernel hard]\nalpha = 0.6\n"
      "[forcing gaussian]\n[run]\ncollisions = 6\ndt = 0.05\ncheckpoint_every = 7\n"
      "[observe]\nevery = 0.1\nmoments = 4\n"},
+    {"weighted Maxwell d = 1, Gaussian thermostat, histogram with batch-means errors",
+     "[system]\ndim = 1\nparticles = 400\nseed = 14\n[kernel maxwell]\nalpha = 0.5\n"
+     "[forcing gaussian]\n[run]\nduration = 6\ndt = 0.5\ncheckpoint_every = 7\n"
+     "[observe]\nevery = 0.1\nmoments = 4\npair_moments = 1\npairs = 2000\nhistogram = yes\n"
+     "hist_from = 0.5\nhist_min = 0.01\nhist_max = 100\n[weights]\nparticles = 900\n"
+     "per_ln_c = 40\n"},
 };
+#define WEIGHTED 3 /* its histogram: 4 decades of 20 bins */
+#define WEIGHTED_BINS 80
 #define NOBS 60 /* every scene: 6 / 0.1 or 3 / 0.05 observations */
 static const int kill_at[] = {7, 10, 20, 41};
 
-static char *slurp(const char *dir, const char *name) {
-  char path[4300];
-  snprintf(path, sizeof path, "%s/%s", dir, name);
+static char *slurp_bytes(const char *path, size_t *len) {
   FILE *fp = fopen(path, "rb");
   if (!fp) return NULL;
   char *buf = NULL;
-  size_t len = 0;
-  FILE *out = open_memstream(&buf, &len);
+  FILE *out = open_memstream(&buf, len);
   int c;
   while ((c = fgetc(fp)) != EOF) fputc(c, out);
   fclose(fp);
   fclose(out);
   return buf;
+}
+
+static char *slurp(const char *dir, const char *name) {
+  char path[4300];
+  size_t len;
+  snprintf(path, sizeof path, "%s/%s", dir, name);
+  return slurp_bytes(path, &len);
 }
 
 /* Both there with the same bytes, or both absent. */
@@ -159,6 +176,75 @@ static void broken_run(size_t s, double prestep, int j, int by_kill, const char 
   dsmc_sim_free(sim);
 }
 
+/* The checkpoint's CRC-32 made valid again after an edit. */
+static void reseal(unsigned char *b, size_t len) {
+  uint32_t crc = (uint32_t)crc32(crc32(0L, Z_NULL, 0), b, (uInt)(len - 4));
+  memcpy(b + len - 4, &crc, 4);
+}
+
+/* Resuming dir fails with DSMC_EIO, no sim, a message holding `want`. */
+static void refused(const char *dir, const char *want, const char *what) {
+  dsmc_sim *sim = (dsmc_sim *)1;
+  char err[1024] = "";
+  int st = dsmc_run_resume(dir, NULL, &sim, err, sizeof err);
+  tap_ok(st == DSMC_EIO && sim == NULL && strstr(err, want) && strstr(err, "checkpoint.dsmc"),
+         "%s: DSMC_EIO, no sim, the file named (%s)", what, err);
+}
+
+/* A weighted run's checkpoint ends with its histogram's batch-means record
+ * (bins, blocks, block length, open count, the bins' counts and open
+ * block, the blocks) before the CRC; a plain one ends with its snapshot.
+ * Each edited (CRC made valid) is refused by name. */
+static void damaged_records(const char *dir) {
+  char path[4300];
+  snprintf(path, sizeof path, "%s/checkpoint.dsmc", dir);
+  for (int weighted = 0; weighted < 2; weighted++) {
+    rm_all(dir);
+    killer k = {.at = 20.0 / NOBS};
+    dsmc_run_options opt = {.struct_size = sizeof opt, .progress = progress, .user_data = &k,
+                            .stop = &k.stop};
+    dsmc_sim *sim = new_sim(scenes[weighted ? WEIGHTED : 0].text, 0);
+    dsmc_sim_run_with(sim, dir, &opt);
+    dsmc_sim_free(sim);
+    size_t len = 0;
+    unsigned char *b = (unsigned char *)slurp_bytes(path, &len);
+    if (!b) {
+      tap_ok(0, "the stopped run left its checkpoint");
+      continue;
+    }
+    size_t at = 0;
+    for (uint64_t nb = 0; weighted && nb <= 64 && !at; nb++) {
+      size_t start = len - 4 - 8 * WEIGHTED_BINS * (2 + nb) - 32;
+      uint64_t x[2];
+      memcpy(x, b + start, 16);
+      if (x[0] == WEIGHTED_BINS && x[1] == nb) at = start;
+    }
+    FILE *fp = fopen(path, "wb");
+    if (weighted) {
+      uint64_t too_many = 65; /* blocks: at most 64 */
+      if (at) memcpy(b + at + 8, &too_many, 8);
+      reseal(b, len);
+      fwrite(b, 1, len, fp);
+    } else { /* 8 bytes more after the snapshot */
+      unsigned char *c = calloc(len + 8, 1);
+      memcpy(c, b, len - 4);
+      reseal(c, len + 8);
+      fwrite(c, 1, len + 8, fp);
+      free(c);
+    }
+    fclose(fp);
+    free(b);
+    if (weighted) {
+      tap_ok(at != 0, "the weighted checkpoint ends with its histogram's record");
+      refused(dir, "corrupt: bad histogram errors after its snapshot",
+              "a weighted checkpoint with 65 batch-means blocks (CRC valid)");
+    } else {
+      refused(dir, "corrupt: unexpected bytes after its snapshot",
+              "a plain checkpoint with 8 bytes after its snapshot (CRC valid)");
+    }
+  }
+}
+
 int main(void) {
   char base[] = "/tmp/dsmc-resume-api-XXXXXX";
   if (!mkdtemp(base)) {
@@ -182,6 +268,7 @@ int main(void) {
       broken_run(s, prestep, 23, 0, ref, ref_sim, dir);
       dsmc_sim_free(ref_sim);
     }
+  damaged_records(dir);
   /* a finished run, and a folder without checkpoint */
   dsmc_sim *sim = (dsmc_sim *)1;
   char err[1024] = "";

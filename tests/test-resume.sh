@@ -2,11 +2,13 @@
 # Checkpoints and `dsmc resume`: a run killed with SIGKILL after a
 # checkpoint and resumed (even twice) gives timeseries.tsv and histogram.tsv
 # byte-identical to the same run unbroken, free cooling and forced (white
-# noise by its exact flow and by splitting, the Gaussian thermostat); SIGINT
-# still ends a checkpointed run cleanly and the run can be resumed; a folder
-# without checkpoint, a finished run, a truncated or corrupt checkpoint,
-# missing rows and an edited scene.ini are refused with one line naming the
-# file and the problem, rc 1, and the folder left as it was.  The kills wait
+# noise by its exact flow and by splitting, the Gaussian thermostat), and
+# weighted runs ([weights]: d = 1 Maxwell, hard spheres under white noise);
+# SIGINT still ends a checkpointed run cleanly and the run can be resumed; a
+# folder without checkpoint, a finished run, a truncated or corrupt
+# checkpoint, missing rows, an edited scene.ini and a damaged weighted
+# checkpoint are refused with one line naming the file and the problem,
+# rc 1, and the folder left as it was.  The kills wait
 # for the file they are about (no fixed sleeps), so a slow start cannot
 # make them miss.  Run by `make check` from the top build directory.
 dsmc=./examples/dsmc/dsmc
@@ -122,6 +124,19 @@ check "white noise by splitting (run.flows = split): the same" \
 printf '[system]\ndim = 3\nparticles = 1500\nseed = 4\n[kernel maxwell]\nalpha = 0.6\n[forcing gaussian]\n[run]\ncollisions = 12\ndt_collisions = 0.2\ncheckpoint_every = 3\n[observe]\nevery = 0.1\nmoments = 4\n' >"$tmp/g.ini"
 check "the Gaussian thermostat, Maxwell molecules 3D: the same" "forced g '$tmp/g.ini'"
 
+# ---- 2b. weighted runs ([weights]): the particles, weights, counters and
+# the histogram's batch-means errors carried; killed twice, resumed twice
+weighted_same() { # DIR: run.tsv's line of what the weighted mode did, as unbroken
+  [ "$(grep '^pair_selection' "$1/run.tsv")" = "$(grep '^pair_selection' "$1.ref/run.tsv")" ] &&
+    grep -q '^pair_selection	weighted particles: .* [1-9][0-9]* reductions' "$1/run.tsv"
+}
+tw="system.particles=2000 weights.particles=8000 weights.per_ln_c=300 run.duration=400 observe.hist_from=20 run.checkpoint_every=40"
+check "weighted Maxwell d = 1, Gaussian thermostat (tail-maxwell-1d), killed twice: the same files as unbroken" \
+  "forced tw '$scenes/tail-maxwell-1d.ini' $tw && weighted_same '$tmp/tw'"
+printf '[system]\ndim = 3\nparticles = 1500\nseed = 5\n[kernel hard]\nalpha = 0.5\n[forcing wn]\nD = 0.1\n[run]\ncollisions = 40\ndt_collisions = 0.2\ncheckpoint_every = 8\n[observe]\nevery = 0.1\na2 = yes\npair_moments = 1\npairs = 20000\nhistogram = yes\nhist_from = 1\n[weights]\nparticles = 4000\n' >"$tmp/wh.ini"
+check "weighted hard spheres d = 3 under white noise, with a2, pair moments, histogram: the same" \
+  "forced wh '$tmp/wh.ini' && weighted_same '$tmp/wh'"
+
 # ---- 3. SIGINT during a checkpointed run: a clean end, then resume
 d="$tmp/int"
 reference "$fc" "$d"
@@ -215,6 +230,17 @@ check "a checkpoint whose rows were changed" "refused x 'badrows/checkpoint.dsmc
 c=$(damaged stale)
 printf '# another run\n' >"$c/scene.ini"
 check "a scene.ini put there after the checkpoint" "refused x 'stale/scene.ini: changed since the checkpoint' '$c'"
+# a weighted run's checkpoint (its particles and batch-means errors after the snapshot)
+start "$scenes/tail-maxwell-1d.ini" "$tmp/wk" $tw
+killed "$tmp/wk"
+wsize=$(wc -c <"$tmp/wk/checkpoint.dsmc")
+cp -a "$tmp/wk" "$tmp/wflip"
+printf 'X' | dd of="$tmp/wflip/checkpoint.dsmc" bs=1 seek=$((wsize - 40)) conv=notrunc 2>/dev/null
+check "a weighted checkpoint with a changed byte in its last record" \
+  "refused x 'wflip/checkpoint.dsmc: corrupt or truncated: CRC-32' '$tmp/wflip'"
+cp -a "$tmp/wk" "$tmp/wtrunc"
+head -c $((wsize - 100)) "$tmp/wk/checkpoint.dsmc" >"$tmp/wtrunc/checkpoint.dsmc"
+check "a weighted checkpoint cut short" "refused x 'wtrunc/checkpoint.dsmc: corrupt or truncated' '$tmp/wtrunc'"
 # what a kill in the middle of writing a checkpoint leaves
 : >"$d/.checkpoint.dsmc.AbC123"
 check "the killed run itself still resumes to the same files" \

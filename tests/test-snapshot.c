@@ -8,7 +8,12 @@
  *   first sub-step: mutable plugin state, carried by its save/restore);
  *   nonlinear friction with a stability limit (no merged half steps) plus
  *   the Poisson energy source (two forcings, two streams); a kernel with
- *   its own collide loop (test plugin damped).
+ *   its own collide loop (test plugin damped); weighted sims ([weights]:
+ *   d = 1 Maxwell under the thermostat, hard spheres under white noise,
+ *   free cooling), whose steps split and reduce, with their counters and
+ *   every particle and weight recorded.
+ * - A weighted snapshot's state edited (negative weight, a count past the
+ *   cap or one short; CRC made valid) or a flipped bit in it: refused.
  * - A missing, empty, foreign, truncated (at every length class), corrupt
  *   (a flipped byte in the scene or the state), wrong-version, wrong-format
  *   or wrong-byte-order file is refused with a message that names the file
@@ -21,6 +26,7 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <math.h>
 #include <zlib.h>
 
 #include "tap.h"
@@ -48,7 +54,37 @@ static const struct {
      "gcut = 0.01\n"},
     {"a kernel with its own collide (test plugin damped)",
      "[system]\ndim = 3\nparticles = 300\nseed = 7\n[kernel damped]\nalpha = 0.9\ng1 = 0.5\n"},
+    {"weighted: Maxwell d = 1, Gaussian thermostat, splits and reductions",
+     "[system]\ndim = 1\nparticles = 300\nseed = 10\n[kernel maxwell]\nalpha = 0.5\n"
+     "[forcing gaussian]\n[run]\ndt = 0.5\n[weights]\nparticles = 700\nper_ln_c = 40\n"},
+    {"weighted: hard spheres d = 3, white noise (its own stream), reductions",
+     "[system]\ndim = 3\nparticles = 300\nseed = 11\n[kernel hard]\nalpha = 0.6\n"
+     "[forcing wn]\nD = 0.2\n[run]\ndt = 0.05\n[weights]\nparticles = 600\n"},
+    {"weighted: free cooling, hard disks",
+     "[system]\ndim = 2\nparticles = 300\nseed = 12\n[kernel hard]\nalpha = 0.7\n"
+     "[weights]\nparticles = 600\ntail_from = 1.5\n"},
 };
+#define FIRST_WEIGHTED 7
+
+/* A weighted sim's own state: its counters and every particle, exactly. */
+static void record_weighted(dsmc_sim *sim, FILE *fp) {
+  dsmc_weights_info wi;
+  if (dsmc_sim_weights_info(sim, &wi)) return;
+  fprintf(fp, " | %zu %zu %a %llu %llu %llu %llu %llu %a", wi.particles, wi.most,
+          wi.total_weight, (unsigned long long)wi.collisions, (unsigned long long)wi.splits,
+          (unsigned long long)wi.copies, (unsigned long long)wi.reductions,
+          (unsigned long long)wi.merge_groups, wi.merged);
+  size_t n = wi.particles, got = 0;
+  double *c = calloc(n * 3, sizeof *c), *w = calloc(n, sizeof *w); /* d <= 3 */
+  if (c && w && !dsmc_sim_weighted_particles(sim, c, w, n, &got)) {
+    uLong crc = crc32(0L, Z_NULL, 0);
+    crc = crc32(crc, (const Bytef *)c, (uInt)(got * 3 * sizeof *c));
+    crc = crc32(crc, (const Bytef *)w, (uInt)(got * sizeof *w));
+    fprintf(fp, " | particles crc %08lx", crc);
+  }
+  free(c);
+  free(w);
+}
 
 #define STEPS 6
 
@@ -70,8 +106,17 @@ static void record(dsmc_sim *sim, FILE *fp) {
           (unsigned long long)w.forcing_calls, (unsigned long long)w.moment_evals,
           (unsigned long long)w.pair_evals, (unsigned long long)w.hist_evals);
   dsmc_sim_stability(sim, &sb);
-  fprintf(fp, " | %d %d %zu %a %a %a\n", sb.verdict, sb.runaway, sb.samples, sb.window,
+  fprintf(fp, " | %d %d %zu %a %a %a", sb.verdict, sb.runaway, sb.samples, sb.window,
           sb.change, sb.rate);
+  record_weighted(sim, fp);
+  fputc('\n', fp);
+}
+
+/* Step k: alternately by collisions and by time; five times longer for
+ * the weighted scenes, so that their counts reach the cap. */
+static int step(dsmc_sim *sim, const char *text, int k) {
+  double m = strstr(text, "[weights]") ? 5 : 1;
+  return k % 2 ? dsmc_sim_step(sim, 0.25 * m) : dsmc_sim_step_collisions(sim, 0.6 * m);
 }
 
 /* STEPS steps (alternately by collisions and by time), with a snapshot +
@@ -96,7 +141,7 @@ static char *run(const char *text, unsigned splits, const char *path, int *faile
         break;
       }
     }
-    int st = k % 2 ? dsmc_sim_step(sim, 0.25) : dsmc_sim_step_collisions(sim, 0.6);
+    int st = step(sim, text, k);
     if (st) {
       tap_diag("step %d: %s", k, dsmc_sim_errmsg(sim));
       *failed = 1;
@@ -132,6 +177,23 @@ static void split_runs(const char *dir) {
     free(whole);
   }
   unlink(path);
+}
+
+/* The weighted scenes split and reduce within the steps the split runs take
+ * (so their state across a snapshot includes both). */
+static void weighted_coverage(void) {
+  for (size_t k = FIRST_WEIGHTED; k < sizeof scenes / sizeof scenes[0]; k++) {
+    dsmc_sim *sim = test_sim(scenes[k].text);
+    for (int s = 0; s < STEPS; s++)
+      if (step(sim, scenes[k].text, s)) break;
+    dsmc_weights_info wi = {0};
+    dsmc_sim_weights_info(sim, &wi);
+    tap_ok(wi.splits > 0 && wi.reductions > 0 && wi.particles != 300,
+           "%s: the steps split (%llu) and reduce (%llu); %zu particles at the end",
+           scenes[k].name, (unsigned long long)wi.splits, (unsigned long long)wi.reductions,
+           wi.particles);
+    dsmc_sim_free(sim);
+  }
 }
 
 static unsigned char *slurp(const char *path, size_t *len) {
@@ -256,6 +318,59 @@ static void bad_files(const char *dir) {
   free(b);
 }
 
+/* A weighted sim's damaged state, the CRC made valid again: refused by
+ * name.  The weighted part ends the state: count, W, scale, e2, vmax,
+ * velocities, weights, target bins and masses, thermostat target, six
+ * counters, merged. */
+static void weighted_bad_files(const char *dir) {
+  char good[4300], bad[4300];
+  snprintf(good, sizeof good, "%s/weighted.snap", dir);
+  snprintf(bad, sizeof bad, "%s/bad.snap", dir);
+  dsmc_sim *sim = test_sim(scenes[FIRST_WEIGHTED].text);
+  dsmc_sim_step_collisions(sim, 3.0);
+  dsmc_weights_info wi;
+  dsmc_sim_weights_info(sim, &wi);
+  int st = dsmc_sim_snapshot(sim, good);
+  dsmc_sim_free(sim);
+  size_t len = 0, n = wi.particles, nbins = (size_t)ceil(4 * log(1000 / 2.0)), d = 1;
+  unsigned char *b = slurp(good, &len), *c = b ? malloc(len) : NULL;
+  size_t last_w = len - 4 - 8 - 6 * 8 - 8 - nbins * 8 - 8 - 8;
+  size_t count_at = last_w - 8 * (n - 1) - 8 * n * d - 4 * 8 - 8;
+  uint64_t saved_n = 0;
+  if (c) memcpy(&saved_n, b + count_at, 8);
+  tap_ok(st == 0 && c && saved_n == n, "a weighted sim's snapshot holds its %zu particles (%zu bytes)",
+         n, len);
+  if (!c || saved_n != n) return;
+  double minus = -1;
+  memcpy(c, b, len);
+  memcpy(c + last_w, &minus, 8);
+  reseal(c, len);
+  spit(bad, c, len);
+  char want[64];
+  snprintf(want, sizeof want, "weighted particle %zu has weight -1", n - 1);
+  refused(bad, DSMC_EIO, want, "a negative weight (CRC valid)");
+  uint64_t huge = 1000000000;
+  memcpy(c, b, len);
+  memcpy(c + count_at, &huge, 8);
+  reseal(c, len);
+  spit(bad, c, len);
+  refused(bad, DSMC_EIO, "corrupt: 1000000000 weighted particles", "a count past the cap (CRC valid)");
+  uint64_t fewer = n - 1;
+  memcpy(c, b, len);
+  memcpy(c + count_at, &fewer, 8);
+  reseal(c, len);
+  spit(bad, c, len);
+  refused(bad, DSMC_EIO, "corrupt", "a count one short (CRC valid)");
+  memcpy(c, b, len);
+  c[len - 30] ^= 0x04;
+  spit(bad, c, len);
+  refused(bad, DSMC_EIO, "CRC-32", "a flipped bit in the weighted state");
+  free(b);
+  free(c);
+  unlink(good);
+  unlink(bad);
+}
+
 int main(void) {
   char dir[] = "/tmp/dsmc-test-snapshot-XXXXXX";
   if (!mkdtemp(dir)) {
@@ -263,7 +378,9 @@ int main(void) {
     return 1;
   }
   split_runs(dir);
+  weighted_coverage();
   bad_files(dir);
+  weighted_bad_files(dir);
   rmdir(dir);
   return tap_done();
 }

@@ -54,8 +54,6 @@ static void combinations(void) {
   refused(HEAD "[forcing gaussian]\n[forcing wn]\nD = 0.1\n[run]\nduration = 1\ndt = 0.5\n"
                "[weights]\n",
           DSMC_ESCENE, "one forcing", NULL, "two forcings");
-  refused(HEAD "[run]\nduration = 1\ncheckpoint_every = 4\n[weights]\n", DSMC_ESCENE,
-          "checkpoint", NULL, "checkpoints");
   refused(HEAD "[forcing gaussian]\n[run]\nduration = 1\ndt = 0.5\nflows = split\n[weights]\n",
           DSMC_ESCENE, "flows = split", NULL, "run.flows = split");
 }
@@ -70,9 +68,6 @@ static void calls(void) {
   tap_ok(st == DSMC_EINVAL, "dsmc_sim_velocities_internal refuses it");
   st = dsmc_sim_set_velocities(sim, v, 100);
   tap_ok(st == DSMC_EINVAL, "dsmc_sim_set_velocities refuses it");
-  st = dsmc_sim_snapshot(sim, "weighted.snap");
-  tap_ok(st == DSMC_EINVAL && strstr(dsmc_sim_errmsg(sim), "snapshot"),
-         "dsmc_sim_snapshot refuses it: %s", dsmc_sim_errmsg(sim));
   dsmc_weights_info wi;
   size_t n = 0;
   double c[100], w[100], sum = 0;

@@ -14,6 +14,7 @@
  *   u64, u32 OUTDIR/scene.ini as it was (length, UINT64_MAX: absent; CRC-32)
  *   u64 histogram bins (0: none), f64 snapshots, f64 samples, the counts
  *   u64 length, the sim's snapshot (dsmc_sim_snapshot's file, its own checks)
+ *   a weighted run's histogram errors (batch-means blocks, weights/whist.c)
  *   u32 CRC-32 of every byte before it
  * The rows stay in their temporary, synced before the checkpoint is renamed
  * into place, so a checkpoint costs the snapshot, not every row so far; a
@@ -121,19 +122,6 @@ static void put_record(FILE *fp, const run_ctx *c, double cpu_so_far) {
   put_text(fp, r->resumed_by);
 }
 
-static void put_hist(FILE *fp, dsmc_hist *h) {
-  if (!h) {
-    put_u64(fp, 0);
-    return;
-  }
-  size_t bins;
-  double *snapshots, *samples, *count = dsmc__hist_accumulators(h, &bins, &snapshots, &samples);
-  put_u64(fp, bins);
-  put_f64(fp, *snapshots);
-  put_f64(fp, *samples);
-  put(fp, count, bins * sizeof *count);
-}
-
 /* Flushes and syncs the rows and extends their CRC to the new ones. */
 static int sync_rows(run_ctx *c, uint64_t *len, uint32_t *crc) {
   char *err = c->sim->err;
@@ -190,10 +178,11 @@ int dsmc__checkpoint_write(run_ctx *c, double cpu_so_far) {
   put_u32(fp, rows_crc);
   put_u64(fp, scene_len);
   put_u32(fp, scene_crc);
-  put_hist(fp, c->hist);
+  dsmc__checkpoint_put_hist(fp, c->hist);
   put_u64(fp, snap_len);
   put(fp, snap, snap_len);
   free(snap);
+  if (sim->weights) dsmc__checkpoint_put_hist_errors(fp, c->hist);
   if (ferror(fp) | fclose(fp)) {
     free(buf);
     return dsmc__fail(sim->err, DSMC_ENOMEM, "%s: out of memory", c->ckpt);
@@ -361,25 +350,7 @@ static int get_record(reader *r, run_ctx *c, char **rows_name, const char *path,
   return 0;
 }
 
-static int get_hist(run_ctx *c, reader *r, const char *path, char *err) {
-  const dsmc_plan *pl = dsmc__sim_plan(c->sim);
-  uint64_t bins = get_u64(r);
-  if (!pl->histogram)
-    return bins ? dsmc__fail(err, DSMC_EIO, "%s: corrupt: a histogram its scene does not ask for",
-                             path)
-                : 0;
-  int st = dsmc_hist_new(c->sim->d, pl->hist_min, pl->hist_max, pl->hist_bins, &c->hist);
-  if (st) return dsmc__fail(err, st, "%s: its histogram: %s", path, dsmc_strerror(st));
-  size_t n;
-  double *snapshots, *samples, *count = dsmc__hist_accumulators(c->hist, &n, &snapshots, &samples);
-  if (bins != n || bins * sizeof *count > r->left)
-    return dsmc__fail(err, DSMC_EIO, "%s: corrupt: %" PRIu64 " histogram bins, its scene has %zu",
-                      path, bins, n);
-  *snapshots = get_f64(r);
-  *samples = get_f64(r);
-  get(r, count, n * sizeof *count);
-  return 0;
-}
+
 
 int dsmc__checkpoint_load(run_ctx *c, char *err) {
   char path[DSMC_RUN_PATH_MAX];
@@ -416,24 +387,17 @@ int dsmc__checkpoint_load(run_ctx *c, char *err) {
   /* the snapshot follows the histogram, whose size the scene gives: read
    * the histogram's place, restore the sim, then come back to it */
   reader at_hist = r;
-  uint64_t bins = get_u64(&r);
-  if (bins > r.left / sizeof(double)) {
-    st = dsmc__fail(err, DSMC_EIO, "%s: corrupt: %" PRIu64 " histogram bins", path, bins);
-    goto done;
-  }
-  if (bins) {
-    r.p += 16 + bins * sizeof(double);
-    r.left -= r.left < 16 + bins * sizeof(double) ? r.left : 16 + bins * sizeof(double);
-  }
+  if ((st = dsmc__checkpoint_skip_hist(&r, path, err))) goto done;
   uint64_t snap_len = get_u64(&r);
-  if (r.short_read || snap_len != r.left) {
+  if (r.short_read || snap_len > r.left) {
     st = dsmc__fail(err, DSMC_EIO, "%s: corrupt: its snapshot should have %" PRIu64
                     " bytes, %zu are there", path, snap_len, r.left);
     goto done;
   }
   char label[4300];
   snprintf(label, sizeof label, "%s (its snapshot)", path);
-  if ((st = dsmc__snapshot_decode(r.p, r.left, label, &c->sim, err))) goto done;
+  if ((st = dsmc__snapshot_decode(r.p, snap_len, label, &c->sim, err))) goto done;
+  reader after_snap = {r.p + snap_len, r.left - snap_len, 0};
   const dsmc_plan *pl = dsmc__sim_plan(c->sim);
   if (!pl->has_length || c->nobs != dsmc__run_observations(pl) || !(c->k > 0 && c->k < c->nobs) ||
       !pl->checkpoint_every || !(c->rows_len > 0)) {
@@ -442,7 +406,8 @@ int dsmc__checkpoint_load(run_ctx *c, char *err) {
                     path, c->k, c->nobs);
     goto done;
   }
-  if ((st = get_hist(c, &at_hist, path, err))) goto done;
+  if ((st = dsmc__checkpoint_get_hist(c, &at_hist, path, err))) goto done;
+  if ((st = dsmc__checkpoint_get_hist_errors(c, &after_snap, path, err))) goto done;
   int from_tmp = 0;
   if ((st = find_rows(c, rows_name, path, &from_tmp, err))) goto done;
   st = check_scene_ini(c, scene_len, scene_crc, path, err);

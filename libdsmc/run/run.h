@@ -1,5 +1,5 @@
 /* A run of a scene in progress (run.c) and its checkpoints
- * (run-checkpoint.c).  Not installed. */
+ * (run-checkpoint.c, run-checkpoint-hist.c).  Not installed. */
 #ifndef DSMC_RUN_H
 #define DSMC_RUN_H
 
@@ -108,6 +108,17 @@ int dsmc__checkpoint_load(run_ctx *c, char *err);
  * temporaries of checkpoints a kill interrupted (a finished or a new run's
  * folder has none). */
 void dsmc__checkpoint_remove(const char *outdir);
+/* The histogram's part of a checkpoint (run-checkpoint-hist.c): its counts,
+ * and a weighted run's batch-means errors after the snapshot (get: the end
+ * of the file must follow). */
+struct reader;
+void dsmc__checkpoint_put_hist(FILE *fp, dsmc_hist *h);
+/* Past the counts, to the snapshot (the sim that sizes them comes after). */
+int dsmc__checkpoint_skip_hist(struct reader *r, const char *path, char *err);
+int dsmc__checkpoint_get_hist(run_ctx *c, struct reader *r, const char *path, char *err);
+void dsmc__checkpoint_put_hist_errors(FILE *fp, dsmc_hist *h);
+int dsmc__checkpoint_get_hist_errors(run_ctx *c, struct reader *r, const char *path,
+                                     char *err);
 
 /* ---- run cost (run-cost.c) ---- */
 /* What a run of `length` more (the run's unit) and `rows` more rows costs

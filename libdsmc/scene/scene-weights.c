@@ -54,11 +54,6 @@ static int served(const dsmc_scene *sc, const dsmc_plan *pl, char *err) {
     return dsmc__fail(err, DSMC_ESCENE,
                       "[weights]: the weighted mode serves at most one forcing, the scene has %zu",
                       nf);
-  if (pl->checkpoint_every)
-    return dsmc__fail(err, DSMC_ESCENE,
-                      "%s: [weights]: checkpoints do not hold weighted particles: "
-                      "run.checkpoint_every must be 0",
-                      dsmc__scene_find(sc, "run", "checkpoint_every")->where);
   if (pl->split_flows)
     return dsmc__fail(err, DSMC_ESCENE,
                       "%s: [weights]: run.flows = split is not served: the weighted mode applies "

@@ -12,8 +12,10 @@
  * replaces everything that changed since: velocities and scale, tracked
  * energy and speed bound, time, counters, work, monitor history, every
  * random stream, and the plugins' own mutable state (their optional save /
- * restore callbacks).  A file is written to a temporary name in the same
- * folder and renamed, so a crash leaves the old snapshot or the new one. */
+ * restore callbacks); a weighted sim's state ([weights], its scene says so)
+ * follows: its particles, weights, targets and counters (sim/weighted.c).
+ * A file is written to a temporary name in the same folder and renamed, so
+ * a crash leaves the old snapshot or the new one. */
 #include "core/binio.h"
 #include "sim.h"
 #include "weighted.h"
@@ -84,6 +86,7 @@ static int put_state(FILE *fp, const dsmc_sim *sim) {
     put_rng(fp, sim->forcings[k].rng);
     st = put_plugin_state(fp, sim->forcings[k].desc, sim->forcings[k].state, NULL);
   }
+  if (sim->weights) dsmc__weights_save(fp, sim->weights);
   return st;
 }
 
@@ -164,7 +167,6 @@ int dsmc__write_atomically(const char *path, const char *buf, size_t len, char *
 
 int dsmc_sim_snapshot(dsmc_sim *sim, const char *path) {
   if (!sim) return DSMC_EINVAL;
-  if (sim->weights) return dsmc__weights_refuse(sim, "dsmc_sim_snapshot");
   if (!path || !*path) return dsmc__fail(sim->err, DSMC_EINVAL, "snapshot: no file name");
   char *buf = NULL;
   size_t len = 0;
@@ -244,6 +246,7 @@ static int apply_state(dsmc_sim *sim, reader *r, char *err, const char *path) {
     if ((st = get_plugin_state(r, sim->forcings[k].desc, sim->forcings[k].state, err, path)))
       return st;
   }
+  if (sim->weights && (st = dsmc__weights_restore(r, sim->weights, err, path))) return st;
   if (r->short_read || r->left)
     return dsmc__fail(err, DSMC_EIO, "%s: corrupt: the state is %s than this library writes",
                       path, r->short_read ? "shorter" : "longer");

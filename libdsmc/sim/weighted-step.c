@@ -173,5 +173,8 @@ int dsmc__weights_advance(dsmc_sim *sim, double duration, double until_cpp) {
   dsmc_weights *w = sim->weights;
   int st = w->noise_D > 0 ? strang(sim, duration, until_cpp) : collide_run(sim, duration, until_cpp);
   publish(sim);
+  /* between steps the selection tree is the one built from the weights,
+   * so a snapshot's restore (which builds it) continues with the same draws */
+  dsmc__fenwick_build(&w->st.fw, w->st.w, w->st.n);
   return st;
 }

@@ -1,11 +1,13 @@
 /* The weighted mode inside a sim: set up from the scene and the particles
  * the sim drew (equal weights 1/N, so the start is the plain start), the
- * forcings it serves, and teardown.  The step is in wstep.c. */
+ * forcings it serves, its snapshot, and teardown.  The step is in
+ * weighted-step.c. */
 #include "weighted.h"
 
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/binio.h"
 
 /* The forcing's flow, as the mode applies it: a scale flow or the
  * thermostat exactly on log_scale (as the plain engine does), white noise
@@ -87,6 +89,33 @@ void dsmc__weights_free(dsmc_weights *w) {
   dsmc__wtarget_free(&w->tg);
   dsmc__wreduce_free(&w->red);
   free(w);
+}
+
+/* The store and targets, the thermostat's target (fixed at the first
+ * batch), the counters; the streams are the sim's (kernel, forcing). */
+void dsmc__weights_save(FILE *fp, const dsmc_weights *w) {
+  dsmc__wstore_save(fp, &w->st, &w->tg);
+  put_f64(fp, w->scale.a);
+  const uint64_t counts[6] = {w->splits, w->copies, w->accepted, w->most,
+                              w->rstats.reductions, w->rstats.groups};
+  put(fp, counts, sizeof counts);
+  put_f64(fp, w->rstats.merged);
+}
+
+int dsmc__weights_restore(struct reader *r, dsmc_weights *w, char *err, const char *path) {
+  int st = dsmc__wstore_restore(r, &w->st, &w->tg, err, path);
+  if (st) return st;
+  w->scale.a = get_f64(r);
+  uint64_t counts[6];
+  get(r, counts, sizeof counts);
+  w->splits = counts[0];
+  w->copies = counts[1];
+  w->accepted = counts[2];
+  w->most = (size_t)counts[3];
+  w->rstats.reductions = counts[4];
+  w->rstats.groups = counts[5];
+  w->rstats.merged = get_f64(r);
+  return 0;
 }
 
 /* The getters take a const sim; the message buffer is the one field they

@@ -33,6 +33,11 @@ int dsmc__weights_advance(dsmc_sim *sim, double duration, double until_cpp);
 int dsmc__weights_observe(dsmc_sim *sim, const double *s, size_t ns, double *out, dsmc_hist *h);
 int dsmc__weights_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t pairs,
                                double *out, double *err);
+/* Snapshots: the mode's whole state after the plain sim's (weighted.c). */
+struct reader;
+void dsmc__weights_save(FILE *fp, const dsmc_weights *w);
+int dsmc__weights_restore(struct reader *r, dsmc_weights *w, char *err, const char *path);
+
 /* The message of a call the mode does not serve. */
 int dsmc__weights_refuse(const dsmc_sim *sim, const char *what);
 

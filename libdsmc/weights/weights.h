@@ -11,6 +11,7 @@
 #include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "core/core.h"
 
@@ -87,6 +88,15 @@ void dsmc__wtarget_update(dsmc_wtarget *t, const dsmc_wstore *s);
 size_t dsmc__wtarget_split(const dsmc_wtarget *t, dsmc_wstore *s, size_t i, double inv_v0,
                            size_t room);
 
+/* ---- snapshots (wsave.c, whist.c) ---- */
+struct reader;
+/* The store (count, velocities, weights, sums, scale, bound) and the split
+ * targets; restore rebuilds the selection tree.  DSMC_EIO with a message
+ * naming path when the saved state does not fit the scene's arrays. */
+void dsmc__wstore_save(FILE *fp, const dsmc_wstore *s, const dsmc_wtarget *t);
+int dsmc__wstore_restore(struct reader *r, dsmc_wstore *s, dsmc_wtarget *t, char *err,
+                         const char *path);
+
 /* ---- the reduction (wmerge.c, wreduce.c) ---- */
 /* Replaces the m >= 3 particles idx[0..m-1] by two at idx[0], idx[1], each
  * of half the group's weight, at u +- x (u the group's mean velocity): mass,
@@ -140,5 +150,10 @@ void dsmc__whist_snapshot(dsmc_whist *x, const double *wbin, const double *nbin)
 /* Bin k: standard error of the mean weight per snapshot (batch means
  * over the snapshots) and the particles counted. */
 void dsmc__whist_bin(const dsmc_whist *x, size_t k, double *se, double *count);
+/* Its blocks and counts (x NULL: none yet); restore makes *out (NULL for
+ * none) for a histogram of `bins` bins: DSMC_EIO when the record does not
+ * fit, DSMC_ENOMEM. */
+void dsmc__whist_save(FILE *fp, const dsmc_whist *x);
+int dsmc__whist_restore(struct reader *r, size_t bins, dsmc_whist **out);
 
 #endif

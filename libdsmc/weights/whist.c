@@ -11,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/binio.h"
 #include "dsmc.h"
 
 #define MAX_BLOCKS 64
@@ -87,4 +88,46 @@ void dsmc__whist_bin(const dsmc_whist *x, size_t k, double *se, double *count) {
     var += dev * dev;
   }
   *se = sqrt(var / ((double)B - 1) / (double)B); /* per snapshot */
+}
+
+/* bins (0: none), the block state, the counts, the open block and the
+ * completed blocks (those past nblocks are zero) */
+void dsmc__whist_save(FILE *fp, const dsmc_whist *x) {
+  if (!x) {
+    put_u64(fp, 0);
+    return;
+  }
+  put_u64(fp, x->bins);
+  put_u64(fp, x->nblocks);
+  put_u64(fp, x->block_len);
+  put_u64(fp, x->in_open);
+  put(fp, x->count, x->bins * sizeof *x->count);
+  put(fp, x->open, x->bins * sizeof *x->open);
+  put(fp, x->block, x->nblocks * x->bins * sizeof *x->block);
+}
+
+int dsmc__whist_restore(struct reader *r, size_t bins, dsmc_whist **out) {
+  *out = NULL;
+  uint64_t saved = get_u64(r);
+  if (saved == 0) return r->short_read ? DSMC_EIO : 0;
+  if (saved != bins) return DSMC_EIO;
+  dsmc_whist *x;
+  if (dsmc__whist_new(bins, &x)) return DSMC_ENOMEM;
+  x->nblocks = get_u64(r);
+  x->block_len = get_u64(r);
+  x->in_open = get_u64(r);
+  if (x->nblocks > MAX_BLOCKS || x->block_len < 1 || x->in_open >= x->block_len ||
+      x->nblocks * bins * sizeof *x->block > r->left) {
+    dsmc__whist_free(x);
+    return DSMC_EIO;
+  }
+  get(r, x->count, bins * sizeof *x->count);
+  get(r, x->open, bins * sizeof *x->open);
+  get(r, x->block, x->nblocks * bins * sizeof *x->block);
+  if (r->short_read) {
+    dsmc__whist_free(x);
+    return DSMC_EIO;
+  }
+  *out = x;
+  return 0;
 }
