@@ -347,4 +347,4 @@ EXTRA_DIST += examples/python/alpha_sweep.py examples/python/demo_fc.py \
 	tests/python/test_c_agreement.py tests/python/test_errors.py \
 	tests/python/test_examples.py tests/python/test_leak.py tests/python/test_newer_api.py \
 	tests/python/test_plugins.py tests/python/test_theory.py tests/python/test_run_files.py \
-	tests/python/test_more_api.py tests/python/test_doc_numbers.py
+	tests/python/test_more_api.py tests/python/test_doc_numbers.py tests/python/test_weights.py

@@ -102,8 +102,16 @@ int dsmc__weights_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t 
   return 0;
 }
 
+/* The message of a weighted-mode call on a plain sim (the getters take a
+ * const sim; its message buffer is the one field they write). */
+static int not_weighted(const dsmc_sim *sim, const char *what) {
+  return dsmc__fail(((dsmc_sim *)sim)->err, DSMC_EINVAL,
+                    "%s: the sim is not weighted (its scene has no [weights] section)", what);
+}
+
 int dsmc_sim_weights_info_sized(const dsmc_sim *sim, dsmc_weights_info *out, size_t size) {
-  if (!sim || !sim->weights) return DSMC_EINVAL;
+  if (!sim) return DSMC_EINVAL;
+  if (!sim->weights) return not_weighted(sim, "dsmc_sim_weights_info");
   const dsmc_weights *w = sim->weights;
   dsmc_weights_info info = {.particles = w->st.n, .cap = w->plan.cap, .most = w->most,
                             .total_weight = w->st.W, .collisions = w->accepted,
@@ -116,7 +124,11 @@ int dsmc_sim_weights_info_sized(const dsmc_sim *sim, dsmc_weights_info *out, siz
 
 int dsmc_sim_weighted_particles(const dsmc_sim *sim, double *c, double *w, size_t max,
                                 size_t *n) {
-  if (!sim || !sim->weights || !n || (max && (!c || !w))) return DSMC_EINVAL;
+  if (!sim) return DSMC_EINVAL;
+  if (!sim->weights) return not_weighted(sim, "dsmc_sim_weighted_particles");
+  if (!n || (max && (!c || !w)))
+    return dsmc__fail(((dsmc_sim *)sim)->err, DSMC_EINVAL,
+                      "dsmc_sim_weighted_particles: no count pointer, or max > 0 without arrays");
   const dsmc_wstore *st = &sim->weights->st;
   double inv_v0 = 1 / dsmc__wstore_v0(st);
   *n = st->n;

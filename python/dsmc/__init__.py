@@ -23,7 +23,7 @@ from .output import Run, read_run
 from .plugins import Param, Plugin, plugin, plugins
 from .running import RunCost, log_format, resume
 from .scene import Scene
-from .sim import Model, Sim, Stability, State, Work
+from .sim import Model, Sim, Stability, State, WeightsInfo, Work
 
 OK, EINVAL, ENOMEM, ESCENE, ERANGE, ENOPLUGIN, EABI, EIO, ENUMERIC, EVERSION, EUNSTABLE, \
     EINTERRUPTED, ESTALLED = (_capi.OK, _capi.EINVAL, _capi.ENOMEM, _capi.ESCENE, _capi.ERANGE,
@@ -53,7 +53,7 @@ def plot_run(outdir, png=None):
     return _plot_run(outdir, png)
 
 
-__all__ = ["Scene", "Sim", "State", "Work", "Model", "Stability", "Histogram", "Plugin", "Param",
+__all__ = ["Scene", "Sim", "State", "Work", "WeightsInfo", "Model", "Stability", "Histogram", "Plugin", "Param",
            "Run", "RunCost", "read_run", "resume", "log_format", "plot_run",
            "plugins", "plugin", "theory", "version", "strerror", "DsmcError",
            "InvalidArgument", "OutOfMemory", "SceneError", "SceneRangeError",

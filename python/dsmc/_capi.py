@@ -116,6 +116,13 @@ class dsmc_model(Structure):
                 ("gcut", c_double), ("forcings", c_size_t)]
 
 
+class dsmc_weights_info(Structure):
+    _fields_ = [("particles", c_size_t), ("cap", c_size_t), ("most", c_size_t),
+                ("total_weight", c_double), ("collisions", c_uint64), ("splits", c_uint64),
+                ("copies", c_uint64), ("reductions", c_uint64), ("merge_groups", c_uint64),
+                ("merged", c_double), ("bytes", c_double)]
+
+
 # ---- status codes and enums ------------------------------------------------
 OK, EINVAL, ENOMEM, ESCENE, ERANGE, ENOPLUGIN, EABI, EIO, ENUMERIC, EVERSION, \
     EUNSTABLE, EINTERRUPTED, ESTALLED = 0, -1, -2, -3, -4, -5, -6, -7, -8, -9, -10, -11, -12
@@ -226,6 +233,8 @@ _PROTOTYPES = {
     "dsmc_theory_maxwell_g_moment": (i, [i, d, pd]),
     "dsmc_theory_haff": (i, [i, d, d, d, d, d, d, POINTER(dsmc_theory_cooling)]),
     "dsmc_theory_wn_temperature": (i, [i, d, d, d, d, d, pd]),
+    "dsmc_sim_weights_info_sized": (i, [P, POINTER(dsmc_weights_info), z]),
+    "dsmc_sim_weighted_particles": (i, [P, pd, pd, z, POINTER(c_size_t)]),
 }
 # Functions that a newer libdsmc has and an older one of the same major
 # version lacks: bound if present (see has() and need()).
@@ -234,7 +243,8 @@ _OPTIONAL = {"dsmc_sim_scaled_velocities", "dsmc_scene_format", "dsmc_scene_kern
              "dsmc_sim_run_with", "dsmc_run_resume", "dsmc_sim_run_cost_sized",
              "dsmc_run_cost_format", "dsmc_log_format", "dsmc_sim_velocities_internal",
              "dsmc_sim_set_velocities_internal", "dsmc_theory_maxwell_c_moment",
-             "dsmc_theory_maxwell_g_moment", "dsmc_theory_haff", "dsmc_theory_wn_temperature"}
+             "dsmc_theory_maxwell_g_moment", "dsmc_theory_haff", "dsmc_theory_wn_temperature",
+             "dsmc_sim_weights_info_sized", "dsmc_sim_weighted_particles"}
 
 for _name, (_res, _args) in _PROTOTYPES.items():
     try:

@@ -114,6 +114,23 @@ def model_from(fn, handle, call):
 
 
 @dataclasses.dataclass(frozen=True)
+class WeightsInfo:
+    """dsmc_weights_info: what the weighted-particle mode ([weights]) holds
+    and has done."""
+    particles: int     # weighted particles now
+    cap: int           # weights.particles
+    most: int          # the largest count reached
+    total_weight: float
+    collisions: int    # accepted collisions (each moves min(w_i, w_j))
+    splits: int        # particles split toward the target weight
+    copies: int        # particles the splits added
+    reductions: int    # reductions run (the count passed the cap)
+    merge_groups: int  # groups merged into two
+    merged: float      # particles the reductions removed
+    bytes: float       # memory of the weighted arrays
+
+
+@dataclasses.dataclass(frozen=True)
 class Stability:
     """dsmc_stability: the stability monitor's verdict ('steady', 'cooling',
     'heating', 'undetermined') and its fit; `summary` is the library's line."""
@@ -328,6 +345,26 @@ class Sim(Handle):
         arr = self._in_array(u)
         self._call("set_velocities_internal", fn, _ptr(arr), arr.size,
                    _number(log_scale, "log_scale"))
+
+    @property
+    def weights_info(self):
+        """WeightsInfo of a weighted sim (its scene has [weights]); a plain sim
+        raises dsmc.Error (EINVAL)."""
+        fn = _capi.need("dsmc_sim_weights_info_sized")
+        w = _capi.dsmc_weights_info()
+        self._call("weights_info", fn, ctypes.byref(w), ctypes.sizeof(w))
+        return WeightsInfo(**{f.name: getattr(w, f.name) for f in dataclasses.fields(WeightsInfo)})
+
+    def weighted_particles(self):
+        """A weighted sim's particles as (c, w): the scaled velocities
+        c = v / v0, shape (n, d), and the weights, shape (n,), summing to 1
+        (n changes as the sim runs; the moments are sum w c^s)."""
+        fn = _capi.need("dsmc_sim_weighted_particles")
+        n = ctypes.c_size_t()
+        self._call("weighted_particles", fn, None, None, 0, ctypes.byref(n))
+        c, w = np.empty((n.value, self.dim)), np.empty(n.value)
+        self._call("weighted_particles", fn, _ptr(c), _ptr(w), n.value, ctypes.byref(n))
+        return c, w
 
     def histogram(self, cmin=1e-3, cmax=100.0, bins=None, bins_per_decade=None):
         """A Histogram holding one snapshot of this sim's scaled speeds: `bins`

@@ -59,6 +59,15 @@ static void layout(void) {
   printf("\ndsmc_theory_cooling %zu", sizeof(dsmc_theory_cooling));
   FIELD(dsmc_theory_cooling, rate0); FIELD(dsmc_theory_cooling, t0);
   FIELD(dsmc_theory_cooling, exponent); FIELD(dsmc_theory_cooling, per_collision);
+#ifdef dsmc_sim_weights_info /* a macro over dsmc_sim_weights_info_sized, where it exists */
+  printf("\ndsmc_weights_info %zu", sizeof(dsmc_weights_info));
+  FIELD(dsmc_weights_info, particles); FIELD(dsmc_weights_info, cap);
+  FIELD(dsmc_weights_info, most); FIELD(dsmc_weights_info, total_weight);
+  FIELD(dsmc_weights_info, collisions); FIELD(dsmc_weights_info, splits);
+  FIELD(dsmc_weights_info, copies); FIELD(dsmc_weights_info, reductions);
+  FIELD(dsmc_weights_info, merge_groups); FIELD(dsmc_weights_info, merged);
+  FIELD(dsmc_weights_info, bytes);
+#endif
 #ifdef dsmc_sim_kernel_info /* a macro over dsmc_sim_kernel_info_sized, where it exists */
   printf("\ndsmc_model %zu", sizeof(dsmc_model));
   FIELD(dsmc_model, dim); FIELD(dsmc_model, particles); FIELD(dsmc_model, kernel);

@@ -38,6 +38,7 @@ class StructLayout(unittest.TestCase):
                               "dsmc_run_cost", "dsmc_theory_cooling"},
                              seen)
         self.assertEqual("dsmc_model" in seen, _capi.has("dsmc_sim_kernel_info_sized"))
+        self.assertEqual("dsmc_weights_info" in seen, _capi.has("dsmc_sim_weights_info_sized"))
 
 
 class StatusCodes(unittest.TestCase):
