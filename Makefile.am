@@ -42,7 +42,7 @@ SIM_SOURCES = libdsmc/sim/sim.h libdsmc/sim/create.c libdsmc/sim/step.c libdsmc/
 WEIGHTS_SOURCES = libdsmc/weights/weights.h libdsmc/weights/fenwick.c \
 	libdsmc/weights/wstore.c libdsmc/weights/wcollide.c libdsmc/weights/wsplit.c \
 	libdsmc/weights/wmerge.c libdsmc/weights/wreduce.c libdsmc/weights/whist.c \
-	libdsmc/weights/wsave.c
+	libdsmc/weights/wsave.c libdsmc/weights/wspeed.c
 RUN_SOURCES = libdsmc/run/run.h libdsmc/run/run.c libdsmc/run/run-files.c libdsmc/run/run-lock.c \
 	libdsmc/run/run-checkpoint.c libdsmc/run/run-checkpoint-hist.c \
 	libdsmc/run/run-cost.c
@@ -171,7 +171,7 @@ DSMC_TESTS = \
 	$(FORCING_TESTS) \
 	$(THEORY_TESTS) \
 	$(WEIGHTS_TESTS)
-WEIGHTS_TESTS = tests/test-weights-merge tests/test-weights-kac tests/test-weights-scene \
+WEIGHTS_TESTS = tests/test-weights-merge tests/test-weights-speed tests/test-weights-kac tests/test-weights-scene \
 	tests/test-weights-moments tests/test-weights-energy tests/test-weights-cauchy \
 	tests/test-weights-exponent
 THEORY_TESTS = tests/test-theory tests/test-theory-chi tests/test-theory-sonine \
@@ -200,6 +200,7 @@ tests_test_resume_api_LDADD = $(LDADD) $(ZLIB_LIBS)
 INTERNAL_LDADD = libdsmc/libdsmc-internal.la $(INTERNAL_LIBS)
 tests_test_pairsel_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_merge_LDADD = $(INTERNAL_LDADD)
+tests_test_weights_speed_LDADD = $(INTERNAL_LDADD)
 tests_test_stall_LDADD = $(INTERNAL_LDADD)
 tests_test_scene_keys_LDADD = $(INTERNAL_LDADD)
 tests_test_plugin_share_LDADD = $(INTERNAL_LDADD)

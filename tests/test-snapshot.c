@@ -62,7 +62,7 @@ static const struct {
      "[forcing wn]\nD = 0.2\n[run]\ndt = 0.05\n[weights]\nparticles = 600\n"},
     {"weighted: free cooling, hard disks",
      "[system]\ndim = 2\nparticles = 300\nseed = 12\n[kernel hard]\nalpha = 0.7\n"
-     "[weights]\nparticles = 600\ntail_from = 1.5\n"},
+     "[weights]\nparticles = 600\ntail_from = 1.2\nsplit_to = 10\n"},
 };
 #define FIRST_WEIGHTED 7
 

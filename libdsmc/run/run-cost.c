@@ -30,6 +30,9 @@
 /* one candidate of the weighted loop, with its share of the passes and
  * reductions (measured: 115 s for 2.6e8 candidates, tail-maxwell-1d) */
 #define COST_W_CANDIDATE 4.5e-7
+/* the same for the speed-biased candidates of nu > 0, half of them accepted
+ * (measured: 3.6 s for 4.2e6 candidates, hard spheres d = 3, N = 2e4) */
+#define COST_W_SPEED_CANDIDATE 8.6e-7
 
 /* E[(chi / c)^nu f(chi); chi >= c] for chi the length of a standard
  * normal vector in d dimensions (f = 1 when NULL): with f = 1 the
@@ -286,22 +289,35 @@ static double loop_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
   return c->candidates * COST_CANDIDATE;
 }
 
+/* nu > 0: the speed-biased candidates' rate over n beta_sigma,
+ * K (<c^nu> over the particles + <c^nu> by weight): the bulk's Maxwellian
+ * <c^nu> = Gamma((d + nu) / 2) / Gamma(d / 2), and the tail's particles
+ * (per_ln_c per unit of ln c out to its reach, at most 10 v0 for the
+ * stretched-exponential tails) spread evenly in ln c. */
+static double speed_bound(const dsmc_weights *w, int d, double nu, double n) {
+  double bulk = exp(lgamma(0.5 * (d + nu)) - lgamma(0.5 * d));
+  double from = w->plan.tail_from, reach = fmax(from, fmin(w->plan.split_to, 10));
+  double span = log(reach / from), share = fmin(1, w->plan.per_ln_c * span / n);
+  double tail = span > 0 ? (pow(reach, nu) - pow(from, nu)) / (nu * span) : bulk;
+  double K = nu <= 1 ? 1 : pow(2, nu - 1);
+  return K * ((1 - share) * bulk + share * tail + bulk);
+}
+
 /* The weighted mode: its count sits between reduce_to x cap and the cap
  * (its start is N), and candidates come at rate n beta_sigma M with M the
- * loop's bound of g^nu: 1, gcut^nu, or (2 c)^nu with c the tail's reach
- * (split_to, at most 10 v0 for the stretched-exponential tails of nu > 0).
+ * loop's bound of g^nu: 1, gcut^nu, or the speed-biased bound (nu > 0).
  * Memory: the arrays at the cap. */
 static double weighted_cost(const dsmc_sim *sim, double cpp, dsmc_run_cost *c) {
   const dsmc_weights *w = sim->weights;
   const double nu = sim->kinfo.nu, lv0 = dsmc__store_log_v0(&sim->store);
   double n = 0.5 * (1 + w->plan.reduce_to) * (double)w->plan.cap;
-  double M = nu == 0 ? 1 : nu < 0 ? pow(sim->kinfo.gcut, nu) : pow(2 * fmin(w->plan.split_to, 10), nu);
+  double M = nu == 0 ? 1 : nu < 0 ? pow(sim->kinfo.gcut, nu) : speed_bound(w, sim->d, nu, n);
   double T = cpp / rate_at(sim, lv0);
   c->candidates = n * sim->beta_sigma * M * exp(nu * lv0) * T;
-  c->memory_bytes = (double)w->st.alloc * dsmc__weights_bytes_per_particle(sim->d);
+  c->memory_bytes = (double)w->st.alloc * dsmc__weights_bytes_per_particle(sim->d, sim->kinfo.nu);
   c->forcing_updates = w->noise_D > 0 ? 2 * n * T / sim->dt : 0;
   c->pair_selection = DSMC_LOOP_WEIGHTED;
-  return c->candidates * COST_W_CANDIDATE;
+  return c->candidates * (nu > 0 ? COST_W_SPEED_CANDIDATE : COST_W_CANDIDATE);
 }
 
 int dsmc_sim_run_cost_sized(const dsmc_sim *sim, dsmc_run_cost *out, size_t size) {

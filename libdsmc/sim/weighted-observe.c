@@ -118,7 +118,7 @@ int dsmc_sim_weights_info_sized(const dsmc_sim *sim, dsmc_weights_info *out, siz
                             .splits = w->splits, .copies = w->copies,
                             .reductions = w->rstats.reductions,
                             .merge_groups = w->rstats.groups, .merged = w->rstats.merged,
-                            .bytes = (double)w->st.alloc * dsmc__weights_bytes_per_particle(sim->d)};
+                            .bytes = (double)w->st.alloc * dsmc__weights_bytes_per_particle(sim->d, sim->kinfo.nu)};
   return dsmc__copy_out(out, size, &info, sizeof info);
 }
 

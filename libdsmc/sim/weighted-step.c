@@ -98,6 +98,7 @@ static int batch(dsmc_sim *sim, double dt_phys, double max_coll, double *used) {
                    .beta_sigma = sim->beta_sigma, .gcut = sim->kinfo.gcut * v0,
                    .tau_max = budget(sim, dt_phys, ls0), .max_coll = max_coll,
                    .unit = (double)sim->n / s->W, .rng = sim->kernel_rng, .stop = sim->stop,
+                   .speed = w->speed.s ? &w->speed : NULL,
                    .stop_at = s->alloc - 2 * (size_t)w->plan.split_max - 8};
   dsmc__wcollide(s, &w->tg, &job);
   w->splits += job.splits;

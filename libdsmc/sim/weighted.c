@@ -49,10 +49,11 @@ static int setup(dsmc_sim *sim, dsmc_weights *w) {
   /* room for a batch's overshoot past the cap and one collision's splits */
   size_t alloc = wp->cap + wp->cap / 8 + 4 * (size_t)wp->split_max + 64;
   if (dsmc__wstore_init(&w->st, sim->d, wp->cap, alloc) || dsmc__wtarget_init(&w->tg, wp) ||
-      dsmc__wreduce_init(&w->red, alloc))
+      dsmc__wreduce_init(&w->red, alloc) ||
+      (sim->kinfo.nu > 0 && dsmc__wspeed_init(&w->speed, alloc, sim->kinfo.nu)))
     return dsmc__fail(sim->err, DSMC_ENOMEM,
                       "[weights]: cannot allocate %zu weighted particles (%.3g bytes)", alloc,
-                      (double)alloc * dsmc__weights_bytes_per_particle(sim->d));
+                      (double)alloc * dsmc__weights_bytes_per_particle(sim->d, sim->kinfo.nu));
   dsmc_wstore *s = &w->st;
   s->n = sim->n;
   memcpy(s->v, sim->store.v, sim->n * (size_t)sim->d * sizeof *s->v);
@@ -88,6 +89,7 @@ void dsmc__weights_free(dsmc_weights *w) {
   dsmc__wstore_free(&w->st);
   dsmc__wtarget_free(&w->tg);
   dsmc__wreduce_free(&w->red);
+  dsmc__wspeed_free(&w->speed);
   free(w);
 }
 

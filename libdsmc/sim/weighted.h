@@ -16,6 +16,7 @@ typedef struct dsmc_weights {
   dsmc_wtarget tg;
   dsmc_wreduce red;
   dsmc_wreduce_stats rstats;
+  dsmc_wspeed speed;  /* nu > 0: the speed-biased candidates (speed.s NULL: not used) */
   uint64_t splits, copies, accepted;
   size_t most;      /* the largest count reached */
   dsmc_scale_flow scale; /* the thermostat or friction on log_scale (kind 0: none) */

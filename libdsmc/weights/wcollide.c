@@ -6,15 +6,19 @@
  * at rate w_i w_j beta_sigma g^nu / W, the Boltzmann equation's; equal
  * weights are the plain process in law, unequal ones make one new particle.
  *
- * Candidates: i with probability w_i / W (the tree), j uniform among the
- * others, so an unordered pair comes up in proportion to w_i + w_j; with
- * the majorant M >= g^nu the candidate rate is n beta_sigma M, and a
- * candidate is accepted with max / (w_i + w_j) x g^nu / M. */
+ * Candidates for nu <= 0: i with probability w_i / W (the tree), j uniform
+ * among the others, so an unordered pair comes up in proportion to
+ * w_i + w_j; with the majorant M >= g^nu the candidate rate is
+ * n beta_sigma M, and a candidate is accepted with max / (w_i + w_j) x
+ * g^nu / M.  For nu > 0 a global M = (2 vmax)^nu is set by the fastest
+ * tail particle and accepts a few per cent; the candidates come instead
+ * from per-particle bounds (wspeed.c). */
 #include "weights.h"
 
 #include "dsmc.h"
 
-/* The bound of g^nu: 1 (Maxwell), (2 vmax)^nu (nu > 0), gcut^nu (nu < 0). */
+/* The global bound of g^nu: 1 (Maxwell), gcut^nu (nu < 0); (2 vmax)^nu
+ * (nu > 0) only where no speed-biased streams are given. */
 static double majorant(double nu, double vmax, double gcut) {
   if (nu == 0) return 1;
   return nu > 0 ? pow(2 * vmax, nu) : pow(gcut, nu);
@@ -70,43 +74,67 @@ static void after_collision(dsmc_wstore *s, const dsmc_wtarget *t, const size_t 
   }
 }
 
-int dsmc__wcollide(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job) {
+/* A candidate and its acceptance: i by weight and j uniform under the
+ * global majorant M (nu <= 0), or the speed-biased streams (nu > 0,
+ * wspeed.c).  Returns 0 for a candidate discarded before its draw. */
+static int candidate(const dsmc_wstore *s, const dsmc_wjob *job, double M, size_t *i, size_t *j,
+                     double *g, double *g2, double *acc) {
   const int d = job->d;
-  const double nu = job->nu, q = 1 - job->p, gcut2 = job->gcut * job->gcut;
+  const double nu = job->nu;
+  if (job->speed) {
+    if (!dsmc__wspeed_pick(job->speed, s, job->rng, i, j)) return 0;
+  } else {
+    *i = dsmc__fenwick_find(&s->fw, dsmc_rng_u01(job->rng) * dsmc__fenwick_total(&s->fw));
+    if (*i >= s->n) *i = s->n - 1;
+    *j = dsmc_rng_index(job->rng, s->n - 1);
+    *j += *j >= *i;
+  }
+  double wi = s->w[*i], wj = s->w[*j];
+  *g2 = 0;
+  for (int k = 0; k < d; k++) {
+    g[k] = s->v[*i * d + k] - s->v[*j * d + k];
+    *g2 += g[k] * g[k];
+  }
+  if (nu < 0 && *g2 < job->gcut * job->gcut) return 0;
+  double gnu = nu == 0 ? 1 : nu == 1 ? sqrt(*g2) : pow(*g2, 0.5 * nu);
+  if (job->speed) {
+    *acc = dsmc__wspeed_accept(job->speed, s, *i, *j, gnu);
+    return 1;
+  }
+  *acc = (wi > wj ? wi : wj) / (wi + wj);
+  if (nu != 0) *acc *= gnu / M;
+  return 1;
+}
+
+static double candidate_rate(const dsmc_wstore *s, const dsmc_wjob *job, double M) {
+  return job->beta_sigma * (job->speed ? dsmc__wspeed_rate(job->speed, s) : (double)s->n * M);
+}
+
+int dsmc__wcollide(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job) {
+  const double q = 1 - job->p;
   const double inv_v0 = 1 / dsmc__wstore_v0(s);
-  double M = majorant(nu, s->vmax, job->gcut), tau = 0;
+  double M = majorant(job->nu, s->vmax, job->gcut);
+  double tau = 0;
   job->tau = job->ncoll = job->ncand = job->gn2w = 0;
   job->accepted = job->splits = job->copies = 0;
   job->interrupted = 0;
+  if (job->speed) dsmc__wspeed_build(job->speed, s);
   for (;;) {
     if (((uint64_t)job->ncand & 0xffff) == 0 && job->stop && *job->stop) {
       job->interrupted = 1;
       break;
     }
-    double rate = (double)s->n * job->beta_sigma * M;
-    tau += -log(dsmc_rng_u01_pos(job->rng)) / rate;
+    tau += -log(dsmc_rng_u01_pos(job->rng)) / candidate_rate(s, job, M);
     if (tau >= job->tau_max) {
       tau = job->tau_max;
       break;
     }
     job->ncand++;
-    size_t i = dsmc__fenwick_find(&s->fw, dsmc_rng_u01(job->rng) * dsmc__fenwick_total(&s->fw));
-    if (i >= s->n) i = s->n - 1;
-    size_t j = dsmc_rng_index(job->rng, s->n - 1);
-    j += j >= i;
-    double wi = s->w[i], wj = s->w[j], g[DSMC_MAX_DIM], g2 = 0;
-    for (int k = 0; k < d; k++) {
-      g[k] = s->v[i * d + k] - s->v[j * d + k];
-      g2 += g[k] * g[k];
-    }
-    double acc = (wi > wj ? wi : wj) / (wi + wj);
-    if (nu != 0) {
-      if (nu < 0 && g2 < gcut2) continue;
-      acc *= (nu == 1 ? sqrt(g2) : pow(g2, 0.5 * nu)) / M;
-    }
-    if (dsmc_rng_u01(job->rng) >= acc) continue;
-    double dv[DSMC_MAX_DIM];
-    double gn2 = dsmc_sample_kick(job->rng, d, job->sigma, job->p, g, g2, dv);
+    size_t i, j, n0 = s->n;
+    double g[DSMC_MAX_DIM], g2, acc;
+    if (!candidate(s, job, M, &i, &j, g, &g2, &acc) || dsmc_rng_u01(job->rng) >= acc) continue;
+    double wi = s->w[i], wj = s->w[j], dv[DSMC_MAX_DIM];
+    double gn2 = dsmc_sample_kick(job->rng, job->d, job->sigma, job->p, g, g2, dv);
     double gamma = wi < wj ? wi : wj;
     size_t moved[3];
     int nm = collide_pair(s, i, j, dv, moved);
@@ -115,7 +143,13 @@ int dsmc__wcollide(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job) {
     job->ncoll += gamma * job->unit;
     job->accepted++;
     after_collision(s, t, moved, nm, inv_v0, job);
-    if (nu > 0) M = majorant(nu, s->vmax, job->gcut);
+    if (job->speed) {
+      dsmc__wspeed_refresh(job->speed, s, i, 0);
+      dsmc__wspeed_refresh(job->speed, s, j, 0);
+      for (size_t k = n0; k < s->n; k++) dsmc__wspeed_refresh(job->speed, s, k, 1);
+    } else if (job->nu > 0) {
+      M = majorant(job->nu, s->vmax, job->gcut);
+    }
     if (job->ncoll >= job->max_coll || s->n >= job->stop_at) break;
   }
   job->tau = tau;

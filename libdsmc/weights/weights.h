@@ -30,8 +30,8 @@ typedef struct dsmc_wplan {
 } dsmc_wplan;
 
 /* Bytes one particle of the cap takes (velocities, weight, selection
- * tree, reduction scratch). */
-double dsmc__weights_bytes_per_particle(int d);
+ * tree, reduction scratch; the speed-biased trees for nu > 0). */
+double dsmc__weights_bytes_per_particle(int d, double nu);
 
 /* ---- weight-proportional selection (fenwick.c) ---- */
 typedef struct dsmc_fenwick {
@@ -123,6 +123,28 @@ void dsmc__wreduce_free(dsmc_wreduce *r);
 int dsmc__wreduce_run(dsmc_wreduce *r, dsmc_wstore *s, const dsmc_wplan *wp, gsl_rng *rng,
                       dsmc_wreduce_stats *stats, char *err);
 
+/* ---- speed-biased candidates for nu > 0 (wspeed.c) ---- */
+typedef struct dsmc_wspeed {
+  double nu, K;         /* g^nu <= K (s_i + s_j), s = |v|^nu */
+  double *s, *ws;       /* per particle: s_i and w_i s_i, as the trees hold them */
+  dsmc_fenwick st, wst; /* selection trees over s and w s */
+} dsmc_wspeed;
+int dsmc__wspeed_init(dsmc_wspeed *p, size_t alloc, double nu);
+void dsmc__wspeed_free(dsmc_wspeed *p);
+/* The trees from the particles as they are (at the start of a batch). */
+void dsmc__wspeed_build(dsmc_wspeed *p, const dsmc_wstore *s);
+/* Particle i after a change of its velocity or weight (is_new: appended
+ * since the build). */
+void dsmc__wspeed_refresh(dsmc_wspeed *p, const dsmc_wstore *s, size_t i, int is_new);
+/* A candidate (i, j); 0 when it is to be discarded (i = j). */
+int dsmc__wspeed_pick(const dsmc_wspeed *p, const dsmc_wstore *s, gsl_rng *rng, size_t *i,
+                      size_t *j);
+/* The candidate's acceptance, its g^nu given. */
+double dsmc__wspeed_accept(const dsmc_wspeed *p, const dsmc_wstore *s, size_t i, size_t j,
+                           double gnu);
+/* The candidate rate over beta_sigma. */
+double dsmc__wspeed_rate(const dsmc_wspeed *p, const dsmc_wstore *s);
+
 /* ---- the pair loop (wcollide.c) ---- */
 typedef struct dsmc_wjob {
   int d;
@@ -133,6 +155,7 @@ typedef struct dsmc_wjob {
   double unit;     /* N0 / W: one plain collision's count per unit transferred weight */
   size_t stop_at;  /* the batch ends when the count reaches this */
   gsl_rng *rng;
+  dsmc_wspeed *speed; /* nu > 0: the speed-biased candidates */
   const volatile sig_atomic_t *stop;
   /* out */
   double tau, ncoll, ncand, gn2w; /* gn2w: sum gamma (g.n)^2 */

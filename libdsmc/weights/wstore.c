@@ -76,5 +76,8 @@ size_t dsmc__wstore_append(dsmc_wstore *s, const double *v, double w) {
 }
 
 /* v (d doubles), w, the tree (up to 2 doubles: its size is the next power
- * of two), the reduction's keys and indices and their scratch (4 x 8) */
-double dsmc__weights_bytes_per_particle(int d) { return 8.0 * d + 8 + 16 + 32; }
+ * of two), the reduction's keys and indices and their scratch (4 x 8); for
+ * nu > 0 the speed-biased candidates' s and w s with their trees (2 x 24) */
+double dsmc__weights_bytes_per_particle(int d, double nu) {
+  return 8.0 * d + 8 + 16 + 32 + (nu > 0 ? 48 : 0);
+}
