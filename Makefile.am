@@ -42,7 +42,8 @@ SIM_SOURCES = libdsmc/sim/sim.h libdsmc/sim/create.c libdsmc/sim/step.c libdsmc/
 WEIGHTS_SOURCES = libdsmc/weights/weights.h libdsmc/weights/fenwick.c \
 	libdsmc/weights/wstore.c libdsmc/weights/wcollide.c libdsmc/weights/wsplit.c \
 	libdsmc/weights/wmerge.c libdsmc/weights/wreduce.c libdsmc/weights/whist.c \
-	libdsmc/weights/wsave.c libdsmc/weights/wspeed.c
+	libdsmc/weights/wsave.c libdsmc/weights/wspeed.c \
+	libdsmc/weights/wsource.c
 RUN_SOURCES = libdsmc/run/run.h libdsmc/run/run.c libdsmc/run/run-files.c libdsmc/run/run-lock.c \
 	libdsmc/run/run-checkpoint.c libdsmc/run/run-checkpoint-hist.c \
 	libdsmc/run/run-cost.c
@@ -173,7 +174,7 @@ DSMC_TESTS = \
 	$(WEIGHTS_TESTS)
 WEIGHTS_TESTS = tests/test-weights-merge tests/test-weights-speed tests/test-weights-kac tests/test-weights-scene \
 	tests/test-weights-moments tests/test-weights-energy tests/test-weights-cauchy \
-	tests/test-weights-exponent
+	tests/test-weights-exponent tests/test-weights-source
 THEORY_TESTS = tests/test-theory tests/test-theory-chi tests/test-theory-sonine \
 	tests/test-theory-cooling
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \

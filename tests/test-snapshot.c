@@ -10,7 +10,7 @@
  *   the Poisson energy source (two forcings, two streams); a kernel with
  *   its own collide loop (test plugin damped); weighted sims ([weights]:
  *   d = 1 Maxwell under the thermostat, hard spheres under white noise,
- *   free cooling), whose steps split and reduce, with their counters and
+ *   free cooling, the energy source), whose steps split and reduce, with their counters and
  *   every particle and weight recorded.
  * - A weighted snapshot's state edited (negative weight, a count past the
  *   cap or one short; CRC made valid) or a flipped bit in it: refused.
@@ -63,6 +63,9 @@ static const struct {
     {"weighted: free cooling, hard disks",
      "[system]\ndim = 2\nparticles = 300\nseed = 12\n[kernel hard]\nalpha = 0.7\n"
      "[weights]\nparticles = 600\ntail_from = 1.2\nsplit_to = 10\n"},
+    {"weighted: energy source (events in the loop, its own stream), Maxwell d = 2",
+     "[system]\ndim = 2\nparticles = 300\nseed = 13\n[kernel maxwell]\nalpha = 0.5\n"
+     "[forcing source]\nrate = 0.01\nV = 20\n[run]\ndt = 0.1\n[weights]\nparticles = 600\n"},
 };
 #define FIRST_WEIGHTED 7
 

@@ -6,7 +6,8 @@
  *   energy_lost to rounding (1e-9 of the larger) after 30 collisions per
  *   particle, with splits and reductions running, for free cooling (no
  *   injection), the Gaussian thermostat, friction nf (theta = 1, the scale
- *   flow) and white noise, in d = 1, 2, 3 and for Maxwell, hard and soft
+ *   flow), white noise and the energy source (its events inside the loop),
+ *   in d = 1, 2, 3 and for Maxwell, hard and soft
  *   (nu = -0.5, gcut 0.1) kernels;
  * - the thermostat holds T at its start to rounding;
  * - the collisional loss rate: d<v^2>/dt|coll = -(lambda_2 / 2) <<g^2>> =
@@ -99,6 +100,12 @@ int main(void) {
   identity("white noise, d = 2 hard disks",
            "dim = 2\n[kernel hard]\nalpha = 0.7\n[forcing wn]\nD = 0.05\n[run]\ncollisions = 30\n"
            "dt = 0.05\n");
+  identity("energy source, d = 2 hard disks",
+           "dim = 2\n[kernel hard]\nalpha = 0.5\n[forcing source]\nrate = 1e-3\nV = 20\n"
+           "[run]\ncollisions = 30\ndt = 0.1\n");
+  identity("energy source, d = 3 Maxwell",
+           "dim = 3\n[kernel maxwell]\nalpha = 0.5\n[forcing source]\nrate = 1e-3\nV = 20\n"
+           "[run]\ncollisions = 30\ndt = 0.1\n");
   cooling_rate();
   return tap_done();
 }

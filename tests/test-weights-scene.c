@@ -47,8 +47,6 @@ static void keys(void) {
 static void combinations(void) {
   refused("[system]\ndim = 4\nparticles = 100\n[kernel maxwell]\n" RUN "[weights]\n",
           DSMC_ESCENE, "d = 4", NULL, "d = 4");
-  refused(HEAD "[forcing source]\nrate = 0.01\nV = 10\n[run]\nduration = 1\ndt = 0.5\n[weights]\n",
-          DSMC_ESCENE, "test:6: [weights]: forcing 'source'", "serves", "the energy source");
   refused(HEAD "[forcing nf]\ngamma = 0.1\ntheta = 2\n[run]\nduration = 1\ndt = 0.5\n[weights]\n",
           DSMC_ESCENE, "'nf'", "serves", "nf with theta = 2");
   refused(HEAD "[forcing gaussian]\n[forcing wn]\nD = 0.1\n[run]\nduration = 1\ndt = 0.5\n"

@@ -16,9 +16,9 @@ static void publish(dsmc_sim *sim) {
   if (w->st.n > w->most) w->most = w->st.n;
 }
 
-/* A pass: momentum to zero, energy to d/2, sums and the tree afresh, the
- * split targets; the centre-of-mass energy it removes (noise) is booked. */
-static int pass(dsmc_sim *sim) {
+/* Momentum to zero, energy to d/2, sums and the tree afresh; the
+ * centre-of-mass energy it removes (noise, source events) is booked. */
+static int recentre(dsmc_sim *sim) {
   dsmc_weights *w = sim->weights;
   double before = phys_u2(&w->st);
   if (dsmc__wstore_normalise(&w->st))
@@ -27,8 +27,14 @@ static int pass(dsmc_sim *sim) {
                       "particle",
                       2 * sim->ncoll / sim->n);
   sim->energy_injected += phys_u2(&w->st) - before;
-  dsmc__wtarget_update(&w->tg, &w->st);
   return 0;
+}
+
+/* A pass: recentred, and the split targets from the particles. */
+static int pass(dsmc_sim *sim) {
+  int st = recentre(sim);
+  if (!st) dsmc__wtarget_update(&sim->weights->tg, &sim->weights->st);
+  return st;
 }
 
 /* Internal-time budget of a physical duration, and the physical time and
@@ -73,7 +79,8 @@ static int book_batch(dsmc_sim *sim, const dsmc_wjob *job, double ls0, double dt
   double t, ls1;
   int st = batch_time(sim, job->tau, ls0, &t, &ls1);
   if (st) return st;
-  double e0 = exp(2 * ls0) * (dsmc__wstore_u2(s) + du2);
+  double src = job->source ? job->source->de2 / s->W : 0; /* the events' energy */
+  double e0 = exp(2 * ls0) * (dsmc__wstore_u2(s) + du2 - src);
   double lost = du2 * 0.5 * (exp(2 * ls0) + exp(2 * ls1));
   s->log_scale = ls1;
   sim->energy_lost += lost;
@@ -100,11 +107,24 @@ static int batch(dsmc_sim *sim, double dt_phys, double max_coll, double *used) {
                    .unit = (double)sim->n / s->W, .rng = sim->kernel_rng, .stop = sim->stop,
                    .speed = w->speed.s ? &w->speed : NULL,
                    .stop_at = s->alloc - 2 * (size_t)w->plan.split_max - 8};
-  dsmc__wcollide(s, &w->tg, &job);
+  if (w->source_rate > 0) {
+    /* events per particle per unit internal time; the pass left the
+     * centre of mass at rest */
+    w->source.rate = w->source_rate * exp(-sim->kinfo.nu * ls0);
+    for (int k = 0; k < DSMC_MAX_DIM; k++) w->source.P[k] = 0;
+    w->source.de2 = 0;
+    job.source = &w->source;
+  }
+  job.err = sim->err;
+  int failed = dsmc__wcollide(s, &w->tg, &job); /* an event past V: booked, then returned */
   w->splits += job.splits;
   w->copies += job.copies;
   w->accepted += job.accepted;
   if ((st = book_batch(sim, &job, ls0, dt_phys, used))) return st;
+  if (failed) {
+    publish(sim);
+    return failed;
+  }
   if (s->n > w->plan.cap &&
       (st = dsmc__wreduce_run(&w->red, s, &w->plan, sim->kernel_rng, &w->rstats, sim->err)))
     return st;
@@ -173,6 +193,9 @@ static int strang(dsmc_sim *sim, double duration, double until_cpp) {
 int dsmc__weights_advance(dsmc_sim *sim, double duration, double until_cpp) {
   dsmc_weights *w = sim->weights;
   int st = w->noise_D > 0 ? strang(sim, duration, until_cpp) : collide_run(sim, duration, until_cpp);
+  /* observations see the centre of mass at rest, as the plain source's */
+  if (!st && w->source.events) st = recentre(sim);
+  w->source.events = 0;
   publish(sim);
   /* between steps the selection tree is the one built from the weights,
    * so a snapshot's restore (which builds it) continues with the same draws */

@@ -12,7 +12,8 @@
 /* The forcing's flow, as the mode applies it: a scale flow or the
  * thermostat exactly on log_scale (as the plain engine does), white noise
  * as independent Brownian increments per particle, which move each
- * weighted particle's measure exactly as the Fokker-Planck flow moves f. */
+ * weighted particle's measure exactly as the Fokker-Planck flow moves f,
+ * the energy source's events inside the loop (weights/wsource.c). */
 static int choose_flow(dsmc_sim *sim, dsmc_weights *w, const char *where) {
   if (!sim->nforcings) return 0;
   dsmc_forcing_inst *f = &sim->forcings[0];
@@ -35,12 +36,17 @@ static int choose_flow(dsmc_sim *sim, dsmc_weights *w, const char *where) {
     w->noise_D = info.a;
     w->noise_rng = f->rng;
     return 0;
+  case DSMC_FLOW_SOURCE:
+    if (!(info.a > 0) || !isfinite(info.a) || !(info.b > 0)) break;
+    w->source_rate = info.a;
+    w->source = (dsmc_wsource){.V = info.b, .relative = info.c != 0, .rng = f->rng};
+    return 0;
   default: break;
   }
   return dsmc__fail(sim->err, DSMC_ESCENE,
                     "%s: [weights]: forcing '%s' has no flow the weighted mode applies (it "
-                    "serves the Gaussian thermostat, friction nf with theta = 1, and white noise "
-                    "wn)",
+                    "serves the Gaussian thermostat, friction nf with theta = 1, white noise wn "
+                    "and the energy source)",
                     where, f->name);
 }
 

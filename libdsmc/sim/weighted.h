@@ -21,6 +21,8 @@ typedef struct dsmc_weights {
   size_t most;      /* the largest count reached */
   dsmc_scale_flow scale; /* the thermostat or friction on log_scale (kind 0: none) */
   double noise_D;   /* white noise (physical D), 0: none */
+  double source_rate; /* the energy source: events per particle per unit time (0: none) */
+  dsmc_wsource source; /* its V, mode and stream; its batch's momentum and energy */
   gsl_rng *noise_rng;
 } dsmc_weights;
 /* Sets up the mode when the scene has [weights] (sim->weights stays NULL

@@ -110,11 +110,31 @@ static double candidate_rate(const dsmc_wstore *s, const dsmc_wjob *job, double 
   return job->beta_sigma * (job->speed ? dsmc__wspeed_rate(job->speed, s) : (double)s->n * M);
 }
 
+/* The speed-biased trees after particles changed: i and j, and those
+ * appended from index n0 on. */
+static void refresh(dsmc_wstore *s, dsmc_wjob *job, size_t i, size_t j, size_t n0) {
+  if (!job->speed) return;
+  dsmc__wspeed_refresh(job->speed, s, i, 0);
+  if (j != i) dsmc__wspeed_refresh(job->speed, s, j, 0);
+  for (size_t k = n0; k < s->n; k++) dsmc__wspeed_refresh(job->speed, s, k, 1);
+}
+
+/* An event of the energy source: the particle's jump, its split. */
+static int source_event(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job, double inv_v0) {
+  size_t i, n0 = s->n;
+  int st = dsmc__wsource_event(job->source, s, &i, job->err);
+  if (st) return st;
+  after_collision(s, t, &i, 1, inv_v0, job);
+  refresh(s, job, i, i, n0);
+  return 0;
+}
+
 int dsmc__wcollide(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job) {
   const double q = 1 - job->p;
   const double inv_v0 = 1 / dsmc__wstore_v0(s);
   double M = majorant(job->nu, s->vmax, job->gcut);
   double tau = 0;
+  int st = 0;
   job->tau = job->ncoll = job->ncand = job->gn2w = 0;
   job->accepted = job->splits = job->copies = 0;
   job->interrupted = 0;
@@ -124,10 +144,16 @@ int dsmc__wcollide(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job) {
       job->interrupted = 1;
       break;
     }
-    tau += -log(dsmc_rng_u01_pos(job->rng)) / candidate_rate(s, job, M);
+    double rc = candidate_rate(s, job, M), re = job->source ? job->source->rate * s->n : 0;
+    tau += -log(dsmc_rng_u01_pos(job->rng)) / (rc + re);
     if (tau >= job->tau_max) {
       tau = job->tau_max;
       break;
+    }
+    if (re > 0 && dsmc_rng_u01(job->source->rng) * (rc + re) < re) {
+      if ((st = source_event(s, t, job, inv_v0))) break;
+      if (s->n >= job->stop_at) break;
+      continue;
     }
     job->ncand++;
     size_t i, j, n0 = s->n;
@@ -143,15 +169,10 @@ int dsmc__wcollide(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job) {
     job->ncoll += gamma * job->unit;
     job->accepted++;
     after_collision(s, t, moved, nm, inv_v0, job);
-    if (job->speed) {
-      dsmc__wspeed_refresh(job->speed, s, i, 0);
-      dsmc__wspeed_refresh(job->speed, s, j, 0);
-      for (size_t k = n0; k < s->n; k++) dsmc__wspeed_refresh(job->speed, s, k, 1);
-    } else if (job->nu > 0) {
-      M = majorant(job->nu, s->vmax, job->gcut);
-    }
+    refresh(s, job, i, j, n0);
+    if (!job->speed && job->nu > 0) M = majorant(job->nu, s->vmax, job->gcut);
     if (job->ncoll >= job->max_coll || s->n >= job->stop_at) break;
   }
   job->tau = tau;
-  return 0;
+  return st;
 }

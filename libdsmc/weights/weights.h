@@ -145,6 +145,21 @@ double dsmc__wspeed_accept(const dsmc_wspeed *p, const dsmc_wstore *s, size_t i,
 /* The candidate rate over beta_sigma. */
 double dsmc__wspeed_rate(const dsmc_wspeed *p, const dsmc_wstore *s);
 
+/* ---- the energy source's events (wsource.c) ---- */
+typedef struct dsmc_wsource {
+  double rate;     /* events per particle per unit internal time (this batch) */
+  double V;        /* the event speed: physical, or in units of v0 (relative) */
+  int relative;
+  gsl_rng *rng;    /* the forcing's stream */
+  /* since the batch began (its pass left the centre of mass at rest) */
+  double P[DSMC_MAX_DIM]; /* internal momentum the events added */
+  double de2;      /* sum w dv^2 the events added (internal) */
+  uint64_t events;
+} dsmc_wsource;
+/* One event at the store's state; *moved gets the particle it moved.
+ * DSMC_EINVAL (message in err) once the bulk's thermal speed reaches V. */
+int dsmc__wsource_event(dsmc_wsource *src, dsmc_wstore *s, size_t *moved, char *err);
+
 /* ---- the pair loop (wcollide.c) ---- */
 typedef struct dsmc_wjob {
   int d;
@@ -156,6 +171,8 @@ typedef struct dsmc_wjob {
   size_t stop_at;  /* the batch ends when the count reaches this */
   gsl_rng *rng;
   dsmc_wspeed *speed; /* nu > 0: the speed-biased candidates */
+  dsmc_wsource *source; /* the energy source's events (NULL: none) */
+  char *err;          /* the message of a failed event */
   const volatile sig_atomic_t *stop;
   /* out */
   double tau, ncoll, ncand, gn2w; /* gn2w: sum gamma (g.n)^2 */
