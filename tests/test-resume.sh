@@ -241,6 +241,7 @@ check "a weighted checkpoint with a changed byte in its last record" \
 cp -a "$tmp/wk" "$tmp/wtrunc"
 head -c $((wsize - 100)) "$tmp/wk/checkpoint.dsmc" >"$tmp/wtrunc/checkpoint.dsmc"
 check "a weighted checkpoint cut short" "refused x 'wtrunc/checkpoint.dsmc: corrupt or truncated' '$tmp/wtrunc'"
+d="$tmp/k" # start() set it to the weighted run's folder
 # what a kill in the middle of writing a checkpoint leaves
 : >"$d/.checkpoint.dsmc.AbC123"
 check "the killed run itself still resumes to the same files" \
