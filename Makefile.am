@@ -41,9 +41,11 @@ SIM_SOURCES = libdsmc/sim/sim.h libdsmc/sim/create.c libdsmc/sim/step.c libdsmc/
 	libdsmc/sim/weighted-observe.c
 WEIGHTS_SOURCES = libdsmc/weights/weights.h libdsmc/weights/fenwick.c \
 	libdsmc/weights/wstore.c libdsmc/weights/wcollide.c libdsmc/weights/wsplit.c \
-	libdsmc/weights/wmerge.c libdsmc/weights/wreduce.c libdsmc/weights/whist.c
+	libdsmc/weights/wmerge.c libdsmc/weights/wreduce.c libdsmc/weights/whist.c \
+	libdsmc/weights/wsave.c libdsmc/weights/wspeed.c \
+	libdsmc/weights/wsource.c
 RUN_SOURCES = libdsmc/run/run.h libdsmc/run/run.c libdsmc/run/run-files.c libdsmc/run/run-lock.c \
-	libdsmc/run/run-checkpoint.c \
+	libdsmc/run/run-checkpoint.c libdsmc/run/run-checkpoint-hist.c \
 	libdsmc/run/run-cost.c
 THEORY_SOURCES = libdsmc/theory/theory.h libdsmc/theory/theory.c \
 	libdsmc/theory/theory-lambda.c libdsmc/theory/theory-roots.c \
@@ -171,9 +173,9 @@ DSMC_TESTS = \
 	$(FORCING_TESTS) \
 	$(THEORY_TESTS) \
 	$(WEIGHTS_TESTS)
-WEIGHTS_TESTS = tests/test-weights-merge tests/test-weights-kac tests/test-weights-scene \
+WEIGHTS_TESTS = tests/test-weights-merge tests/test-weights-speed tests/test-weights-kac tests/test-weights-scene \
 	tests/test-weights-moments tests/test-weights-energy tests/test-weights-cauchy \
-	tests/test-weights-exponent
+	tests/test-weights-exponent tests/test-weights-source
 THEORY_TESTS = tests/test-theory tests/test-theory-chi tests/test-theory-sonine \
 	tests/test-theory-cooling
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \
@@ -193,11 +195,14 @@ check_PROGRAMS = $(DSMC_TESTS) tests/ensemble-coverage
 tests_test_threads_LDADD = $(LDADD) -lpthread
 tests_test_snapshot_CFLAGS = $(AM_CFLAGS) $(ZLIB_CFLAGS)
 tests_test_snapshot_LDADD = $(LDADD) $(ZLIB_LIBS)
+tests_test_resume_api_CFLAGS = $(AM_CFLAGS) $(ZLIB_CFLAGS)
+tests_test_resume_api_LDADD = $(LDADD) $(ZLIB_LIBS)
 # the tests of internal modules link the convenience library (its
 # dsmc__ symbols are not exported by the installed one)
 INTERNAL_LDADD = libdsmc/libdsmc-internal.la $(INTERNAL_LIBS)
 tests_test_pairsel_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_merge_LDADD = $(INTERNAL_LDADD)
+tests_test_weights_speed_LDADD = $(INTERNAL_LDADD)
 tests_test_stall_LDADD = $(INTERNAL_LDADD)
 tests_test_scene_keys_LDADD = $(INTERNAL_LDADD)
 tests_test_plugin_share_LDADD = $(INTERNAL_LDADD)
@@ -345,4 +350,4 @@ EXTRA_DIST += examples/python/alpha_sweep.py examples/python/demo_fc.py \
 	tests/python/test_c_agreement.py tests/python/test_errors.py \
 	tests/python/test_examples.py tests/python/test_leak.py tests/python/test_newer_api.py \
 	tests/python/test_plugins.py tests/python/test_theory.py tests/python/test_run_files.py \
-	tests/python/test_more_api.py tests/python/test_doc_numbers.py
+	tests/python/test_more_api.py tests/python/test_doc_numbers.py tests/python/test_weights.py
