@@ -47,6 +47,18 @@ static void identity(const char *label, const char *body) {
   dsmc_sim_free(sim);
 }
 
+/* The energy source with nu != 0 is refused in the weighted mode (its
+ * cascade exponent comes out biased), in one line naming the forcing. */
+static void source_refused_for_hard(void) {
+  char msg[512];
+  int st = test_scene_error("[system]\ndim = 2\nparticles = 3000\n[kernel hard]\nalpha = 0.5\n"
+                            "[forcing source]\nrate = 1e-3\nV = 20\n[run]\ncollisions = 30\n"
+                            "dt = 0.1\n" W, msg, sizeof msg);
+  tap_ok(st == DSMC_ESCENE && strstr(msg, "energy source is served for Maxwell molecules") &&
+             strstr(msg, "nu = 1") && !strchr(msg, '\n'),
+         "source with hard disks in the weighted mode refused: %s", msg);
+}
+
 /* Free cooling of Maxwell molecules with unequal weights: E[<v^2>(t+T) |
  * t] = <v^2>(t) exp(-lambda_2 (1 + 1/n) T) whatever the weights (the
  * weighted pair sum of g^2 is W^2 <v^2> at zero momentum; splits and
@@ -100,9 +112,10 @@ int main(void) {
   identity("white noise, d = 2 hard disks",
            "dim = 2\n[kernel hard]\nalpha = 0.7\n[forcing wn]\nD = 0.05\n[run]\ncollisions = 30\n"
            "dt = 0.05\n");
-  identity("energy source, d = 2 hard disks",
-           "dim = 2\n[kernel hard]\nalpha = 0.5\n[forcing source]\nrate = 1e-3\nV = 20\n"
+  identity("energy source, d = 2 Maxwell",
+           "dim = 2\n[kernel maxwell]\nalpha = 0.5\n[forcing source]\nrate = 1e-3\nV = 20\n"
            "[run]\ncollisions = 30\ndt = 0.1\n");
+  source_refused_for_hard();
   identity("energy source, d = 3 Maxwell",
            "dim = 3\n[kernel maxwell]\nalpha = 0.5\n[forcing source]\nrate = 1e-3\nV = 20\n"
            "[run]\ncollisions = 30\ndt = 0.1\n");
