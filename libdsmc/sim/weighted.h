@@ -16,10 +16,13 @@ typedef struct dsmc_weights {
   dsmc_wtarget tg;
   dsmc_wreduce red;
   dsmc_wreduce_stats rstats;
+  dsmc_wspeed speed;  /* nu > 0: the speed-biased candidates (speed.s NULL: not used) */
   uint64_t splits, copies, accepted;
   size_t most;      /* the largest count reached */
   dsmc_scale_flow scale; /* the thermostat or friction on log_scale (kind 0: none) */
   double noise_D;   /* white noise (physical D), 0: none */
+  double source_rate; /* the energy source: events per particle per unit time (0: none) */
+  dsmc_wsource source; /* its V, mode and stream; its batch's momentum and energy */
   gsl_rng *noise_rng;
 } dsmc_weights;
 /* Sets up the mode when the scene has [weights] (sim->weights stays NULL
@@ -33,6 +36,11 @@ int dsmc__weights_advance(dsmc_sim *sim, double duration, double until_cpp);
 int dsmc__weights_observe(dsmc_sim *sim, const double *s, size_t ns, double *out, dsmc_hist *h);
 int dsmc__weights_pair_moments(dsmc_sim *sim, const double *s, size_t n, size_t pairs,
                                double *out, double *err);
+/* Snapshots: the mode's whole state after the plain sim's (weighted.c). */
+struct reader;
+void dsmc__weights_save(FILE *fp, const dsmc_weights *w);
+int dsmc__weights_restore(struct reader *r, dsmc_weights *w, char *err, const char *path);
+
 /* The message of a call the mode does not serve. */
 int dsmc__weights_refuse(const dsmc_sim *sim, const char *what);
 
