@@ -117,6 +117,7 @@ examples_dsmc_dsmc_CPPFLAGS = $(AM_CPPFLAGS) -DDSMC_PYTHON='"$(PYTHON)"' \
 # dsmc ensemble (on MPI when configure found it)
 ENSEMBLE_SOURCES = examples/dsmc/dsmc-ensemble.c examples/dsmc/dsmc-ensemble-cmd.h \
 	examples/dsmc/ensemble.h examples/dsmc/ensemble-files.c examples/dsmc/ensemble-check.c examples/dsmc/ensemble-merge.c \
+	examples/dsmc/ensemble-campaign.c \
 	examples/dsmc/ensemble-schedule.c examples/dsmc/ensemble-sweep.c examples/dsmc/ensemble-tsv.c
 examples_dsmc_dsmc_CFLAGS = $(AM_CFLAGS) $(MPI_CFLAGS)
 examples_dsmc_dsmc_LDADD = libdsmc/libdsmc.la $(LTDL_LIBS) $(GSL_LIBS) $(MPI_LIBS) -lm
@@ -184,7 +185,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
 	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
 	tests/test-pairsel tests/test-pairsel-cost tests/test-stall tests/test-scene-keys \
-	tests/test-plugin-share
+	tests/test-plugin-share tests/test-tiny-gas
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
@@ -204,6 +205,7 @@ tests_test_pairsel_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_merge_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_speed_LDADD = $(INTERNAL_LDADD)
 tests_test_stall_LDADD = $(INTERNAL_LDADD)
+tests_test_tiny_gas_LDADD = $(INTERNAL_LDADD)
 tests_test_scene_keys_LDADD = $(INTERNAL_LDADD)
 tests_test_plugin_share_LDADD = $(INTERNAL_LDADD)
 tests_test_scene_keys_CPPFLAGS = $(AM_CPPFLAGS) -DDSMC_DOC_DIR='"$(abs_top_srcdir)/doc"'
@@ -263,7 +265,8 @@ tests_test_loader_paths_LDADD = $(LDADD) -ldl
 # ---- the scene-parser fuzzer (clang + libFuzzer; see tests/fuzz-scene.c) ----
 # The library's sources are compiled into it with FUZZ_CC so that libFuzzer's
 # coverage reaches the parser; plugins are loaded from the build's plugins/.
-EXTRA_DIST += tests/fuzz-scene.c tests/fuzz-scene.dict tests/tap-progress.sh tests/tap.sh
+EXTRA_DIST += tests/fuzz-scene.c tests/fuzz-scene.dict tests/tap-progress.sh tests/tap.sh \
+	tests/fuzz-campaign.c tests/fuzz-checkpoint.c
 FUZZ_SECONDS = 600
 if HAVE_FUZZER
 check_SCRIPTS = tests/fuzz-scene
@@ -273,7 +276,18 @@ tests/fuzz-scene: $(srcdir)/tests/fuzz-scene.c $(libdsmc_libdsmc_internal_la_SOU
 	$(FUZZ_CC) $(FUZZ_FLAGS) -std=gnu11 $(AM_CPPFLAGS) \
 	  -DFUZZ_PLUGIN_DIR='"$(abs_top_builddir)/plugins"' $(GSL_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) -pthread \
 	  -o $@ $(srcdir)/tests/fuzz-scene.c $$srcs $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) -lpthread -lm
-CLEANFILES += tests/fuzz-scene
+# campaign.ini (the driver's comparison) and run checkpoints: the same way
+check_SCRIPTS += tests/fuzz-campaign tests/fuzz-checkpoint
+tests/fuzz-campaign: $(srcdir)/tests/fuzz-campaign.c $(srcdir)/examples/dsmc/ensemble-campaign.c
+	$(AM_V_GEN)$(FUZZ_CC) $(FUZZ_FLAGS) -std=gnu11 -I$(srcdir)/examples/dsmc -o $@ \
+	  $(srcdir)/tests/fuzz-campaign.c $(srcdir)/examples/dsmc/ensemble-campaign.c
+tests/fuzz-checkpoint: $(srcdir)/tests/fuzz-checkpoint.c $(libdsmc_libdsmc_internal_la_SOURCES) libdsmc/dsmc-version.h
+	$(AM_V_GEN)srcs=; for f in $(libdsmc_libdsmc_internal_la_SOURCES); do \
+	  case $$f in *.c) srcs="$$srcs $(srcdir)/$$f" ;; esac; done; \
+	$(FUZZ_CC) $(FUZZ_FLAGS) -std=gnu11 $(AM_CPPFLAGS) \
+	  -DFUZZ_PLUGIN_DIR='"$(abs_top_builddir)/plugins"' $(GSL_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) -pthread \
+	  -o $@ $(srcdir)/tests/fuzz-checkpoint.c $$srcs $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) -lpthread -lm
+CLEANFILES += tests/fuzz-scene tests/fuzz-campaign tests/fuzz-checkpoint
 # the long run, with a corpus kept in fuzz-corpus/: make fuzz FUZZ_SECONDS=3600
 fuzz: tests/fuzz-scene $(BUILTIN_PLUGINS)
 	$(MKDIR_P) fuzz-corpus
