@@ -18,16 +18,11 @@ import sys
 import numpy as np
 
 from dsmc import theory
+from tailfit import ln_c_slope, mean_se, table, usable_bins, window
 
 D, SIGMA, NU, ALPHA, T_FROM = 2, -0.5, -0.5, 0.5, 60
 # windows end where most replicas still have bins of 50 % error or better
 WINDOWS = [(lo, hi) for lo in (2, 3, 4, 5, 6, 7) for hi in (8, 10, 12) if hi >= lo + 3]
-
-
-def table(path):
-    rows = [l.rstrip("\n").split("\t") for l in open(path) if not l.startswith("#")]
-    head = rows[0]
-    return head, np.array([[float(x) for x in r] for r in rows[1:] if len(r) == len(head)])
 
 
 def g_moment(folder):
@@ -37,21 +32,11 @@ def g_moment(folder):
 
 def residual(folder, terms):
     """(c, R, err of R) over the bins with a usable estimate."""
-    head, h = table(os.path.join(folder, "histogram.tsv"))
-    c, f, fe = (h[:, head.index(k)] for k in ("c", "f", "f_err"))
-    ok = (f > 0) & (fe > 0) & (fe < 0.5 * f)
-    c, f, fe = c[ok], f[ok], fe[ok]
+    c, f, err = usable_bins(folder)
     R = np.log(f) + terms["beta"] * c ** terms["b"]
     for bj, betaj in zip(terms["b_j"], terms["beta_j"]):
         R -= betaj * c ** bj
-    return c, R, fe / f
-
-
-def fit_chi(c, R, err):
-    """Weighted least squares of R = C + chi ln c: chi."""
-    X = np.column_stack([np.ones_like(c), np.log(c)])
-    w = 1 / err ** 2
-    return np.linalg.solve(X.T @ (X * w[:, None]), X.T @ (w * R))[1]
+    return c, R, err
 
 
 def main():
@@ -69,15 +54,12 @@ def main():
              ", ".join("%.4f" % x for x in terms["beta_j"]), terms["chi"]), file=out)
     print("c_lo\tc_hi\treplicas\tchi\tchi_se\tchi_theory\tchi_seed", file=out)
     for lo, hi in WINDOWS:
-        chis = []
-        for c, R, e in res:
-            sel = (c >= lo) & (c <= hi)
-            # a replica counts only when it fills the window to its end
-            if sel.sum() >= 4 and c[sel].max() >= hi / 1.15:
-                chis.append(fit_chi(c[sel], R[sel], e[sel]))
+        chis = [ln_c_slope(c[sel], R[sel], e[sel]) for c, R, e in res
+                for sel in [window(c, lo, hi)] if sel is not None]
         if len(chis) >= max(2, 0.75 * len(res)):
-            print("%g\t%g\t%d\t%.4f\t%.4f\t%.4f\t0" % (lo, hi, len(chis), np.mean(chis),
-                  np.std(chis, ddof=1) / math.sqrt(len(chis)), terms["chi"]), file=out)
+            m, se = mean_se(chis)
+            print("%g\t%g\t%d\t%.4f\t%.4f\t%.4f\t0" % (lo, hi, len(chis), m, se, terms["chi"]),
+                  file=out)
 
 
 if __name__ == "__main__":
