@@ -121,7 +121,10 @@ check "white noise (exact flow), killed twice: the same files as unbroken" \
   "forced wn '$scenes/wn-hard-2d.ini' $wn"
 check "white noise by splitting (run.flows = split): the same" \
   "forced wns '$scenes/wn-hard-2d.ini' $wn run.flows=split"
-printf '[system]\ndim = 3\nparticles = 1500\nseed = 4\n[kernel maxwell]\nalpha = 0.6\n[forcing gaussian]\n[run]\ncollisions = 12\ndt_collisions = 0.2\ncheckpoint_every = 3\n[observe]\nevery = 0.1\nmoments = 4\n' >"$tmp/g.ini"
+# long enough (20000 particles, 30 collisions each) that the resumed part
+# outlives the 20 ms poll after its first checkpoint: at 1500 x 12 it could
+# finish before the kill landed
+printf '[system]\ndim = 3\nparticles = 20000\nseed = 4\n[kernel maxwell]\nalpha = 0.6\n[forcing gaussian]\n[run]\ncollisions = 30\ndt_collisions = 0.2\ncheckpoint_every = 3\n[observe]\nevery = 0.1\nmoments = 4\n' >"$tmp/g.ini"
 check "the Gaussian thermostat, Maxwell molecules 3D: the same" "forced g '$tmp/g.ini'"
 
 # ---- 2b. weighted runs ([weights]): the particles, weights, counters and
