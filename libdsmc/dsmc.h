@@ -178,14 +178,17 @@ typedef struct dsmc_work {
   uint64_t cell_fallbacks; /* batches the uniform loop ran instead: cell_fallback says why */
   uint64_t cell_updates;   /* table refilings by collisions (a particle out of a cell, into another) */
   uint64_t cell_bytes;     /* bytes the tables took when last built (0: none now) */
-  int cell_fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT or _NO_MEMORY (below) */
+  int cell_fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT, _NO_MEMORY or _TOO_DEEP (below) */
   uint64_t cell_builds;    /* times the tables were built (each renormalisation rebuilds) */
 } dsmc_work;
 /* dsmc_work.cell_fallback: the cells run when the kernel asks for them
- * (or it does not); their tables' estimate exceeds run.cell_memory; or
+ * (or it does not); their tables' estimate exceeds run.cell_memory;
  * allocating them failed (then the uniform loop runs for the rest of the
- * sim's life).  The uniform loop is exact too: only the speed differs. */
-enum { DSMC_CELLS_USED = 0, DSMC_CELLS_OVER_LIMIT = 1, DSMC_CELLS_NO_MEMORY = 2 };
+ * sim's life); or kernel.gcut needs more cell levels than their keys hold
+ * (d = 3: gcut below about 5e-6).  The uniform loop is exact too: only the
+ * speed differs. */
+enum { DSMC_CELLS_USED = 0, DSMC_CELLS_OVER_LIMIT = 1, DSMC_CELLS_NO_MEMORY = 2,
+       DSMC_CELLS_TOO_DEEP = 3 };
 int dsmc_sim_work_sized(const dsmc_sim *sim, dsmc_work *w, size_t size);
 #define dsmc_sim_work(sim, w) dsmc_sim_work_sized((sim), (w), sizeof *(w))
 

@@ -8,6 +8,10 @@
  *    collisions)), for the fallback and for the cells; dsmc_work says why
  *    and counts the batches; no table is built, none refiled; run.tsv's
  *    pair_selection names the limit.
+ * 1b. A kernel.gcut deeper than the cell keys hold (d = 3, gcut = 1e-6):
+ *    the uniform loop, the reason in dsmc_work before the first batch and
+ *    after the run (every batch counted, no table built), run.tsv names
+ *    kernel.gcut.
  * 2. An allocation failure (the address space capped by setrlimit, so the
  *    tables cannot be mapped) falls back too, with no error, and gives bit
  *    for bit the run that never tried the cells (skipped under ASan, which
@@ -122,6 +126,37 @@ static void run_record_names_the_limit(void) {
       found = strstr(line, "uniform candidate loop") && strstr(line, "over run.cell_memory = 1e+03");
   if (fp) fclose(fp);
   tap_ok(st == 0 && found, "run.tsv: pair_selection names the cells' limit (status %d)", st);
+  dsmc_sim_free(sim);
+  test_rm_run(dir);
+}
+
+/* d = 3, gcut = 1e-6: the cells would need 21 levels, their keys hold 18;
+ * nu = -0.5 keeps the uniform loop's majorant gcut^nu at 1e3 */
+static void too_deep(void) {
+  char dir[] = "/tmp/dsmc-celldeep-XXXXXX";
+  if (!mkdtemp(dir)) {
+    tap_ok(0, "mkdtemp");
+    return;
+  }
+  dsmc_sim *sim = cell_sim(3, 300, -0.5, 1e-6, 0.9, NULL, 4);
+  dsmc_work w0, w;
+  dsmc_sim_work(sim, &w0);
+  int st = dsmc_sim_run(sim, dir, NULL, NULL);
+  dsmc_sim_work(sim, &w);
+  char path[4200], line[512];
+  int found = 0;
+  snprintf(path, sizeof path, "%s/run.tsv", dir);
+  FILE *fp = fopen(path, "r");
+  while (fp && fgets(line, sizeof line, fp))
+    if (!strncmp(line, "pair_selection\t", 15))
+      found = strstr(line, "uniform candidate loop") && strstr(line, "kernel.gcut = 1e-06");
+  if (fp) fclose(fp);
+  tap_ok(st == 0 && w0.cell_fallback == DSMC_CELLS_TOO_DEEP && w.cell_fallback == DSMC_CELLS_TOO_DEEP &&
+             w.cell_fallbacks == w.batches && w.batches > 0 && w.cell_builds == 0 && found,
+         "gcut = 1e-6 in d = 3, too deep for the cell keys: the uniform loop, said before the "
+         "first batch and in run.tsv (status %d, reason %d, %llu of %llu batches, %llu builds)",
+         st, w.cell_fallback, (unsigned long long)w.cell_fallbacks,
+         (unsigned long long)w.batches, (unsigned long long)w.cell_builds);
   dsmc_sim_free(sim);
   test_rm_run(dir);
 }
@@ -256,6 +291,7 @@ static void stuck_pairs(void) {
 int main(void) {
   fallback_is_exact();
   run_record_names_the_limit();
+  too_deep();
   allocation_failure();
   for (int d = 1; d <= 3; d++) {
     estimate_counts(d, 4000, -2, 0.01, 0.9, 2, DSMC_LOOP_CELLS);

@@ -277,6 +277,9 @@ static void cells_notice(dsmc_sim *sim, int before) {
             "dsmc: note: the velocity cells' tables would take about %.2g GB, over "
             "run.cell_memory: the uniform candidate loop runs instead (exact, slower)\n",
             c.cell_bytes / 1e9);
+  if (before && !dsmc_sim_work(sim, &w) && w.cell_fallback == DSMC_CELLS_TOO_DEEP)
+    fprintf(stderr, "dsmc: note: kernel.gcut needs more velocity-cell levels than their keys "
+                    "hold: the uniform candidate loop runs instead (exact, slower)\n");
   if (!before && !dsmc_sim_work(sim, &w) && w.cell_fallback == DSMC_CELLS_NO_MEMORY)
     fprintf(stderr, "dsmc: note: the velocity cells' tables could not be allocated: the "
                     "uniform candidate loop ran instead (exact, slower)\n");

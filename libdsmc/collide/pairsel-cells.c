@@ -299,6 +299,17 @@ static int levels_for(double gcut_lo) {
 
 int dsmc__cells_levels(double gcut) { return levels_for(DSMC_CELLS_MARGIN * gcut); }
 
+/* Bits per coordinate in a key of d coordinates and the grid's d bits. */
+static int key_bits(int d) { return d == 1 ? 52 : d == 2 ? 31 : 20; }
+
+/* A build sees v0 down to sqrt(DSMC_CELLS_RENORMALISE) (the sim
+ * renormalises below it), one level deeper at most than at v0 = 1. */
+int dsmc__cells_fit(int d, double gcut) {
+  if (d < 1 || d > DSMC_CELLS_MAX_DIM) return 0;
+  int L = levels_for(DSMC_CELLS_MARGIN * gcut * sqrt(DSMC_CELLS_RENORMALISE)) - 1;
+  return L + 1 <= DSMC_CELLS_MAX_LEVELS && L <= key_bits(d) - 3;
+}
+
 /* Hash-table entries for `cells` cells: the build's size rule. */
 static size_t table_size(double cells) {
   size_t size = 64;
@@ -320,7 +331,7 @@ static int build(dsmc_cells *c, dsmc_cells *old, const double *v, size_t n, int 
   /* the internal v0 drifts by up to a few per cent between rebuilds */
   c->gcut_lo = DSMC_CELLS_MARGIN * gcut * v0;
   int L = levels_for(c->gcut_lo) - 1;
-  c->bits = d == 1 ? 52 : d == 2 ? 31 : 20;
+  c->bits = key_bits(d);
   if (L + 1 > DSMC_CELLS_MAX_LEVELS || L > c->bits - 3) return DSMC_ERANGE;
   c->levels = L + 1;
   c->scale = ldexp(1, L);

@@ -115,6 +115,10 @@ typedef struct dsmc_cells {
 
 /* Levels L + 1 for cut-off gcut at internal v0 = 1 (the build's rule). */
 int dsmc__cells_levels(double gcut);
+/* 1 when every build for cut-off gcut in d dimensions has the levels it
+ * needs: at most DSMC_CELLS_MAX_LEVELS, and few enough for the bits of a
+ * key (d = 3: 18 levels, gcut >= about 5e-6). */
+int dsmc__cells_fit(int d, double gcut);
 /* The bytes the tables take for n velocities in d dimensions at cut-off
  * gcut, estimated before building them, from (d, n, gcut) alone: per level,
  * the member slots (4 n 2^d), the hash table at its build size for the

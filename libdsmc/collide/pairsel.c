@@ -13,8 +13,12 @@ int dsmc__pairsel_wanted(int d, size_t n, double nu, double gcut) {
 int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut, double max_bytes,
                          double *bytes, int *fallback) {
   int kind = dsmc__pairsel_wanted(d, n, nu, gcut);
-  double b = kind == DSMC_PAIRSEL_CELLS ? dsmc__cells_bytes_estimate(d, n, gcut) : 0;
   int why = DSMC_CELLS_USED;
+  if (kind == DSMC_PAIRSEL_CELLS && !dsmc__cells_fit(d, gcut)) {
+    kind = DSMC_PAIRSEL_UNIFORM; /* each build would fail: say so instead */
+    why = DSMC_CELLS_TOO_DEEP;
+  }
+  double b = kind == DSMC_PAIRSEL_CELLS ? dsmc__cells_bytes_estimate(d, n, gcut) : 0;
   if (kind == DSMC_PAIRSEL_CELLS && !(b <= max_bytes)) {
     kind = DSMC_PAIRSEL_UNIFORM;
     why = DSMC_CELLS_OVER_LIMIT;
@@ -28,6 +32,7 @@ void dsmc__pairsel_fix(dsmc_pairsel *ps, int d, size_t n, double nu, double gcut
                        double max_bytes) {
   ps->max_bytes = max_bytes;
   ps->choice = dsmc__pairsel_choose(d, n, nu, gcut, max_bytes, &ps->choice_bytes, &ps->choice_why);
+  ps->fallback = ps->choice_why; /* known before the first batch */
 }
 
 static void release(dsmc_pairsel *ps) {

@@ -35,7 +35,7 @@ typedef struct dsmc_pairsel {
   uint64_t overbound; /* candidates whose rate exceeded their bound: stays 0 */
   uint64_t epoch;     /* the store's normalisation count at the state's build */
   double max_bytes;   /* run.cell_memory */
-  int fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT or _NO_MEMORY (dsmc.h) */
+  int fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT, _NO_MEMORY or _TOO_DEEP (dsmc.h) */
   uint64_t fallback_batches; /* batches the uniform loop ran in place of the cells */
   uint64_t cell_updates;     /* table refilings by collisions, over all builds */
   uint64_t cell_builds;      /* times the cells' tables were built */
@@ -49,8 +49,9 @@ typedef struct dsmc_pairsel {
 int dsmc__pairsel_wanted(int d, size_t n, double nu, double gcut);
 /* The scheme a batch uses: the wanted one, unless the cells' estimated
  * tables exceed max_bytes (then *fallback = DSMC_CELLS_OVER_LIMIT and
- * the uniform loop); *bytes gets that estimate (0 without cells).  Both
- * outputs may be NULL. */
+ * the uniform loop) or gcut needs more levels than the tables hold
+ * (DSMC_CELLS_TOO_DEEP); *bytes gets the estimate (0 without cells).
+ * Both outputs may be NULL. */
 int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut, double max_bytes,
                          double *bytes, int *fallback);
 

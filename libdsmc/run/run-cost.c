@@ -408,6 +408,11 @@ void dsmc__pairsel_describe(const dsmc_sim *sim, char *buf, size_t len) {
              "uniform candidate loop: allocating the velocity cells' tables (about %.3g bytes) "
              "failed",
              bytes);
+  else if (ps->fallback == DSMC_CELLS_TOO_DEEP)
+    snprintf(buf, len,
+             "uniform candidate loop: kernel.gcut = %g needs more velocity-cell levels than "
+             "their keys hold in d = %d",
+             sim->kinfo.gcut, sim->d);
   else if (bytes > 0 && kind == DSMC_PAIRSEL_UNIFORM)
     snprintf(buf, len,
              "uniform candidate loop: the velocity cells' tables would take about %.3g bytes, "

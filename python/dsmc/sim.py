@@ -87,7 +87,8 @@ class Work:
     cell_fallbacks: int  # velocity cells: batches the uniform loop ran instead
     cell_updates: int    # velocity cells: table refilings by collisions
     cell_bytes: int      # velocity cells: bytes of the tables when last built
-    cell_fallback: int   # 0 cells used (or not wanted), 1 over run.cell_memory, 2 no memory
+    cell_fallback: int   # 0 cells used (or not wanted), 1 over run.cell_memory, 2 no memory,
+                         # 3 kernel.gcut needs more cell levels than the keys hold
     cell_builds: int     # velocity cells: times the tables were built
 
 
