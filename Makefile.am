@@ -32,6 +32,7 @@ COLLIDE_SOURCES = libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h 
 	libdsmc/collide/pairsel-speedclass.h libdsmc/collide/pairsel-speedclass.c \
 	libdsmc/collide/collide-speedclass.c \
 	libdsmc/collide/pairsel-cells.h libdsmc/collide/pairsel-cells.c \
+	libdsmc/collide/pairsel-cells-save.c \
 	libdsmc/collide/collide-cells.c
 SIM_SOURCES = libdsmc/sim/sim.h libdsmc/sim/create.c libdsmc/sim/step.c libdsmc/sim/batch.c \
 	libdsmc/sim/normalise.c libdsmc/sim/splitting.c libdsmc/sim/flows.c libdsmc/sim/observe.c \
@@ -184,7 +185,8 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-scene-format tests/test-step-collisions tests/test-determinism \
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
 	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
-	tests/test-pairsel tests/test-pairsel-cost tests/test-stall tests/test-scene-keys \
+	tests/test-pairsel tests/test-pairsel-save tests/test-pairsel-cost tests/test-stall \
+	tests/test-scene-keys \
 	tests/test-plugin-share tests/test-tiny-gas
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
@@ -202,6 +204,7 @@ tests_test_resume_api_LDADD = $(LDADD) $(ZLIB_LIBS)
 # dsmc__ symbols are not exported by the installed one)
 INTERNAL_LDADD = libdsmc/libdsmc-internal.la $(INTERNAL_LIBS)
 tests_test_pairsel_LDADD = $(INTERNAL_LDADD)
+tests_test_pairsel_save_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_merge_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_speed_LDADD = $(INTERNAL_LDADD)
 tests_test_stall_LDADD = $(INTERNAL_LDADD)

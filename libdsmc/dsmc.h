@@ -174,12 +174,13 @@ typedef struct dsmc_work {
   uint64_t flow_touches;  /* exact Brownian flow: rows brought up to date by the loop */
   uint64_t flow_flushes;  /* exact Brownian flow: passes that brought everyone up to date */
   /* velocity cells (nu < 0 with a small cut-off, doc/design.md); like
-   * over_bound these count from the sim's creation or restore */
+   * over_bound these go on counting across a snapshot and restore */
   uint64_t cell_fallbacks; /* batches the uniform loop ran instead: cell_fallback says why */
   uint64_t cell_updates;   /* table refilings by collisions (a particle out of a cell, into another) */
   uint64_t cell_bytes;     /* bytes the tables took when last built (0: none now) */
   int cell_fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT, _NO_MEMORY or _TOO_DEEP (below) */
-  uint64_t cell_builds;    /* times the tables were built (each renormalisation rebuilds) */
+  uint64_t cell_builds;    /* times the tables were built (each renormalisation rebuilds; a
+                           * restore builds them too, not counted here) */
 } dsmc_work;
 /* dsmc_work.cell_fallback: the cells run when the kernel asks for them
  * (or it does not); their tables' estimate exceeds run.cell_memory;

@@ -27,7 +27,8 @@
  * 5. Through the engine (nu = 2 and nu = -2 at gcut = 0.01, inelastic): the
  *    over_bound counter of dsmc_work stays 0.
  * 6. Free cooling renormalises (and rebuilds the cells) at 82 % of the
- *    energy, where their bound still holds: over_bound stays 0.
+ *    energy, where their bound still holds: over_bound stays 0; in 30
+ *    steps as in one (the tables carry over between steps).
  * 7. The cells' size estimate, from (d, N, gcut) alone, against the bytes
  *    the tables take when built on Maxwellian velocities: never below, at
  *    most 2.5x (measured 1.3-2.2x up to N = 1e6); the scheme falls back to
@@ -408,6 +409,16 @@ static void renormalisation_rebuilds(void) {
          "cell builds (Maxwellian estimate %.1f), over_bound %llu",
          cpp, (unsigned long long)w.batches, (unsigned long long)w.cell_builds, want,
          (unsigned long long)w.over_bound);
+  dsmc_sim_free(sim);
+  /* the same in 30 steps of one collision per particle (a run's rows): the
+   * tables carry over from step to step, so the steps add no builds */
+  sim = test_sim("[system]\ndim = 3\nparticles = 4000\nseed = 8\n[kernel custom]\n"
+                 "nu = -2\ngcut = 0.01\nalpha = 0.5\n[run]\ncollisions = 1\n");
+  for (int k = 0; k < cpp && !st; k++) st = dsmc_sim_step_collisions(sim, 1);
+  dsmc_sim_work(sim, &w);
+  tap_ok(st == 0 && w.over_bound == 0 && w.cell_builds >= 2 && w.cell_builds <= 1.5 * want,
+         "the same in %g steps of one collision per particle: %llu cell builds", cpp,
+         (unsigned long long)w.cell_builds);
   dsmc_sim_free(sim);
 }
 

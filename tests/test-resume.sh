@@ -2,7 +2,9 @@
 # Checkpoints and `dsmc resume`: a run killed with SIGKILL after a
 # checkpoint and resumed (even twice) gives timeseries.tsv and histogram.tsv
 # byte-identical to the same run unbroken, free cooling and forced (white
-# noise by its exact flow and by splitting, the Gaussian thermostat), and
+# noise by its exact flow and by splitting, the Gaussian thermostat), the
+# velocity cells and the speed classes (also equal to the run without
+# checkpoints: their tables and order are in the checkpoint), and
 # weighted runs ([weights]: d = 1 Maxwell, hard spheres under white noise);
 # SIGINT still ends a checkpointed run cleanly and the run can be resumed; a
 # folder without checkpoint, a finished run, a truncated or corrupt
@@ -126,6 +128,22 @@ check "white noise by splitting (run.flows = split): the same" \
 # finish before the kill landed
 printf '[system]\ndim = 3\nparticles = 20000\nseed = 4\n[kernel maxwell]\nalpha = 0.6\n[forcing gaussian]\n[run]\ncollisions = 30\ndt_collisions = 0.2\ncheckpoint_every = 3\n[observe]\nevery = 0.1\nmoments = 4\n' >"$tmp/g.ini"
 check "the Gaussian thermostat, Maxwell molecules 3D: the same" "forced g '$tmp/g.ini'"
+
+# ---- 2a. the pair-selection tables (velocity cells for nu < 0, speed
+# classes for nu > 1) carry over from row to row and into the checkpoint
+# with their order: the run with checkpoints, the same run without, and
+# the run killed twice and resumed give the same files
+tables() { # name, scene
+  forced "$1" "$2" || return 1
+  $dsmc run "$2" -o "$tmp/$1.none" run.checkpoint_every=0 >"$tmp/out" 2>&1 || { show "$tmp/out"; return 1; }
+  for f in timeseries.tsv histogram.tsv; do cmp "$tmp/$1.ref/$f" "$tmp/$1.none/$f" || return 1; done
+}
+printf '[system]\ndim = 2\nparticles = 20000\nseed = 6\n[kernel custom]\nalpha = 0.5\nnu = -2\ngcut = 0.001\n[run]\ncollisions = 10\ncheckpoint_every = 10\n[observe]\nevery = 0.1\nhistogram = yes\n' >"$tmp/cells.ini"
+check "velocity cells (nu = -2, gcut = 0.001): without checkpoints = with = killed twice and resumed" \
+  "tables cells '$tmp/cells.ini'"
+printf '[system]\ndim = 3\nparticles = 100000\nseed = 7\n[kernel custom]\nalpha = 0.7\nnu = 2\n[run]\ncollisions = 6\ncheckpoint_every = 10\n[observe]\nevery = 0.05\nhistogram = yes\n' >"$tmp/classes.ini"
+check "speed classes (nu = 2): without checkpoints = with = killed twice and resumed" \
+  "tables classes '$tmp/classes.ini'"
 
 # ---- 2b. weighted runs ([weights]): the particles, weights, counters and
 # the histogram's batch-means errors carried; killed twice, resumed twice

@@ -112,6 +112,9 @@ static void record(dsmc_sim *sim, FILE *fp) {
   fprintf(fp, " | %llu %llu %llu %llu %llu", (unsigned long long)w.batches,
           (unsigned long long)w.forcing_calls, (unsigned long long)w.moment_evals,
           (unsigned long long)w.pair_evals, (unsigned long long)w.hist_evals);
+  fprintf(fp, " | cells %llu %llu %llu %llu %d", (unsigned long long)w.cell_builds,
+          (unsigned long long)w.cell_updates, (unsigned long long)w.cell_fallbacks,
+          (unsigned long long)w.over_bound, w.cell_fallback);
   dsmc_sim_stability(sim, &sb);
   fprintf(fp, " | %d %d %zu %a %a %a", sb.verdict, sb.runaway, sb.samples, sb.window,
           sb.change, sb.rate);

@@ -75,7 +75,7 @@ static int recount(dsmc_cell_level *lv, uint32_t rec, uint32_t from, uint32_t to
 }
 
 /* A shared record for members a, b (in that order); UINT32_MAX when out of memory. */
-static uint32_t new_shared(dsmc_cell_level *lv, uint32_t a, uint32_t b) {
+static uint32_t new_shared(dsmc_cell_level *lv, int G, uint32_t a, uint32_t b) {
   uint32_t r = lv->free_shared;
   if (r == UINT32_MAX) {
     uint32_t n = lv->nshared ? 2 * lv->nshared : 64;
@@ -90,7 +90,8 @@ static uint32_t new_shared(dsmc_cell_level *lv, uint32_t a, uint32_t b) {
   }
   dsmc_cell_shared *sh = &lv->shared[r];
   lv->free_shared = sh->bpos;
-  *sh = (dsmc_cell_shared){.count = 2, .cap = DSMC_CELL_INLINE, .m.in = {a, b}};
+  *sh = (dsmc_cell_shared){
+      .count = 2, .cap = DSMC_CELL_INLINE, .grid = (uint32_t)G, .m.in = {a, b}};
   if (bucket_push(lv, dsmc__cells_bucket(2), r)) {
     sh->bpos = lv->free_shared;
     lv->free_shared = r;
@@ -125,7 +126,7 @@ static int file_in(dsmc_cells *c, dsmc_cell_level *lv, int G, uint32_t i, uint64
   uint32_t *pos = lv->pos + G;
   const size_t g = c->grids;
   if (cl->count == 1) {
-    uint32_t other = cl->ref, r = new_shared(lv, other, i);
+    uint32_t other = cl->ref, r = new_shared(lv, G, other, i);
     if (r == UINT32_MAX) return DSMC_ENOMEM;
     pos[other * g] = 0;
     pos[i * g] = 1;
@@ -328,6 +329,7 @@ static int build(dsmc_cells *c, dsmc_cells *old, const double *v, size_t n, int 
   c->grids = 1 << d;
   c->nu = nu;
   c->gcut = gcut;
+  c->v0 = v0;
   /* the internal v0 drifts by up to a few per cent between rebuilds */
   c->gcut_lo = DSMC_CELLS_MARGIN * gcut * v0;
   int L = levels_for(c->gcut_lo) - 1;

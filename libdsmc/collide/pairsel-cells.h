@@ -37,6 +37,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "dsmc-sdk.h"
 
@@ -66,7 +67,7 @@ typedef struct dsmc_cell_shared {
   uint32_t count; /* = the cell's count */
   uint32_t cap;   /* member capacity: DSMC_CELL_INLINE (inline) or that of `heap` */
   uint32_t bpos;  /* position in its bucket; next free record when unused */
-  uint32_t unused;
+  uint32_t grid;  /* the grid G of its cell (a snapshot names the cell by it) */
   union {
     uint32_t in[DSMC_CELL_INLINE];
     uint32_t *heap;
@@ -99,6 +100,7 @@ typedef struct dsmc_cells {
   int bits;             /* bits per coordinate in a key */
   double nu;
   double gcut;          /* cut-off in units of v0, as given */
+  double v0;            /* the internal thermal speed the build was given */
   double gcut_lo;       /* internal cut-off at build time x 0.9: the deepest bound is
                          * gcut_lo^nu, valid while gcut v0 >= gcut_lo */
   double scale;         /* 1 / r_L: fine units per internal velocity unit */
@@ -139,6 +141,15 @@ int dsmc__cells_init(dsmc_cells *c, const double *v, size_t n, int d, double nu,
 int dsmc__cells_rebuild(dsmc_cells *c, const double *v, size_t n, int d, double nu, double gcut,
                         double v0);
 void dsmc__cells_free(dsmc_cells *c);
+
+struct reader;
+/* Writes the tables' order to a snapshot (pairsel-cells-save.c). */
+void dsmc__cells_save(FILE *fp, const dsmc_cells *c);
+/* Builds c for the velocities v and puts its records and members in the
+ * order dsmc__cells_save wrote.  Returns 0, DSMC_ENOMEM, or DSMC_ERANGE
+ * when the saved order does not describe the cells of v. */
+int dsmc__cells_restore(dsmc_cells *c, struct reader *r, const double *v, size_t n, int d,
+                        double nu, double gcut);
 
 /* Particles i and j (a collision) moved from fine coordinates uoi, uoj to
  * uni, unj: refiles them in every grid where their cell changed and updates

@@ -5,6 +5,7 @@
 #include <stdlib.h>
 
 #include "core/bigalloc.h"
+#include "core/binio.h"
 
 /* Headroom: speeds may grow by 2^4 over the fastest at build time before a
  * rebuild is needed. */
@@ -60,6 +61,15 @@ int dsmc__sc_reweigh(dsmc_speedclass *s) {
   return s->alias ? 0 : DSMC_ENOMEM;
 }
 
+/* The classes' place on the v^2 axis and their bounds A_k. */
+static void place_classes(dsmc_speedclass *s, uint64_t key_lo) {
+  s->key_lo = key_lo;
+  for (int k = 0; k < DSMC_SC_CLASSES; k++) {
+    double edge2 = key_value(key_lo + (uint64_t)k + 1); /* class k: v^2 < edge2 */
+    s->bound[k] = pow(edge2, 0.5 * s->nu) * (1 + 1e-12); /* over pow's rounding */
+  }
+}
+
 static inline double row_v2(const double *row, const int d) {
   double v2 = 0;
   for (int k = 0; k < d; k++) v2 += row[k] * row[k];
@@ -79,12 +89,8 @@ static inline DSMC_ALWAYS_INLINE_ int rebuild(dsmc_speedclass *s, const double *
     if (v2 > max2) max2 = v2;
   }
   uint64_t top = dsmc__sc_key(max2 > 0 ? max2 : 1) + HEADROOM_CLASSES;
-  s->key_lo = top - (DSMC_SC_CLASSES - 1);
-  for (int k = 0; k < DSMC_SC_CLASSES; k++) {
-    double edge2 = key_value(s->key_lo + (uint64_t)k + 1); /* class k: v^2 < edge2 */
-    s->bound[k] = pow(edge2, 0.5 * s->nu) * (1 + 1e-12);  /* over pow's rounding */
-    s->c[k].count = 0;
-  }
+  place_classes(s, top - (DSMC_SC_CLASSES - 1));
+  for (int k = 0; k < DSMC_SC_CLASSES; k++) s->c[k].count = 0;
   for (size_t i = 0; i < n; i++) {
     int k = dsmc__sc_class_of(s, row_v2(v + i * d, d));
     s->pos[i] = (uint32_t)k;
@@ -135,4 +141,62 @@ void dsmc__sc_free(dsmc_speedclass *s) {
   free(s->pos);
   gsl_ran_discrete_free(s->alias);
   memset(s, 0, sizeof *s);
+}
+
+/* Snapshots: the classes' place, each class's count and capacity, then the
+ * members in their order (the proposals read a slot, so the order is part
+ * of the process's state). */
+void dsmc__sc_save(FILE *fp, const dsmc_speedclass *s) {
+  put_u64(fp, s->key_lo);
+  for (int k = 0; k < DSMC_SC_CLASSES; k++) {
+    put_u32(fp, s->c[k].count);
+    put_u32(fp, s->c[k].cap);
+  }
+  for (int k = 0; k < DSMC_SC_CLASSES; k++)
+    put(fp, s->c[k].member, s->c[k].count * sizeof *s->c[k].member);
+}
+
+/* The members of class k from r: each one a particle of that class, and
+ * none seen before (pos[] starts at UINT32_MAX). */
+static int restore_members(dsmc_speedclass *s, reader *r, const double *v, int k) {
+  dsmc_sc_class *c = &s->c[k];
+  if ((size_t)c->count * sizeof(uint32_t) > r->left) return DSMC_ERANGE;
+  get(r, c->member, c->count * sizeof *c->member);
+  for (uint32_t a = 0; a < c->count; a++) {
+    uint32_t i = c->member[a];
+    if (i >= s->n || s->pos[i] != UINT32_MAX ||
+        dsmc__sc_class_of(s, row_v2(v + (size_t)i * s->d, s->d)) != k)
+      return DSMC_ERANGE;
+    s->pos[i] = a;
+  }
+  return 0;
+}
+
+int dsmc__sc_restore(dsmc_speedclass *s, reader *r, const double *v, size_t n, int d,
+                     double nu) {
+  int st = dsmc__sc_init(s, v, n, d, nu); /* the memory, and a check of the velocities */
+  if (st) return st;
+  place_classes(s, get_u64(r));
+  size_t total = 0;
+  for (int k = 0; k < DSMC_SC_CLASSES && !st; k++) {
+    dsmc_sc_class *c = &s->c[k];
+    c->count = get_u32(r);
+    c->cap = get_u32(r);
+    total += c->count;
+    if (c->count > c->cap || c->cap > slots_for((uint32_t)n) || total > n) st = DSMC_ERANGE;
+    else if (c->cap > c->alloc) {
+      uint32_t *m = realloc(c->member, c->cap * sizeof *m);
+      if (!m) st = DSMC_ENOMEM;
+      else {
+        c->member = m;
+        c->alloc = c->cap;
+      }
+    }
+  }
+  if (!st && total != n) st = DSMC_ERANGE;
+  for (size_t i = 0; i < n && !st; i++) s->pos[i] = UINT32_MAX;
+  for (int k = 0; k < DSMC_SC_CLASSES && !st; k++) st = restore_members(s, r, v, k);
+  if (!st) st = dsmc__sc_reweigh(s);
+  if (st) dsmc__sc_free(s);
+  return st;
 }

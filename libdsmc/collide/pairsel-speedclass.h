@@ -28,6 +28,7 @@
 #include <math.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "dsmc-sdk.h"
@@ -65,6 +66,16 @@ int dsmc__sc_rebuild(dsmc_speedclass *s, const double *v);
 void dsmc__sc_free(dsmc_speedclass *s);
 /* Rebuilds the alias table after capacities changed.  Returns 0 or DSMC_ENOMEM. */
 int dsmc__sc_reweigh(dsmc_speedclass *s);
+
+struct reader;
+/* Writes the classes to a snapshot: their place, counts, capacities and
+ * members in order (so that a restored sim draws the same proposals). */
+void dsmc__sc_save(FILE *fp, const dsmc_speedclass *s);
+/* Builds s for the velocities v from what dsmc__sc_save wrote.  Returns 0,
+ * DSMC_ENOMEM, or DSMC_ERANGE when the saved classes do not describe v
+ * (a particle in a class its speed is not in, missing or twice). */
+int dsmc__sc_restore(dsmc_speedclass *s, struct reader *r, const double *v, size_t n, int d,
+                     double nu);
 
 /* The raw class key of a squared speed. */
 static inline uint64_t dsmc__sc_key(double v2) {

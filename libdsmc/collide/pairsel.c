@@ -2,6 +2,10 @@
  * across batches (pairsel.h). */
 #include "pairsel.h"
 
+#include "core/binio.h"
+
+#include <stdlib.h>
+
 int dsmc__pairsel_wanted(int d, size_t n, double nu, double gcut) {
   if (n < DSMC_PAIRSEL_MIN_N || n >= UINT32_MAX) return DSMC_PAIRSEL_UNIFORM;
   if (nu > DSMC_PAIRSEL_SPEEDCLASS_NU) return DSMC_PAIRSEL_SPEEDCLASS;
@@ -117,4 +121,74 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
 void dsmc__pairsel_free(dsmc_pairsel *ps) {
   release(ps);
   ps->kind = DSMC_PAIRSEL_UNIFORM;
+}
+
+/* Snapshots: the counters, then the tables when they describe the
+ * velocities (built at the store's normalisation count `epoch`), so that a
+ * restored sim goes on with the same tables instead of new ones. */
+int dsmc__pairsel_save(FILE *fp, const dsmc_pairsel *ps, uint64_t epoch) {
+  const int tables = ps->valid && ps->epoch == epoch && ps->kind != DSMC_PAIRSEL_UNIFORM;
+  const int cells = ps->kind == DSMC_PAIRSEL_CELLS && ps->cells.n;
+  put_i32(fp, ps->fallback);
+  put_u64(fp, ps->fallback_batches);
+  /* without their tables, the refilings of the current ones count here */
+  put_u64(fp, ps->cell_updates + (cells && !tables ? ps->cells.updates : 0));
+  put_u64(fp, ps->cell_builds);
+  put_u64(fp, ps->overbound);
+  put_i32(fp, tables ? ps->kind : DSMC_PAIRSEL_UNIFORM);
+  if (!tables) return 0;
+  /* the tables after their length, so that a restore that cannot allocate
+   * them can step over them */
+  char *buf = NULL;
+  size_t len = 0;
+  FILE *mp = open_memstream(&buf, &len);
+  if (!mp) return DSMC_ENOMEM;
+  if (ps->kind == DSMC_PAIRSEL_SPEEDCLASS) dsmc__sc_save(mp, &ps->sc);
+  else dsmc__cells_save(mp, &ps->cells);
+  int bad = ferror(mp) | fclose(mp);
+  if (!bad) {
+    put_u64(fp, len);
+    put(fp, buf, len);
+  }
+  free(buf);
+  return bad ? DSMC_ENOMEM : 0;
+}
+
+int dsmc__pairsel_restore(dsmc_pairsel *ps, reader *r, const double *v, size_t n, int d,
+                          double nu, double gcut, uint64_t epoch) {
+  release(ps);
+  ps->kind = DSMC_PAIRSEL_UNIFORM;
+  int32_t fallback = get_i32(r);
+  ps->fallback_batches = get_u64(r);
+  ps->cell_updates = get_u64(r);
+  ps->cell_builds = get_u64(r);
+  ps->overbound = get_u64(r);
+  int32_t kind = get_i32(r);
+  if (fallback < DSMC_CELLS_USED || fallback > DSMC_CELLS_TOO_DEEP ||
+      (kind != DSMC_PAIRSEL_UNIFORM && kind != ps->choice))
+    return DSMC_ERANGE;
+  ps->fallback = fallback;
+  if (kind == DSMC_PAIRSEL_UNIFORM) return r->short_read ? DSMC_ERANGE : 0;
+  uint64_t len = get_u64(r);
+  if (len > r->left) return DSMC_ERANGE;
+  reader t = {r->p, (size_t)len, 0};
+  r->p += len;
+  r->left -= len;
+  int st = kind == DSMC_PAIRSEL_SPEEDCLASS ? dsmc__sc_restore(&ps->sc, &t, v, n, d, nu)
+                                           : dsmc__cells_restore(&ps->cells, &t, v, n, d, nu, gcut);
+  if (st == DSMC_ENOMEM && kind == DSMC_PAIRSEL_CELLS) { /* as a failed build in a batch */
+    ps->fallback = DSMC_CELLS_NO_MEMORY;
+    return 0;
+  }
+  if (!st && (t.short_read || t.left)) st = DSMC_ERANGE;
+  if (st) {
+    ps->kind = kind;
+    release(ps);
+    ps->kind = DSMC_PAIRSEL_UNIFORM;
+    return st;
+  }
+  ps->kind = kind;
+  ps->valid = 1;
+  ps->epoch = epoch;
+  return r->short_read ? DSMC_ERANGE : 0;
 }

@@ -8,10 +8,16 @@
  *   otherwise, and N < 64:   the uniform candidate loop (nu = 0 accepts every
  *                            candidate already; for 0 < nu <= 1 and for
  *                            gcut > 0.012 it measured faster, doc/results/pairsel.tsv).
- * The state describes the velocities as the last batch left them: when they
- * change otherwise (renormalisation, which also follows every change by a
- * forcing or the host) the sim calls dsmc__pairsel_invalidate and the next
- * batch rebuilds it (O(N)). */
+ * The state describes the velocities as the last batch left them, and it
+ * carries over from batch to batch and step to step (observations only read
+ * the velocities).  Velocities change otherwise only by a renormalisation
+ * (the store's epoch moves; it also follows every change by a forcing under
+ * splitting, by dsmc_sim_set_velocities or a restore), by an exact flow that
+ * moved them (dsmc_flow_batch.moved), or by a cooling below the cells'
+ * deepest bound (gcut v0 < gcut_lo): then the sim calls
+ * dsmc__pairsel_invalidate and the next batch rebuilds it (O(N)).  A
+ * snapshot carries the state with its order (dsmc__pairsel_save), so that
+ * a restored sim draws the same candidates. */
 #ifndef DSMC_PAIRSEL_H
 #define DSMC_PAIRSEL_H
 
@@ -67,6 +73,15 @@ void dsmc__pairsel_fix(dsmc_pairsel *ps, int d, size_t n, double nu, double gcut
  * the cells are not tried again). */
 int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, double sigma,
                           double gcut, double beta_sigma, int *used);
+/* Snapshots (the tables' order is the process's state: pairsel-cells-save.c).
+ * save: the counters, and the tables when valid at the store's
+ * normalisation count `epoch`.  restore: the same into ps, whose scheme
+ * dsmc__pairsel_fix set, for the restored velocities v.  Both return 0,
+ * DSMC_ENOMEM, or DSMC_ERANGE when the saved state does not fit them. */
+struct reader;
+int dsmc__pairsel_save(FILE *fp, const dsmc_pairsel *ps, uint64_t epoch);
+int dsmc__pairsel_restore(dsmc_pairsel *ps, struct reader *r, const double *v, size_t n, int d,
+                          double nu, double gcut, uint64_t epoch);
 static inline void dsmc__pairsel_invalidate(dsmc_pairsel *ps) { ps->valid = 0; }
 void dsmc__pairsel_free(dsmc_pairsel *ps);
 

@@ -312,9 +312,14 @@ static double loop_cost(const dsmc_sim *sim, dsmc_run_cost *c) {
     /* collisions follow g^nu: the mean refilings over that law */
     cell_walk w = {.d = d, .levels = dsmc__cells_levels(gcut), .p = sim->p};
     c->cell_updates = c->collisions * cut_integral(d, nu, gcut, &w) / cut_moment(d, nu, gcut);
-    /* the tables are built anew at every step (each observation: a snapshot
-     * between steps must continue exactly) */
-    double builds = c->rows + 1, filings = (double)sim->n * (1 << d) * w.levels;
+    /* the tables carry over from row to row and are built anew at each
+     * renormalisation: in free cooling when the energy fell to 82 % (the
+     * cooling law) or after 64 batches of N/2 collisions; a forcing under
+     * splitting changes the velocities at every step, at least once a row */
+    double cpp = 2 * c->collisions / (double)sim->n;
+    double cooled = 2 * cooling_kappa(sim) * cpp / log(1 / DSMC_CELLS_RENORMALISE);
+    double builds = sim->nforcings ? c->rows + 1 : 1 + cpp / 64 + cooled;
+    double filings = (double)sim->n * (1 << d) * w.levels;
     return (c->candidates - stuck) * COST_CELL_CANDIDATE + stuck * COST_CELL_STUCK +
            c->cell_updates * COST_CELL_UPDATE + builds * filings * COST_CELL_FILING;
   }

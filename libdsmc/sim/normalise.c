@@ -28,15 +28,19 @@ int dsmc__needs_normalise(const dsmc_sim *sim) {
   /* the velocity cells' deepest bound holds while v0 >= 0.9 v0 at their
    * build (pairsel-cells.h: gcut_lo), i.e. down to 81 % of the energy, and
    * each renormalisation rebuilds them: renormalise at 82 % (doc/design.md).
-   * Decided from the scene, not from the state built so far, so that a
-   * restored snapshot (which has none yet) renormalises as the saved sim */
+   * Decided from the scene, not from the tables built so far, so that a
+   * restored snapshot renormalises as the saved sim whatever it holds */
   if (!sim->kernel->collide && !sim->lazy.active && sim->pairsel.fallback != DSMC_CELLS_NO_MEMORY &&
       sim->pairsel.choice == DSMC_PAIRSEL_CELLS)
     low = DSMC_CELLS_RENORMALISE;
   /* nu > 0, uniform loop: vmax only grows between passes, and a stale record
    * lowers the acceptance; a pass every 8 batches of N/2 collisions costs ~2% and keeps it
-   * fresh.  Speed classes need no vmax (and each pass costs a rebuild). */
-  int every = sim->kinfo.nu > 0 && sim->pairsel.kind != DSMC_PAIRSEL_SPEEDCLASS ? 8 : 64;
+   * fresh.  Speed classes need no vmax (and each pass costs a rebuild).
+   * From the scheme the scene fixed, as above: the tables built so far are
+   * not what decides it */
+  const int classes = !sim->kernel->collide && !sim->lazy.active &&
+                      sim->pairsel.choice == DSMC_PAIRSEL_SPEEDCLASS;
+  int every = sim->kinfo.nu > 0 && !classes ? 8 : 64;
   const dsmc_store *st = &sim->store;
   return st->dirty || st->u2 < low * 0.5 * sim->d || dsmc__store_batches_since(st) >= every;
 }

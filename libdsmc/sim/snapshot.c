@@ -11,8 +11,9 @@
  * The scene rebuilds the sim (plugins, parameters, plan); the state then
  * replaces everything that changed since: velocities and scale, tracked
  * energy and speed bound, time, counters, work, monitor history, every
- * random stream, and the plugins' own mutable state (their optional save /
- * restore callbacks); a weighted sim's state ([weights], its scene says so)
+ * random stream, the plugins' own mutable state (their optional save /
+ * restore callbacks) and the pair-selection tables in their order
+ * (collide/pairsel.c: speed classes or velocity cells); a weighted sim's state ([weights], its scene says so)
  * follows: its particles, weights, targets and counters (sim/weighted.c).
  * A file is written to a temporary name in the same folder and renamed, so
  * a crash leaves the old snapshot or the new one. */
@@ -29,7 +30,7 @@
 #include <zlib.h>
 
 #define SNAP_MAGIC "DSMCSNAP"
-#define SNAP_FORMAT 2u /* 2: the scale flow's parameter */
+#define SNAP_FORMAT 3u /* 3: the pair-selection tables */
 #define SNAP_ENDIAN 0x01020304u
 /* magic, 4 u32, scene length */
 #define SNAP_HEAD (8 + 4 * 4 + 8)
@@ -86,6 +87,8 @@ static int put_state(FILE *fp, const dsmc_sim *sim) {
     put_rng(fp, sim->forcings[k].rng);
     st = put_plugin_state(fp, sim->forcings[k].desc, sim->forcings[k].state, NULL);
   }
+  /* the pair-selection tables: their order decides the next candidates */
+  if (!st) st = dsmc__pairsel_save(fp, &sim->pairsel, sim->store.epoch);
   if (sim->weights) dsmc__weights_save(fp, sim->weights);
   return st;
 }
@@ -246,6 +249,14 @@ static int apply_state(dsmc_sim *sim, reader *r, char *err, const char *path) {
     if ((st = get_plugin_state(r, sim->forcings[k].desc, sim->forcings[k].state, err, path)))
       return st;
   }
+  st = dsmc__pairsel_restore(&sim->pairsel, r, sim->store.v, sim->n, sim->d, sim->kinfo.nu,
+                             sim->kinfo.gcut, sim->store.epoch);
+  if (st == DSMC_ENOMEM)
+    return dsmc__fail(err, st, "%s: no memory for the speed classes of %zu particles", path,
+                      sim->n);
+  if (st)
+    return dsmc__fail(err, DSMC_EIO, "%s: corrupt: the pair-selection tables do not fit the "
+                      "velocities", path);
   if (sim->weights && (st = dsmc__weights_restore(r, sim->weights, err, path))) return st;
   if (r->short_read || r->left)
     return dsmc__fail(err, DSMC_EIO, "%s: corrupt: the state is %s than this library writes",

@@ -56,10 +56,9 @@ int dsmc_sim_step(dsmc_sim *sim, double duration) {
   if (!(duration >= 0) || !isfinite(duration))
     return dsmc__fail(sim->err, DSMC_EINVAL, "step: duration %g must be finite and >= 0",
                       duration);
-  /* every step starts from the velocities alone: the pair-selection state is
-   * rebuilt from them, so a snapshot taken between steps (which does not
-   * carry that state) continues exactly as the unsplit run */
-  dsmc__pairsel_invalidate(&sim->pairsel);
+  /* the pair-selection tables carry over from the last step while they
+   * describe the velocities (pairsel.h says what invalidates them); a
+   * snapshot carries them too, so a split run continues as the unsplit one */
   return sim->advance(sim, duration, INFINITY);
 }
 
@@ -69,6 +68,5 @@ int dsmc_sim_step_collisions(dsmc_sim *sim, double per_particle) {
     return dsmc__fail(sim->err, DSMC_EINVAL,
                       "step: collisions per particle %g must be finite and >= 0", per_particle);
   double target = 2 * sim->ncoll / sim->n + per_particle;
-  dsmc__pairsel_invalidate(&sim->pairsel); /* as in dsmc_sim_step */
   return sim->advance(sim, INFINITY, target);
 }
