@@ -15,26 +15,60 @@
 
 #include "core/binio.h"
 
+/* The words go out in blocks: one fwrite per word would cost more than
+ * the rest of a checkpoint. */
+typedef struct words {
+  FILE *fp;
+  size_t n;
+  uint32_t w[2048];
+} words;
+
+static void word(words *o, uint32_t x) {
+  if (o->n == sizeof o->w / sizeof o->w[0]) {
+    put(o->fp, o->w, sizeof o->w);
+    o->n = 0;
+  }
+  o->w[o->n++] = x;
+}
+
+size_t dsmc__cells_saved_bytes(const dsmc_cells *c) {
+  size_t b = 24;
+  for (int l = 0; l < c->levels; l++) {
+    const dsmc_cell_level *lv = &c->lv[l];
+    b += 4;
+    for (int k = 0; k < DSMC_CELLS_BUCKETS; k++) {
+      const dsmc_cell_bucket *bk = &lv->bucket[k];
+      if (!bk->size) continue;
+      b += 8 + 8 * (size_t)bk->size;
+      for (uint32_t r = 0; r < bk->size; r++) b += 4 * (size_t)lv->shared[bk->rec[r]].count;
+    }
+  }
+  return b;
+}
+
 void dsmc__cells_save(FILE *fp, const dsmc_cells *c) {
   put_f64(fp, c->v0);
   put_f64(fp, c->bytes);
   put_u64(fp, c->updates);
+  words o = {.fp = fp};
   for (int l = 0; l < c->levels; l++) {
     const dsmc_cell_level *lv = &c->lv[l];
     for (int b = 0; b < DSMC_CELLS_BUCKETS; b++) {
       const dsmc_cell_bucket *bk = &lv->bucket[b];
       if (!bk->size) continue;
-      put_u32(fp, (uint32_t)b);
-      put_u32(fp, bk->size);
+      word(&o, (uint32_t)b);
+      word(&o, bk->size);
       for (uint32_t k = 0; k < bk->size; k++) {
         const dsmc_cell_shared *sh = &lv->shared[bk->rec[k]];
-        put_u32(fp, sh->grid);
-        put_u32(fp, sh->count);
-        put(fp, dsmc__cell_members_c(sh), sh->count * sizeof(uint32_t));
+        const uint32_t *m = dsmc__cell_members_c(sh);
+        word(&o, sh->grid);
+        word(&o, sh->count);
+        for (uint32_t a = 0; a < sh->count; a++) word(&o, m[a]);
       }
     }
-    put_u32(fp, UINT32_MAX);
+    word(&o, UINT32_MAX);
   }
+  put(fp, o.w, o.n * sizeof o.w[0]);
 }
 
 /* The shared record of the cell at level l, grid G that holds velocity u

@@ -143,8 +143,10 @@ int dsmc__cells_rebuild(dsmc_cells *c, const double *v, size_t n, int d, double 
 void dsmc__cells_free(dsmc_cells *c);
 
 struct reader;
-/* Writes the tables' order to a snapshot (pairsel-cells-save.c). */
+/* Writes the tables' order to a snapshot (pairsel-cells-save.c), in the
+ * number of bytes dsmc__cells_saved_bytes gives. */
 void dsmc__cells_save(FILE *fp, const dsmc_cells *c);
+size_t dsmc__cells_saved_bytes(const dsmc_cells *c);
 /* Builds c for the velocities v and puts its records and members in the
  * order dsmc__cells_save wrote.  Returns 0, DSMC_ENOMEM, or DSMC_ERANGE
  * when the saved order does not describe the cells of v. */

@@ -71,6 +71,10 @@ struct reader;
 /* Writes the classes to a snapshot: their place, counts, capacities and
  * members in order (so that a restored sim draws the same proposals). */
 void dsmc__sc_save(FILE *fp, const dsmc_speedclass *s);
+/* The bytes dsmc__sc_save writes. */
+static inline size_t dsmc__sc_saved_bytes(const dsmc_speedclass *s) {
+  return 8 + 8 * (size_t)DSMC_SC_CLASSES + 4 * s->n;
+}
 /* Builds s for the velocities v from what dsmc__sc_save wrote.  Returns 0,
  * DSMC_ENOMEM, or DSMC_ERANGE when the saved classes do not describe v
  * (a particle in a class its speed is not in, missing or twice). */

@@ -4,8 +4,6 @@
 
 #include "core/binio.h"
 
-#include <stdlib.h>
-
 int dsmc__pairsel_wanted(int d, size_t n, double nu, double gcut) {
   if (n < DSMC_PAIRSEL_MIN_N || n >= UINT32_MAX) return DSMC_PAIRSEL_UNIFORM;
   if (nu > DSMC_PAIRSEL_SPEEDCLASS_NU) return DSMC_PAIRSEL_SPEEDCLASS;
@@ -126,7 +124,7 @@ void dsmc__pairsel_free(dsmc_pairsel *ps) {
 /* Snapshots: the counters, then the tables when they describe the
  * velocities (built at the store's normalisation count `epoch`), so that a
  * restored sim goes on with the same tables instead of new ones. */
-int dsmc__pairsel_save(FILE *fp, const dsmc_pairsel *ps, uint64_t epoch) {
+void dsmc__pairsel_save(FILE *fp, const dsmc_pairsel *ps, uint64_t epoch) {
   const int tables = ps->valid && ps->epoch == epoch && ps->kind != DSMC_PAIRSEL_UNIFORM;
   const int cells = ps->kind == DSMC_PAIRSEL_CELLS && ps->cells.n;
   put_i32(fp, ps->fallback);
@@ -136,22 +134,13 @@ int dsmc__pairsel_save(FILE *fp, const dsmc_pairsel *ps, uint64_t epoch) {
   put_u64(fp, ps->cell_builds);
   put_u64(fp, ps->overbound);
   put_i32(fp, tables ? ps->kind : DSMC_PAIRSEL_UNIFORM);
-  if (!tables) return 0;
+  if (!tables) return;
   /* the tables after their length, so that a restore that cannot allocate
    * them can step over them */
-  char *buf = NULL;
-  size_t len = 0;
-  FILE *mp = open_memstream(&buf, &len);
-  if (!mp) return DSMC_ENOMEM;
-  if (ps->kind == DSMC_PAIRSEL_SPEEDCLASS) dsmc__sc_save(mp, &ps->sc);
-  else dsmc__cells_save(mp, &ps->cells);
-  int bad = ferror(mp) | fclose(mp);
-  if (!bad) {
-    put_u64(fp, len);
-    put(fp, buf, len);
-  }
-  free(buf);
-  return bad ? DSMC_ENOMEM : 0;
+  const int classes = ps->kind == DSMC_PAIRSEL_SPEEDCLASS;
+  put_u64(fp, classes ? dsmc__sc_saved_bytes(&ps->sc) : dsmc__cells_saved_bytes(&ps->cells));
+  if (classes) dsmc__sc_save(fp, &ps->sc);
+  else dsmc__cells_save(fp, &ps->cells);
 }
 
 int dsmc__pairsel_restore(dsmc_pairsel *ps, reader *r, const double *v, size_t n, int d,

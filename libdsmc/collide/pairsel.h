@@ -76,10 +76,10 @@ int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, do
 /* Snapshots (the tables' order is the process's state: pairsel-cells-save.c).
  * save: the counters, and the tables when valid at the store's
  * normalisation count `epoch`.  restore: the same into ps, whose scheme
- * dsmc__pairsel_fix set, for the restored velocities v.  Both return 0,
+ * dsmc__pairsel_fix set, for the restored velocities v; returns 0,
  * DSMC_ENOMEM, or DSMC_ERANGE when the saved state does not fit them. */
 struct reader;
-int dsmc__pairsel_save(FILE *fp, const dsmc_pairsel *ps, uint64_t epoch);
+void dsmc__pairsel_save(FILE *fp, const dsmc_pairsel *ps, uint64_t epoch);
 int dsmc__pairsel_restore(dsmc_pairsel *ps, struct reader *r, const double *v, size_t n, int d,
                           double nu, double gcut, uint64_t epoch);
 static inline void dsmc__pairsel_invalidate(dsmc_pairsel *ps) { ps->valid = 0; }

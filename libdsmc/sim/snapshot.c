@@ -88,7 +88,7 @@ static int put_state(FILE *fp, const dsmc_sim *sim) {
     st = put_plugin_state(fp, sim->forcings[k].desc, sim->forcings[k].state, NULL);
   }
   /* the pair-selection tables: their order decides the next candidates */
-  if (!st) st = dsmc__pairsel_save(fp, &sim->pairsel, sim->store.epoch);
+  dsmc__pairsel_save(fp, &sim->pairsel, sim->store.epoch);
   if (sim->weights) dsmc__weights_save(fp, sim->weights);
   return st;
 }
