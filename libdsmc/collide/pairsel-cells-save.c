@@ -146,6 +146,7 @@ int dsmc__cells_restore(dsmc_cells *c, reader *r, const double *v, size_t n, int
                         double gcut) {
   double v0 = get_f64(r), bytes = get_f64(r);
   uint64_t updates = get_u64(r);
+  if (!(v0 > 0 && v0 < INFINITY)) return DSMC_ERANGE;
   int st = dsmc__cells_init(c, v, n, d, nu, gcut, v0);
   if (st) return st;
   for (int l = 0; l < c->levels && !st; l++) st = place_level(c, l, v, r);

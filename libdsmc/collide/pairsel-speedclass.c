@@ -153,13 +153,14 @@ void dsmc__sc_save(FILE *fp, const dsmc_speedclass *s) {
     put_u32(fp, s->c[k].cap);
   }
   for (int k = 0; k < DSMC_SC_CLASSES; k++)
-    put(fp, s->c[k].member, s->c[k].count * sizeof *s->c[k].member);
+    if (s->c[k].count) put(fp, s->c[k].member, s->c[k].count * sizeof *s->c[k].member);
 }
 
 /* The members of class k from r: each one a particle of that class, and
  * none seen before (pos[] starts at UINT32_MAX). */
 static int restore_members(dsmc_speedclass *s, reader *r, const double *v, int k) {
   dsmc_sc_class *c = &s->c[k];
+  if (!c->count) return 0; /* an empty class may have no array */
   if ((size_t)c->count * sizeof(uint32_t) > r->left) return DSMC_ERANGE;
   get(r, c->member, c->count * sizeof *c->member);
   for (uint32_t a = 0; a < c->count; a++) {
@@ -176,7 +177,10 @@ int dsmc__sc_restore(dsmc_speedclass *s, reader *r, const double *v, size_t n, i
                      double nu) {
   int st = dsmc__sc_init(s, v, n, d, nu); /* the memory, and a check of the velocities */
   if (st) return st;
-  place_classes(s, get_u64(r));
+  uint64_t key_lo = get_u64(r);
+  /* the top class's edge below the key of +Inf (a finite bound A_k) */
+  if (key_lo + DSMC_SC_CLASSES >= dsmc__sc_key(INFINITY)) st = DSMC_ERANGE;
+  else place_classes(s, key_lo);
   size_t total = 0;
   for (int k = 0; k < DSMC_SC_CLASSES && !st; k++) {
     dsmc_sc_class *c = &s->c[k];
