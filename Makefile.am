@@ -17,7 +17,7 @@ noinst_LTLIBRARIES = libdsmc/libdsmc-internal.la
 CORE_SOURCES = libdsmc/core/core.h libdsmc/core/errors.c libdsmc/core/rng.c \
 	libdsmc/core/bigalloc.h libdsmc/core/bigalloc.c libdsmc/core/binio.h \
 	libdsmc/core/store.h libdsmc/core/store.c libdsmc/core/logmath.c libdsmc/core/copy-out.c \
-	libdsmc/core/random.h libdsmc/core/random.c
+	libdsmc/core/random.h libdsmc/core/random.c libdsmc/core/philox.h
 PLUGIN_SOURCES = libdsmc/plugin/plugin.h libdsmc/plugin/loader.c
 SCENE_SOURCES = libdsmc/scene/scene.h libdsmc/scene/scene.c libdsmc/scene/scene-keys.c \
 	libdsmc/scene/scene-values.c libdsmc/scene/scene-hints.c libdsmc/scene/scene-plugins.c \
@@ -181,7 +181,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
 	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
 	tests/test-pairsel tests/test-pairsel-cost tests/test-stall tests/test-scene-keys \
-	tests/test-plugin-share
+	tests/test-plugin-share tests/test-philox
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
