@@ -26,7 +26,7 @@ SCENE_SOURCES = libdsmc/scene/scene.h libdsmc/scene/scene.c libdsmc/scene/scene-
 FLOWS_SOURCES = libdsmc/flows/flows.h libdsmc/flows/lazy-forcing.h libdsmc/flows/lazy-forcing.c \
 	libdsmc/flows/lazy-deviates.c libdsmc/flows/lazy-flow.c libdsmc/flows/source-flow.c \
 	libdsmc/flows/scale-flow.c
-COLLIDE_SOURCES = libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h \
+COLLIDE_SOURCES = libdsmc/collide/collide-block.h libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h \
 	libdsmc/collide/collide.c \
 	libdsmc/collide/pairsel.h libdsmc/collide/pairsel.c \
 	libdsmc/collide/pairsel-speedclass.h libdsmc/collide/pairsel-speedclass.c \
@@ -36,7 +36,7 @@ COLLIDE_SOURCES = libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h 
 SIM_SOURCES = libdsmc/sim/sim.h libdsmc/sim/create.c libdsmc/sim/step.c libdsmc/sim/batch.c \
 	libdsmc/sim/normalise.c libdsmc/sim/splitting.c libdsmc/sim/flows.c libdsmc/sim/observe.c \
 	libdsmc/sim/hist.c libdsmc/sim/velocities.c libdsmc/sim/model.c libdsmc/sim/monitor.c \
-	libdsmc/sim/snapshot.c \
+	libdsmc/sim/snapshot.c libdsmc/sim/threads.c \
 	libdsmc/sim/weighted.h libdsmc/sim/weighted.c libdsmc/sim/weighted-step.c \
 	libdsmc/sim/weighted-observe.c
 WEIGHTS_SOURCES = libdsmc/weights/weights.h libdsmc/weights/fenwick.c \
@@ -52,8 +52,9 @@ THEORY_SOURCES = libdsmc/theory/theory.h libdsmc/theory/theory.c \
 libdsmc_libdsmc_internal_la_SOURCES = $(CORE_SOURCES) $(PLUGIN_SOURCES) $(SCENE_SOURCES) \
 	$(FLOWS_SOURCES) $(COLLIDE_SOURCES) $(WEIGHTS_SOURCES) $(SIM_SOURCES) $(RUN_SOURCES) \
 	$(THEORY_SOURCES)
-libdsmc_libdsmc_internal_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) -pthread
-INTERNAL_LIBS = $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) -lpthread -lm
+libdsmc_libdsmc_internal_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) $(OPENMP_CFLAGS) \
+	-pthread
+INTERNAL_LIBS = $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) $(OPENMP_CFLAGS) -lpthread -lm
 libdsmc_libdsmc_internal_la_LIBADD = $(INTERNAL_LIBS)
 libdsmc_libdsmc_la_SOURCES =
 libdsmc_libdsmc_la_LIBADD = libdsmc/libdsmc-internal.la
@@ -181,7 +182,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
 	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
 	tests/test-pairsel tests/test-pairsel-cost tests/test-stall tests/test-scene-keys \
-	tests/test-plugin-share tests/test-philox
+	tests/test-plugin-share tests/test-philox tests/test-parallel
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \

@@ -30,6 +30,12 @@ PKG_CHECK_MODULES([ZLIB], [zlib])
 
 AC_CHECK_LIB([m], [pow])
 
+dnl OpenMP (GCC's libgomp, which Debian's gcc brings) runs one sim on several
+dnl threads ([system] threads); --disable-openmp builds without, and such a
+dnl library refuses threads > 1
+AC_OPENMP
+AC_SUBST([OPENMP_CFLAGS])
+
 dnl MPI for `dsmc ensemble`: on when found (pkg-config ompi-c, or mpicc's own
 dnl flags), off with --without-mpi; without it the ensemble runs as one process.
 AC_ARG_WITH([mpi],

@@ -136,6 +136,16 @@ const char *dsmc_sim_errmsg(const dsmc_sim *sim);
 int dsmc_sim_step(dsmc_sim *sim, double duration);
 int dsmc_sim_step_collisions(dsmc_sim *sim, double per_particle);
 
+/* The threads that run the sim's collision loop and observation passes
+ * ([system] threads of its scene; 0: every core the process may use).  The
+ * output is the same bytes for any count; a count above the cores is
+ * allowed.  DSMC_EINVAL for a negative count and, in a library built
+ * without threads, for a count above 1 (the sim's message says which).
+ * The sim still belongs to one host thread at a time. */
+int dsmc_sim_set_threads(dsmc_sim *sim, int threads);
+/* The count in use (0 for NULL). */
+int dsmc_sim_threads(const dsmc_sim *sim);
+
 /* Out-structs (dsmc_state, dsmc_work, dsmc_stability) grow by appending
  * fields.  The caller passes the size it was compiled with and the library
  * writes min(size, its own sizeof), so a host built against an older header

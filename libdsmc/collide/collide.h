@@ -4,6 +4,7 @@
 
 #include "dsmc-plugin.h"
 #include "collide/pairsel.h"
+#include "collide/collide-block.h"
 #include "flows/lazy-forcing.h"
 
 /* One batch of the power law k (nu, sigma, gcut checked) on job; lz: the

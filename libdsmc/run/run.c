@@ -176,6 +176,13 @@ static void write_record(const dsmc_sim *sim, const run_record *r, const char *s
   put_field(fp, "cpu_seconds", b);
   snprintf(b, sizeof b, "%.3g", r->estimate);
   put_field(fp, "estimated_cpu_seconds", b);
+  int threads = dsmc_sim_threads(sim), cores = dsmc__cores();
+  if (threads > cores)
+    snprintf(b, sizeof b, "%d (above the %d core%s this process may use)", threads, cores,
+             cores > 1 ? "s" : "");
+  else
+    snprintf(b, sizeof b, "%d", threads);
+  put_field(fp, "threads", b);
   char loop[256];
   dsmc__pairsel_describe(sim, loop, sizeof loop);
   put_field(fp, "pair_selection", loop);

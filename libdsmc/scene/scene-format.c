@@ -84,7 +84,7 @@ static void put_key(FILE *fp, const dsmc_key_spec *k, const dsmc_plan *pl) {
 static void put_section(FILE *fp, const char *section, const dsmc_plan *pl) {
   fprintf(fp, "[%s]\n", section);
   for (const dsmc_key_spec *k = dsmc__scene_keys; k->key; k++)
-    if (!strcmp(k->section, section)) put_key(fp, k, pl);
+    if (!strcmp(k->section, section) && !k->how_not_what) put_key(fp, k, pl);
 }
 
 static void put_scene(FILE *fp, const dsmc_scene *sc, const dsmc_plan *pl) {

@@ -34,6 +34,12 @@ const dsmc_key_spec dsmc__scene_keys[] = {
      "independent replica of the same seed: every random stream of the sim starts `stream` long "
      "jumps (2^192 draws each) further on, so replicas never share a sequence (`dsmc ensemble` "
      "sets it; see campaigns.md)"},
+    {"system", "threads", DSMC_KEY_INT, 1, 0, 0, DSMC_THREADS_MAX, NULL, DSMC_AS_INT, AT(threads),
+     NULL, "threads that run the sim (0: every core), default 1", "1", "integer 0..4096",
+     "threads that run the sim's collisions and observations (0: every core the process may "
+     "use); the output is the same bytes for any count, and a count above the cores is allowed "
+     "(run.tsv says so); not written to scene.ini, which depends only on what is computed",
+     1},
     {"system", "init", DSMC_KEY_ENUM, DSMC_INIT_MAXWELL, 0, 0, 0, "maxwell|shell|cube",
      DSMC_AS_INT, AT(init_kind), NULL, "initial velocities: maxwell (default), shell, cube",
      "`maxwell`", "`maxwell`, `shell`, `cube`", "initial velocities"},

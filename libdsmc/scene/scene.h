@@ -27,6 +27,9 @@ typedef struct dsmc_scene_plugin {
   unsigned char *given;
 } dsmc_scene_plugin;
 
+/* The most threads one sim may be given ([system] threads). */
+#define DSMC_THREADS_MAX 4096
+
 /* Section names (and so plugin names) are cut at this length. */
 #define DSMC_PLUGIN_NAME_MAX 128
 
@@ -48,6 +51,7 @@ typedef struct dsmc_plan {
   uint64_t seed;
   uint64_t stream;    /* replica block of the random streams */
   int init_kind;      /* DSMC_INIT_* */
+  int threads;        /* threads of the sim (0: every core) */
   double alpha;       /* the kernel section's restitution coefficient */
   /* [run] */
   int by_collisions;  /* run length unit: 1 collisions per particle, 0 time */
@@ -103,6 +107,9 @@ typedef struct dsmc_key_spec {
   const char *whole;   /* INT: what a fraction is told it must be (NULL: "an integer") */
   const char *help;    /* short: in messages */
   const char *doc_default, *doc_range, *doc_meaning; /* doc/scene.md's key reference */
+  /* how the sim runs, not what it computes: left out of the effective
+   * scene, so scene.ini and snapshots do not depend on it */
+  int how_not_what;
 } dsmc_key_spec;
 
 /* The engine's keys in the order of the effective scene; ends with a NULL key. */

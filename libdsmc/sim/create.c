@@ -94,6 +94,7 @@ static int sim_create(const dsmc_scene *sc, dsmc_sim *sim) {
   if (dsmc__plan_copy(&sim->run_plan, pl)) return DSMC_ENOMEM;
   if ((st = dsmc_scene_format(sc, &sim->scene_text)))
     return dsmc__fail(sim->err, st, "cannot keep the scene's text for snapshots and run records");
+  if ((st = dsmc_sim_set_threads(sim, pl->threads))) return st;
   sim->dt = pl->dt;
   sim->dt_collisions = pl->dt_collisions;
   if (dsmc__store_init(&sim->store, sim->d, sim->n))

@@ -47,6 +47,7 @@ struct dsmc_sim {
   double beta_sigma;  /* <|g_hat.n|^sigma> over the sphere, for the library's loop */
   gsl_rng *kernel_rng;
   dsmc_pairsel pairsel; /* the library loop's exact pair selection, kept across batches */
+  dsmc_blocks blocks; /* the threads of the uniform loop and its block's scratch */
   /* forcings */
   dsmc_loaded_plugin *forcing_lp;
   dsmc_forcing_inst *forcings;
@@ -82,6 +83,9 @@ struct dsmc_sim {
 const dsmc_plan *dsmc__sim_plan(const dsmc_sim *sim);
 /* The host's stop flag the steps look at (NULL: none). */
 void dsmc__sim_set_stop(dsmc_sim *sim, const volatile sig_atomic_t *stop);
+
+/* The cores this process may run on (threads.c; 1 without OpenMP). */
+int dsmc__cores(void);
 
 /* Collisions per particle per unit time at ln v0 (Maxwellian estimate; splitting.c). */
 double dsmc__collision_rate(const dsmc_sim *sim, double log_v0);

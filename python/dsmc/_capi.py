@@ -169,6 +169,8 @@ _PROTOTYPES = {
     "dsmc_sim_errmsg": (s, [P]),
     "dsmc_sim_step": (i, [P, d]),
     "dsmc_sim_step_collisions": (i, [P, d]),
+    "dsmc_sim_set_threads": (i, [P, i]),
+    "dsmc_sim_threads": (i, [P]),
     "dsmc_sim_state_sized": (i, [P, POINTER(dsmc_state), z]),
     "dsmc_sim_work_sized": (i, [P, POINTER(dsmc_work), z]),
     "dsmc_sim_moments": (i, [P, pd, z, pd]),
@@ -229,7 +231,7 @@ _PROTOTYPES = {
 }
 # Functions that a newer libdsmc has and an older one of the same major
 # version lacks: bound if present (see has() and need()).
-_OPTIONAL = {"dsmc_sim_scaled_velocities", "dsmc_scene_format", "dsmc_scene_kernel_info_sized",
+_OPTIONAL = {"dsmc_sim_set_threads", "dsmc_sim_threads", "dsmc_sim_scaled_velocities", "dsmc_scene_format", "dsmc_scene_kernel_info_sized",
              "dsmc_sim_kernel_info_sized", "dsmc_sim_snapshot", "dsmc_sim_restore",
              "dsmc_sim_run_with", "dsmc_run_resume", "dsmc_sim_run_cost_sized",
              "dsmc_run_cost_format", "dsmc_log_format", "dsmc_sim_velocities_internal",

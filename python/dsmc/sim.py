@@ -193,6 +193,19 @@ class Sim(Handle):
                    _number(per_particle, "per_particle"))
         return self.state
 
+    @property
+    def threads(self):
+        """The threads that run the sim (the scene's system.threads, or set)."""
+        return _capi.need("dsmc_sim_threads")(self._handle())
+
+    @threads.setter
+    def threads(self, count):
+        """Runs the sim on `count` threads (0: every core); the output is the
+        same bytes for any count."""
+        if isinstance(count, bool) or not isinstance(count, int):
+            raise TypeError("threads must be an integer, not %r" % (count,))
+        self._call("set_threads", _capi.need("dsmc_sim_set_threads"), count)
+
     def run(self, outdir=None, progress=None, force=False):
         """Runs the scene's [run] and [observe] sections (dsmc_sim_run_with).
 

@@ -103,3 +103,24 @@ class Snapshots(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Threads(unittest.TestCase):
+    @unittest.skipUnless(_capi.has("dsmc_sim_set_threads"), "libdsmc has no dsmc_sim_set_threads")
+    def test_threads_change_nothing_computed(self):
+        scene = {"system": {"dim": 3, "particles": 4000, "seed": 3},
+                 "kernel hard": {"alpha": 0.8}}
+        got = []
+        for t in (1, 2, 3):
+            with dsmc.Sim(scene) as sim:
+                sim.threads = t
+                self.assertEqual(sim.threads, t)
+                sim.step_collisions(3)
+                got.append((sim.velocities().tobytes(), sim.moments([2, 4]).tobytes()))
+        self.assertEqual(got[0], got[1])
+        self.assertEqual(got[0], got[2])
+        with dsmc.Sim(scene) as sim:
+            with self.assertRaises(dsmc.InvalidArgument):
+                sim.threads = -1
+            with self.assertRaises(TypeError):
+                sim.threads = 1.5
