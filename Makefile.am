@@ -26,7 +26,8 @@ SCENE_SOURCES = libdsmc/scene/scene.h libdsmc/scene/scene.c libdsmc/scene/scene-
 FLOWS_SOURCES = libdsmc/flows/flows.h libdsmc/flows/lazy-forcing.h libdsmc/flows/lazy-forcing.c \
 	libdsmc/flows/lazy-deviates.c libdsmc/flows/lazy-flow.c libdsmc/flows/source-flow.c \
 	libdsmc/flows/scale-flow.c
-COLLIDE_SOURCES = libdsmc/collide/collide-block.h libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h \
+COLLIDE_SOURCES = libdsmc/collide/collide-block.h libdsmc/collide/collide-chunk.h \
+	libdsmc/collide/collide-uniform.c libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h \
 	libdsmc/collide/collide.c \
 	libdsmc/collide/pairsel.h libdsmc/collide/pairsel.c \
 	libdsmc/collide/pairsel-speedclass.h libdsmc/collide/pairsel-speedclass.c \
@@ -199,6 +200,7 @@ INTERNAL_LDADD = libdsmc/libdsmc-internal.la $(INTERNAL_LIBS)
 tests_test_pairsel_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_merge_LDADD = $(INTERNAL_LDADD)
 tests_test_stall_LDADD = $(INTERNAL_LDADD)
+tests_test_parallel_LDADD = $(INTERNAL_LDADD)
 tests_test_scene_keys_LDADD = $(INTERNAL_LDADD)
 tests_test_plugin_share_LDADD = $(INTERNAL_LDADD)
 tests_test_scene_keys_CPPFLAGS = $(AM_CPPFLAGS) -DDSMC_DOC_DIR='"$(abs_top_srcdir)/doc"'
@@ -284,6 +286,7 @@ endif
 # ---- benchmarks (make bench; not part of check) ----
 EXTRA_PROGRAMS = examples/benchmarks/cauchy-quantiles tests/bench/bench-forced \
 	tests/bench/bench-kernels tests/bench/bench-pairsel tests/bench/bench-roofline \
+	tests/bench/bench-threads \
 	examples/weights/tail-cost examples/weights/reduction-step
 examples_benchmarks_cauchy_quantiles_SOURCES = examples/benchmarks/cauchy-quantiles.c
 examples_weights_tail_cost_SOURCES = examples/weights/tail-cost.c
@@ -295,6 +298,8 @@ tests_bench_bench_pairsel_SOURCES = tests/bench/bench-pairsel.c
 # the library's own allocator (its symbols are not exported), for the same pages
 tests_bench_bench_roofline_SOURCES = tests/bench/bench-roofline.c
 tests_bench_bench_roofline_LDADD = $(INTERNAL_LDADD)
+tests_bench_bench_threads_SOURCES = tests/bench/bench-threads.c
+tests_bench_bench_threads_LDADD = $(INTERNAL_LDADD)
 bench: tests/bench/bench-kernels$(EXEEXT) tests/bench/bench-roofline$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES += $(EXTRA_PROGRAMS) python/dsmc/_config.py

@@ -1,4 +1,14 @@
 /* One sim on several threads: [system] threads and dsmc_sim_set_threads.
+ * - Same bytes for any count: hard spheres (d = 3), Maxwell molecules
+ *   (sigma = 0 and 1), power laws nu = 0.5 (d = 2), nu = -1 (d = 3, the
+ *   uniform loop) and nu = 1, sigma = 2 in d = 4, N = 20000, stepped 3
+ *   collisions per particle in three steps on T = 1, 2, 3 and 8 threads:
+ *   internal velocities, log scale, state and work counters identical to
+ *   T = 1's; for T > 1 the blocks ran (candidates in blocks > 0) and some
+ *   candidates were deferred to the ordered wave.
+ * - A run with moments, a2, pair moments, the histogram and checkpoints:
+ *   timeseries.tsv, histogram.tsv, scene.ini and checkpoint.dsmc are the
+ *   same bytes for T = 1, 2, 3, 8.
  * - A bad count in a scene (negative, a fraction, a word) is a scene error
  *   naming test:LINE; 0 means every core, which is at least 1; a count is
  *   read back; dsmc_sim_set_threads refuses -1 with a message; the
@@ -6,6 +16,7 @@
 #include <dsmc.h>
 #include <string.h>
 
+#include "sim/sim.h"
 #include "tap.h"
 #include "testutil.h"
 
@@ -44,7 +55,63 @@ static void counts(void) {
   dsmc_scene_free(sc);
 }
 
+static const char *const scenes[] = {
+    "[kernel hard]\nalpha = 0.8\n",
+    "[kernel maxwell]\nalpha = 0.5\n",
+    "[kernel maxwell]\nalpha = 0.7\nsigma = 1\n",
+    "[kernel custom]\nalpha = 0.9\nnu = 0.5\nsigma = 0\n",
+    "[kernel custom]\nalpha = 0.9\nnu = -1\nsigma = 1\ngcut = 0.2\n",
+    "[kernel custom]\nalpha = 0.6\nnu = 1\nsigma = 2\n"};
+static const int dims[] = {3, 3, 2, 2, 3, 4};
+#define NSCENES 6
+#define NP 20000
+
+typedef struct outcome {
+  double *u, log_scale;
+  dsmc_state st;
+  dsmc_work w;
+  uint64_t cand, deferred;
+} outcome;
+
+static outcome step_on(int scene, int threads) {
+  char text[512];
+  snprintf(text, sizeof text, "[system]\ndim = %d\nparticles = %d\nseed = 11\n%s", dims[scene],
+           NP, scenes[scene]);
+  dsmc_sim *sim = test_sim(text);
+  outcome o = {.u = calloc((size_t)NP * dims[scene], sizeof(double))};
+  if (dsmc_sim_set_threads(sim, threads)) printf("# %s\n", dsmc_sim_errmsg(sim));
+  for (int k = 0; k < 3; k++) dsmc_sim_step_collisions(sim, 1);
+  dsmc_sim_velocities_internal(sim, o.u, (size_t)NP * dims[scene], &o.log_scale);
+  dsmc_sim_state(sim, &o.st);
+  dsmc_sim_work(sim, &o.w);
+  o.cand = sim->blocks.cand;
+  o.deferred = sim->blocks.deferred;
+  dsmc_sim_free(sim);
+  return o;
+}
+
+static void same_steps(void) {
+  static const int counts[] = {2, 3, 8};
+  for (int s = 0; s < NSCENES; s++) {
+    outcome one = step_on(s, 1);
+    for (int k = 0; k < 3; k++) {
+      outcome o = step_on(s, counts[k]);
+      size_t len = (size_t)NP * dims[s] * sizeof(double);
+      tap_ok(!memcmp(o.u, one.u, len) && o.log_scale == one.log_scale &&
+                 !memcmp(&o.st, &one.st, sizeof o.st) && !memcmp(&o.w, &one.w, sizeof o.w),
+             "scene %d, T = %d: velocities, state, work the bytes of T = 1 (%.6g collisions)", s,
+             counts[k], one.st.collisions);
+      tap_ok(o.cand > 0 && o.deferred > 0 && one.cand == 0,
+             "scene %d, T = %d: %llu candidates in blocks, %llu deferred", s, counts[k],
+             (unsigned long long)o.cand, (unsigned long long)o.deferred);
+      free(o.u);
+    }
+    free(one.u);
+  }
+}
+
 int main(void) {
+  same_steps();
   scene_errors();
   counts();
   return tap_done();

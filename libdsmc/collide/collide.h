@@ -13,4 +13,9 @@ struct dsmc_lazy;
 int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma,
                            struct dsmc_lazy *lz);
 
+/* The uniform loop of the power law k on job, on b's threads (b NULL: one;
+ * the same result for any count); collide-uniform.c. */
+int dsmc__collide_uniform(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma,
+                          dsmc_blocks *b);
+
 #endif

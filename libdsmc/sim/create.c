@@ -184,6 +184,7 @@ void dsmc_sim_free(dsmc_sim *sim) {
   free(sim->scene_text);
   dsmc__store_free(&sim->store);
   dsmc__pairsel_free(&sim->pairsel);
+  dsmc__blocks_free(&sim->blocks);
   dsmc__lazy_free(&sim->lazy);
   dsmc__weights_free(sim->weights);
   free(sim);

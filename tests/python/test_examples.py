@@ -33,14 +33,15 @@ class Examples(unittest.TestCase):
     def test_demo_fc(self):
         with tempfile.TemporaryDirectory() as out:
             r = run_example("demo_fc.py", "-o", out, "system.particles=2000",
-                            "run.collisions=6", "observe.hist_from=2")
+                            "run.collisions=6", "observe.hist_from=2", "observe.hist_min=0.001")
             self.assertEqual(r.returncode, 0, r.stderr)
             self.assertTrue(is_png(os.path.join(out, "demo-fc.png")))
             with open(os.path.join(out, "demo-fc.tsv")) as f:
                 rows = list(csv.DictReader(f, delimiter="\t"))
-            # ceil(log10(hist_max / hist_min) hist_bins) bins, 0.01 .. 20
-            self.assertEqual(len(rows), math.ceil(math.log10(20 / 0.01) * 25))
-            # 5 snapshots (collisions 2..6) of 2000 particles, all inside [0.01, 20)
+            # ceil(log10(hist_max / hist_min) hist_bins) bins, 0.001 .. 20
+            self.assertEqual(len(rows), math.ceil(math.log10(20 / 0.001) * 25))
+            # 5 snapshots (collisions 2..6) of 2000 particles, all inside [0.001, 20): in
+            # d = 2, P(c < 0.001) = 1e-6 per sample (at 0.01 it is 1e-4, about one in 1e4)
             self.assertEqual(sum(float(r["count"]) for r in rows), 5 * 2000)
 
     def test_demo_fc_reports_a_bad_override(self):
