@@ -15,14 +15,13 @@ typedef struct dsmc_blocks {
   uint8_t *flags;
   uint64_t *kick_base;
   size_t cap, dim;   /* candidates and d the arrays hold */
-  uint16_t *owner;   /* per particle: the range that touches it, or DSMC_BLOCK_SHARED */
-  size_t owner_n;
+  uint16_t *stamps;  /* per thread, per particle: the stamp of the last block
+                      * that thread's range touched it in (its own row of n) */
+  size_t stamps_n, stamps_t;
   /* what the blocks did (the benchmark's conflict rate): candidates in
    * parallel blocks, of them deferred to the ordered pass, blocks */
   uint64_t cand, deferred, count;
 } dsmc_blocks;
-
-#define DSMC_BLOCK_SHARED 0xffffu
 
 /* Candidates per chunk: the unit of the streams and of a thread's share of
  * a block. */

@@ -56,6 +56,8 @@ typedef struct window {
   dsmc_cand_tally *t;
   uint64_t next_poll; /* the window's candidate at which the next poll is due */
   int stop, halt;
+  int d;              /* d, nu, sigma for the blocks of the loops not specialised */
+  double nu, sigma;
 } window;
 
 /* The poll of the host's flag and the stall cap before candidate c of the
@@ -150,19 +152,21 @@ void dsmc__blocks_free(dsmc_blocks *b) {
   free(b->old);
   free(b->flags);
   free(b->kick_base);
-  free(b->owner);
+  free(b->stamps);
   b->ci = b->cj = NULL;
   b->cu = b->gn2 = b->m2 = b->old = NULL;
   b->flags = NULL;
   b->kick_base = NULL;
-  b->owner = NULL;
-  b->cap = b->dim = b->owner_n = 0;
+  b->stamps = NULL;
+  b->cap = b->dim = b->stamps_n = b->stamps_t = 0;
 }
 
-/* Scratch for blocks of `cap` candidates in d, and n particles; -1 when
+/* Scratch for blocks of `cap` candidates in d, and n particles on
+ * b->threads threads; -1 when
  * memory is short (the window then runs on one thread: the same result). */
 static int blocks_reserve(dsmc_blocks *b, size_t cap, size_t d, size_t n) {
-  if (b->cap >= cap && b->dim >= d && b->owner_n >= n) return 0;
+  size_t T = (size_t)b->threads;
+  if (b->cap >= cap && b->dim >= d && b->stamps_n == n && b->stamps_t >= T) return 0;
   int threads = b->threads;
   uint64_t cand = b->cand, deferred = b->deferred, count = b->count;
   dsmc__blocks_free(b);
@@ -175,15 +179,16 @@ static int blocks_reserve(dsmc_blocks *b, size_t cap, size_t d, size_t n) {
   b->old = malloc(cap * 2 * d * sizeof *b->old);
   b->flags = malloc(cap);
   b->kick_base = malloc((cap / DSMC_CHUNK + 1) * sizeof *b->kick_base);
-  b->owner = malloc(n * sizeof *b->owner);
+  b->stamps = calloc(n * T, sizeof *b->stamps);
   if (!b->ci || !b->cj || !b->cu || !b->gn2 || !b->m2 || !b->old || !b->flags ||
-      !b->kick_base || !b->owner) {
+      !b->kick_base || !b->stamps) {
     dsmc__blocks_free(b);
     return -1;
   }
   b->cap = cap;
   b->dim = d;
-  b->owner_n = n;
+  b->stamps_n = n;
+  b->stamps_t = T;
   return 0;
 }
 
@@ -194,30 +199,20 @@ uint64_t dsmc__block_size(size_t n, int threads) {
   return per * DSMC_CHUNK * (uint64_t)threads;
 }
 
-static inline void owner_set(uint16_t *o, uint32_t i, uint16_t who) {
-  __atomic_store_n(&o[i], who, __ATOMIC_RELAXED);
-}
-static inline uint16_t owner_get(const uint16_t *o, uint32_t i) {
-  return __atomic_load_n(&o[i], __ATOMIC_RELAXED);
-}
-
-/* A block: candidates [first, first + nb) of the window, chunk-aligned. */
+/* A block: candidates [first, first + nb) of the window, chunk-aligned,
+ * and the stamp its ranges write (even; stamp + 1 marks a deferred
+ * candidate's own particle).  An old stamp equal to it by wrapping only
+ * makes a particle look shared: a deferral too many, never one too few. */
 typedef struct block {
   uint64_t first, nb;
+  uint16_t stamp;
 } block;
 
-/* The kick bases as dsmc__chunk_candidate reads them for block candidate
- * c, given as its place in its chunk: kick[0] is its chunk's. */
-static inline const uint64_t *kick_pair(const dsmc_blocks *b, uint64_t c) {
-  return b->kick_base + c / DSMC_CHUNK;
-}
-
 /* Thread `th`'s chunks [q_lo, q_hi) of the block: drawn, and their
- * particles marked as its own (the last writer wins; owner_check finds the
- * others). */
+ * particles stamped in its own row (no two threads write one row). */
 static inline DSMC_ALWAYS_INLINE_ void block_draw(window *w, dsmc_blocks *b, const block *bk,
                                                  const double nu, uint64_t q_lo, uint64_t q_hi,
-                                                 uint16_t th) {
+                                                 uint16_t *own) {
   for (uint64_t q = q_lo; q < q_hi; q++) {
     uint64_t c = q * DSMC_CHUNK, rest = bk->nb - c;
     unsigned len = rest < DSMC_CHUNK ? (unsigned)rest : DSMC_CHUNK;
@@ -225,43 +220,61 @@ static inline DSMC_ALWAYS_INLINE_ void block_draw(window *w, dsmc_blocks *b, con
     b->kick_base[q] = s.kick_base;
     dsmc__chunk_fill(&s, w->type, w->job->n, nu, len, b->ci + c, b->cj + c, b->cu + c);
     for (unsigned r = 0; r < len; r++) {
-      owner_set(b->owner, b->ci[c + r], th);
-      owner_set(b->owner, b->cj[c + r], th);
+      own[b->ci[c + r]] = bk->stamp;
+      own[b->cj[c + r]] = bk->stamp;
     }
   }
 }
 
-/* After every thread has marked: a particle of this range whose mark is
- * another range's is shared (so is then every particle two ranges touch). */
-static inline void block_check(dsmc_blocks *b, uint64_t a, uint64_t e, uint16_t th) {
-  for (uint64_t c = a; c < e; c++) {
-    if (owner_get(b->owner, b->ci[c]) != th) owner_set(b->owner, b->ci[c], DSMC_BLOCK_SHARED);
-    if (owner_get(b->owner, b->cj[c]) != th) owner_set(b->owner, b->cj[c], DSMC_BLOCK_SHARED);
-  }
+/* 1 when another thread's range touches particle i in this block (rows:
+ * the stamp rows of the nt threads; two threads: one look). */
+static inline DSMC_ALWAYS_INLINE_ int touched_elsewhere(const uint16_t *rows, size_t n,
+                                                       uint16_t stamp, uint32_t i, uint64_t th,
+                                                       uint64_t nt) {
+  if (nt == 2) return rows[(1 - th) * n + i] == stamp;
+  for (uint64_t t = 0; t < nt; t++)
+    if (t != th && rows[t * n + i] == stamp) return 1;
+  return 0;
 }
 
-/* The first wave of thread th: its candidates [a, e) in order; one that
- * touches a particle not its own is deferred, and its particles become
- * shared, so that every later candidate on them is deferred too. */
-static inline DSMC_ALWAYS_INLINE_ void block_first_wave(window *w, dsmc_blocks *b, const int d,
-                                                       const double nu, const double sigma,
-                                                       uint64_t a, uint64_t e, uint16_t th) {
+/* The first wave of thread th: its candidates [a, e) in order; one whose
+ * particle another range touches, or that a deferred candidate of this
+ * range touched, is deferred, and its particles that are this range's
+ * alone are marked (stamp + 1), so every later candidate on them is
+ * deferred too.  A particle two ranges touch is never re-marked, so each
+ * sees the other's stamp.  What each candidate reads is in locals. */
+static inline DSMC_ALWAYS_INLINE_ void block_first_wave(window *w, dsmc_blocks *b, const block *bk,
+                                                       const int d, const double nu,
+                                                       const double sigma, uint64_t a, uint64_t e,
+                                                       uint64_t th, uint64_t nt) {
   double *restrict v = w->job->v;
+  const double p = w->job->p, M = w->M, gcut2 = w->gcut2, vmax = w->t->vmax;
+  const gsl_rng_type *const type = w->type;
+  const uint32_t *const ci = b->ci, *const cj = b->cj;
+  const double *const cu = b->cu;
+  double *const gn2 = b->gn2, *const m2 = b->m2, *const old = b->old;
+  uint8_t *const flags = b->flags;
+  const uint64_t *const kick = b->kick_base;
+  const size_t n = b->stamps_n;
+  const uint16_t stamp = bk->stamp, *const rows = b->stamps;
+  uint16_t *const own = b->stamps + th * n;
   for (uint64_t c = a; c < e; c++) {
     if (c + DSMC_AHEAD < e) {
-      dsmc__prefetch_row(v + b->ci[c + DSMC_AHEAD] * (size_t)d, d);
-      dsmc__prefetch_row(v + b->cj[c + DSMC_AHEAD] * (size_t)d, d);
+      dsmc__prefetch_row(v + ci[c + DSMC_AHEAD] * (size_t)d, d);
+      dsmc__prefetch_row(v + cj[c + DSMC_AHEAD] * (size_t)d, d);
     }
-    uint32_t i = b->ci[c], j = b->cj[c];
-    if (owner_get(b->owner, i) != th || owner_get(b->owner, j) != th) {
-      b->flags[c] = DSMC_CAND_DEFERRED;
-      owner_set(b->owner, i, DSMC_BLOCK_SHARED);
-      owner_set(b->owner, j, DSMC_BLOCK_SHARED);
+    uint32_t i = ci[c], j = cj[c];
+    int si = touched_elsewhere(rows, n, stamp, i, th, nt);
+    int sj = touched_elsewhere(rows, n, stamp, j, th, nt);
+    if (si || sj || own[i] != stamp || own[j] != stamp) {
+      flags[c] = DSMC_CAND_DEFERRED;
+      if (!si) own[i] = (uint16_t)(stamp + 1);
+      if (!sj) own[j] = (uint16_t)(stamp + 1);
       continue;
     }
-    b->flags[c] = (uint8_t)dsmc__chunk_candidate(
-        v, d, nu, sigma, w->job->p, w->M, w->gcut2, w->t->vmax, w->type, i, j, b->cu[c],
-        kick_pair(b, c), c % DSMC_CHUNK, &b->gn2[c], &b->m2[c], b->old + c * 2 * (size_t)d);
+    flags[c] = (uint8_t)dsmc__chunk_candidate(v, d, nu, sigma, p, M, gcut2, vmax, type, i, j,
+                                              cu[c], kick + c / DSMC_CHUNK, c % DSMC_CHUNK,
+                                              &gn2[c], &m2[c], old + c * 2 * (size_t)d);
   }
 }
 
@@ -291,7 +304,7 @@ static inline DSMC_ALWAYS_INLINE_ uint64_t block_second_wave(window *w, dsmc_blo
     if (f & DSMC_CAND_DEFERRED) {
       b->deferred++;
       f = dsmc__chunk_candidate(job->v, d, nu, sigma, job->p, w->M, w->gcut2, w->t->vmax,
-                                w->type, b->ci[c], b->cj[c], b->cu[c], kick_pair(b, c),
+                                w->type, b->ci[c], b->cj[c], b->cu[c], b->kick_base + c / DSMC_CHUNK,
                                 c % DSMC_CHUNK, &b->gn2[c], &b->m2[c], NULL);
     }
     if (!(f & DSMC_CAND_ACCEPTED)) continue;
@@ -307,32 +320,71 @@ static inline DSMC_ALWAYS_INLINE_ uint64_t block_second_wave(window *w, dsmc_blo
   return bk->nb;
 }
 
+/* One thread's part of a block: draw and stamp its chunks, then, when all
+ * have, its first wave. */
+static inline DSMC_ALWAYS_INLINE_ void block_thread(window *w, dsmc_blocks *b, const block *bk,
+                                                   const int d, const double nu,
+                                                   const double sigma) {
+  uint64_t nt = 1, th = 0;
+#ifdef _OPENMP
+  nt = (uint64_t)omp_get_num_threads();
+  th = (uint64_t)omp_get_thread_num();
+#endif
+  uint64_t nq = (bk->nb + DSMC_CHUNK - 1) / DSMC_CHUNK, q_lo = nq * th / nt,
+           q_hi = nq * (th + 1) / nt;
+  uint64_t a = q_lo * DSMC_CHUNK, e = q_hi * DSMC_CHUNK < bk->nb ? q_hi * DSMC_CHUNK : bk->nb;
+  block_draw(w, b, bk, nu, q_lo, q_hi, b->stamps + th * b->stamps_n);
+#pragma omp barrier
+  block_first_wave(w, b, bk, d, nu, sigma, a, e, th, nt);
+}
+
+/* The parallel part of a block, one function per (d, nu, sigma) of the
+ * loop: OpenMP outlines a parallel region before inlining, so the region
+ * itself must see them as constants. */
+#define DSMC_BLOCK_FN_(NAME, D, NU, SIG)                                    \
+  static void NAME(window *w, dsmc_blocks *b, const block *bk) {            \
+    _Pragma("omp parallel num_threads(b->threads)")                         \
+    block_thread(w, b, bk, D, NU, SIG);                                     \
+  }
+DSMC_BLOCK_FN_(block_311, 3, 1.0, 1.0)
+DSMC_BLOCK_FN_(block_211, 2, 1.0, 1.0)
+DSMC_BLOCK_FN_(block_111, 1, 1.0, 1.0)
+DSMC_BLOCK_FN_(block_300, 3, 0.0, 0.0)
+DSMC_BLOCK_FN_(block_200, 2, 0.0, 0.0)
+DSMC_BLOCK_FN_(block_100, 1, 0.0, 0.0)
+DSMC_BLOCK_FN_(block_301, 3, 0.0, 1.0)
+DSMC_BLOCK_FN_(block_201, 2, 0.0, 1.0)
+DSMC_BLOCK_FN_(block_any, w->d, w->nu, w->sigma)
+#undef DSMC_BLOCK_FN_
+
+static inline DSMC_ALWAYS_INLINE_ void block_parallel(window *w, dsmc_blocks *b, const block *bk,
+                                                     const int d, const double nu,
+                                                     const double sigma) {
+  if (d == 3 && nu == 1 && sigma == 1) block_311(w, b, bk);
+  else if (d == 2 && nu == 1 && sigma == 1) block_211(w, b, bk);
+  else if (d == 1 && nu == 1 && sigma == 1) block_111(w, b, bk);
+  else if (d == 3 && nu == 0 && sigma == 0) block_300(w, b, bk);
+  else if (d == 2 && nu == 0 && sigma == 0) block_200(w, b, bk);
+  else if (d == 1 && nu == 0 && sigma == 0) block_100(w, b, bk);
+  else if (d == 3 && nu == 0 && sigma == 1) block_301(w, b, bk);
+  else if (d == 2 && nu == 0 && sigma == 1) block_201(w, b, bk);
+  else block_any(w, b, bk);
+}
+
 /* A window on b->threads threads, block after block; returns the
  * candidates used, or UINT64_MAX when the scratch cannot be had (nothing
  * done: the caller runs it on one thread). */
 static inline DSMC_ALWAYS_INLINE_ uint64_t window_parallel(window *w, dsmc_blocks *b, const int d,
                                                            const double nu, const double sigma) {
-  const int T = b->threads;
-  const uint64_t size = dsmc__block_size(w->job->n, T);
+  const uint64_t size = dsmc__block_size(w->job->n, b->threads);
   if (blocks_reserve(b, size, (size_t)d, w->job->n)) return UINT64_MAX;
+  w->d = d;
+  w->nu = nu;
+  w->sigma = sigma;
   for (uint64_t first = 0; first < w->K;) {
-    block bk = {first, w->K - first < size ? w->K - first : size};
-    uint64_t nq = (bk.nb + DSMC_CHUNK - 1) / DSMC_CHUNK;
-#pragma omp parallel num_threads(T)
-    {
-      uint64_t nt = 1, th = 0;
-#ifdef _OPENMP
-      nt = (uint64_t)omp_get_num_threads();
-      th = (uint64_t)omp_get_thread_num();
-#endif
-      uint64_t q_lo = nq * th / nt, q_hi = nq * (th + 1) / nt;
-      uint64_t a = q_lo * DSMC_CHUNK, e = q_hi * DSMC_CHUNK < bk.nb ? q_hi * DSMC_CHUNK : bk.nb;
-      block_draw(w, b, &bk, nu, q_lo, q_hi, (uint16_t)th);
-#pragma omp barrier
-      block_check(b, a, e, (uint16_t)th);
-#pragma omp barrier
-      block_first_wave(w, b, d, nu, sigma, a, e, (uint16_t)th);
-    }
+    block bk = {first, w->K - first < size ? w->K - first : size,
+                (uint16_t)(2 * b->count + 2)};
+    block_parallel(w, b, &bk, d, nu, sigma);
     b->count++;
     b->cand += bk.nb;
     uint64_t used = block_second_wave(w, b, &bk, d, nu, sigma);
