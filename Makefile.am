@@ -36,6 +36,7 @@ COLLIDE_SOURCES = libdsmc/collide/collide-block.h libdsmc/collide/collide-chunk.
 	libdsmc/collide/collide-cells.c
 SIM_SOURCES = libdsmc/sim/sim.h libdsmc/sim/create.c libdsmc/sim/step.c libdsmc/sim/batch.c \
 	libdsmc/sim/normalise.c libdsmc/sim/splitting.c libdsmc/sim/flows.c libdsmc/sim/observe.c \
+	libdsmc/sim/observe-pass.c \
 	libdsmc/sim/hist.c libdsmc/sim/velocities.c libdsmc/sim/model.c libdsmc/sim/monitor.c \
 	libdsmc/sim/snapshot.c libdsmc/sim/threads.c \
 	libdsmc/sim/weighted.h libdsmc/sim/weighted.c libdsmc/sim/weighted-step.c \

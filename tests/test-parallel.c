@@ -6,9 +6,10 @@
  *   internal velocities, log scale, state and work counters identical to
  *   T = 1's; for T > 1 the blocks ran (candidates in blocks > 0) and some
  *   candidates were deferred to the ordered wave.
- * - A run with moments, a2, pair moments, the histogram and checkpoints:
- *   timeseries.tsv, histogram.tsv, scene.ini and checkpoint.dsmc are the
- *   same bytes for T = 1, 2, 3, 8.
+ * - A run with moments, a2, pair moments (1e5 pairs: two drawn sets), the
+ *   histogram and checkpoints: timeseries.tsv, histogram.tsv, scene.ini and
+ *   a snapshot after it are the same bytes for T = 1, 2, 3, 8 (the
+ *   observation passes sum fixed blocks in a fixed order).
  * - A bad count in a scene (negative, a fraction, a word) is a scene error
  *   naming test:LINE; 0 means every core, which is at least 1; a count is
  *   read back; dsmc_sim_set_threads refuses -1 with a message; the
@@ -110,8 +111,58 @@ static void same_steps(void) {
   }
 }
 
+/* The bytes of a file (malloc'd, *len), or NULL. */
+static char *slurp(const char *path, size_t *len) {
+  FILE *f = fopen(path, "rb");
+  if (!f) return NULL;
+  char *buf = malloc(1 << 24);
+  *len = buf ? fread(buf, 1, 1 << 24, f) : 0;
+  fclose(f);
+  return buf;
+}
+
+static void same_runs(void) {
+  static const char *const files[] = {"timeseries.tsv", "histogram.tsv", "scene.ini",
+                                      "snapshot.dsmc"};
+  static const int counts[] = {1, 2, 3, 8};
+  char dir[4][64], path[4400];
+  for (int k = 0; k < 4; k++) {
+    snprintf(dir[k], sizeof dir[k], "test-parallel-run-%d-%d", counts[k], (int)getpid());
+    dsmc_sim *sim = test_sim("[system]\ndim = 3\nparticles = 20000\nseed = 8\n"
+                             "[kernel hard]\nalpha = 0.8\n[run]\ncollisions = 4\n"
+                             "checkpoint_every = 2\n[observe]\nevery = 1\na2 = yes\n"
+                             "moments = 1 3\npair_moments = 1 3\npairs = 100000\n"
+                             "histogram = yes\n");
+    dsmc_sim_set_threads(sim, counts[k]);
+    if (dsmc_sim_run(sim, dir[k], NULL, NULL)) printf("# %s\n", dsmc_sim_errmsg(sim));
+    snprintf(path, sizeof path, "%s/snapshot.dsmc", dir[k]);
+    if (dsmc_sim_snapshot(sim, path)) printf("# %s\n", dsmc_sim_errmsg(sim));
+    dsmc_sim_free(sim);
+  }
+  for (int f = 0; f < 4; f++) {
+    size_t len1 = 0, len = 0;
+    snprintf(path, sizeof path, "%s/%s", dir[0], files[f]);
+    char *one = slurp(path, &len1);
+    for (int k = 1; k < 4; k++) {
+      snprintf(path, sizeof path, "%s/%s", dir[k], files[f]);
+      char *other = slurp(path, &len);
+      tap_ok(one && other && len1 > 0 && len == len1 && !memcmp(one, other, len),
+             "a run on %d threads: %s the bytes of T = 1's (%zu bytes)", counts[k], files[f],
+             len1);
+      free(other);
+    }
+    free(one);
+  }
+  for (int k = 0; k < 4; k++) {
+    snprintf(path, sizeof path, "%s/snapshot.dsmc", dir[k]);
+    unlink(path);
+    test_rm_run(dir[k]);
+  }
+}
+
 int main(void) {
   same_steps();
+  same_runs();
   scene_errors();
   counts();
   return tap_done();

@@ -55,8 +55,6 @@ void dsmc_hist_free(dsmc_hist *h) {
   free(h);
 }
 
-void dsmc__hist_add(dsmc_hist *h, double c) { gsl_histogram_increment(h->h, c); } /* out of range: ignored */
-
 void dsmc__hist_snapshot(dsmc_hist *h, double n) {
   h->snapshots += 1;
   h->samples += n;

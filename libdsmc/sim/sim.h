@@ -7,6 +7,7 @@
 #include "flows/flows.h"
 #include "core/store.h"
 #include "theory/theory.h"
+#include <gsl/gsl_histogram.h>
 #include <signal.h>
 
 typedef struct dsmc_forcing_inst {
@@ -136,7 +137,14 @@ void dsmc__flows_sync(dsmc_sim *sim);
 /* Moments <c^s[k]> into out (ns may be 0) and, if h, a histogram snapshot,
  * in one pass over the particles. */
 int dsmc__observe_pass(dsmc_sim *sim, const double *s, size_t ns, double *out, dsmc_hist *h);
-void dsmc__hist_add(dsmc_hist *h, double c);
+/* The pass itself on the sim's threads (observe-pass.c): sums of c^s[k]
+ * over the particles into out, counts into bins (NULL: none); the sums of
+ * g^s[k] and their squares over `pairs` pairs of the observation stream.
+ * The same bytes for any thread count; DSMC_ENOMEM when scratch is short. */
+int dsmc__observe_threads(dsmc_sim *sim, const double *s, size_t ns, double *out,
+                          gsl_histogram *bins);
+int dsmc__pair_sums_threads(dsmc_sim *sim, const double *s, size_t ns, size_t pairs, double *sum,
+                            double *sum2);
 void dsmc__hist_snapshot(dsmc_hist *h, double n);
 /* The accumulated counts (*bins of them), snapshots and samples, to read or
  * put back (the run's checkpoints). */
