@@ -11,6 +11,7 @@
 #include <signal.h>
 #include <stddef.h>
 #include <stdint.h>
+#include <stdio.h>
 
 #include "core/core.h"
 
@@ -29,8 +30,8 @@ typedef struct dsmc_wplan {
 } dsmc_wplan;
 
 /* Bytes one particle of the cap takes (velocities, weight, selection
- * tree, reduction scratch). */
-double dsmc__weights_bytes_per_particle(int d);
+ * tree, reduction scratch; the speed-biased trees for nu > 0). */
+double dsmc__weights_bytes_per_particle(int d, double nu);
 
 /* ---- weight-proportional selection (fenwick.c) ---- */
 typedef struct dsmc_fenwick {
@@ -87,6 +88,15 @@ void dsmc__wtarget_update(dsmc_wtarget *t, const dsmc_wstore *s);
 size_t dsmc__wtarget_split(const dsmc_wtarget *t, dsmc_wstore *s, size_t i, double inv_v0,
                            size_t room);
 
+/* ---- snapshots (wsave.c, whist.c) ---- */
+struct reader;
+/* The store (count, velocities, weights, sums, scale, bound) and the split
+ * targets; restore rebuilds the selection tree.  DSMC_EIO with a message
+ * naming path when the saved state does not fit the scene's arrays. */
+void dsmc__wstore_save(FILE *fp, const dsmc_wstore *s, const dsmc_wtarget *t);
+int dsmc__wstore_restore(struct reader *r, dsmc_wstore *s, dsmc_wtarget *t, char *err,
+                         const char *path);
+
 /* ---- the reduction (wmerge.c, wreduce.c) ---- */
 /* Replaces the m >= 3 particles idx[0..m-1] by two at idx[0], idx[1], each
  * of half the group's weight, at u +- x (u the group's mean velocity): mass,
@@ -113,6 +123,43 @@ void dsmc__wreduce_free(dsmc_wreduce *r);
 int dsmc__wreduce_run(dsmc_wreduce *r, dsmc_wstore *s, const dsmc_wplan *wp, gsl_rng *rng,
                       dsmc_wreduce_stats *stats, char *err);
 
+/* ---- speed-biased candidates for nu > 0 (wspeed.c) ---- */
+typedef struct dsmc_wspeed {
+  double nu, K;         /* g^nu <= K (s_i + s_j), s = |v|^nu */
+  double *s, *ws;       /* per particle: s_i and w_i s_i, as the trees hold them */
+  dsmc_fenwick st, wst; /* selection trees over s and w s */
+} dsmc_wspeed;
+int dsmc__wspeed_init(dsmc_wspeed *p, size_t alloc, double nu);
+void dsmc__wspeed_free(dsmc_wspeed *p);
+/* The trees from the particles as they are (at the start of a batch). */
+void dsmc__wspeed_build(dsmc_wspeed *p, const dsmc_wstore *s);
+/* Particle i after a change of its velocity or weight (is_new: appended
+ * since the build). */
+void dsmc__wspeed_refresh(dsmc_wspeed *p, const dsmc_wstore *s, size_t i, int is_new);
+/* A candidate (i, j); 0 when it is to be discarded (i = j). */
+int dsmc__wspeed_pick(const dsmc_wspeed *p, const dsmc_wstore *s, gsl_rng *rng, size_t *i,
+                      size_t *j);
+/* The candidate's acceptance, its g^nu given. */
+double dsmc__wspeed_accept(const dsmc_wspeed *p, const dsmc_wstore *s, size_t i, size_t j,
+                           double gnu);
+/* The candidate rate over beta_sigma. */
+double dsmc__wspeed_rate(const dsmc_wspeed *p, const dsmc_wstore *s);
+
+/* ---- the energy source's events (wsource.c) ---- */
+typedef struct dsmc_wsource {
+  double rate;     /* events per particle per unit internal time (this batch) */
+  double V;        /* the event speed: physical, or in units of v0 (relative) */
+  int relative;
+  gsl_rng *rng;    /* the forcing's stream */
+  /* since the batch began (its pass left the centre of mass at rest) */
+  double P[DSMC_MAX_DIM]; /* internal momentum the events added */
+  double de2;      /* sum w dv^2 the events added (internal) */
+  uint64_t events;
+} dsmc_wsource;
+/* One event at the store's state; *moved gets the particle it moved.
+ * DSMC_EINVAL (message in err) once the bulk's thermal speed reaches V. */
+int dsmc__wsource_event(dsmc_wsource *src, dsmc_wstore *s, size_t *moved, char *err);
+
 /* ---- the pair loop (wcollide.c) ---- */
 typedef struct dsmc_wjob {
   int d;
@@ -123,6 +170,9 @@ typedef struct dsmc_wjob {
   double unit;     /* N0 / W: one plain collision's count per unit transferred weight */
   size_t stop_at;  /* the batch ends when the count reaches this */
   gsl_rng *rng;
+  dsmc_wspeed *speed; /* nu > 0: the speed-biased candidates */
+  dsmc_wsource *source; /* the energy source's events (NULL: none) */
+  char *err;          /* the message of a failed event */
   const volatile sig_atomic_t *stop;
   /* out */
   double tau, ncoll, ncand, gn2w; /* gn2w: sum gamma (g.n)^2 */
@@ -140,5 +190,10 @@ void dsmc__whist_snapshot(dsmc_whist *x, const double *wbin, const double *nbin)
 /* Bin k: standard error of the mean weight per snapshot (batch means
  * over the snapshots) and the particles counted. */
 void dsmc__whist_bin(const dsmc_whist *x, size_t k, double *se, double *count);
+/* Its blocks and counts (x NULL: none yet); restore makes *out (NULL for
+ * none) for a histogram of `bins` bins: DSMC_EIO when the record does not
+ * fit, DSMC_ENOMEM. */
+void dsmc__whist_save(FILE *fp, const dsmc_whist *x);
+int dsmc__whist_restore(struct reader *r, size_t bins, dsmc_whist **out);
 
 #endif
