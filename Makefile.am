@@ -27,6 +27,7 @@ FLOWS_SOURCES = libdsmc/flows/flows.h libdsmc/flows/lazy-forcing.h libdsmc/flows
 	libdsmc/flows/lazy-deviates.c libdsmc/flows/lazy-flow.c libdsmc/flows/source-flow.c \
 	libdsmc/flows/scale-flow.c
 COLLIDE_SOURCES = libdsmc/collide/collide-block.h libdsmc/collide/collide-chunk.h \
+	libdsmc/collide/collide-window.h libdsmc/collide/collide-blocks.c \
 	libdsmc/collide/collide-uniform.c libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h \
 	libdsmc/collide/collide.c \
 	libdsmc/collide/pairsel.h libdsmc/collide/pairsel.c \
