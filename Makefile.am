@@ -308,7 +308,7 @@ endif
 # ---- benchmarks (make bench; not part of check) ----
 EXTRA_PROGRAMS = examples/benchmarks/cauchy-quantiles tests/bench/bench-forced \
 	tests/bench/bench-kernels tests/bench/bench-pairsel tests/bench/bench-roofline \
-	tests/bench/bench-threads \
+	tests/bench/bench-threads tests/bench/bench-shared-rows \
 	examples/weights/tail-cost examples/weights/reduction-step
 examples_benchmarks_cauchy_quantiles_SOURCES = examples/benchmarks/cauchy-quantiles.c
 examples_weights_tail_cost_SOURCES = examples/weights/tail-cost.c
@@ -322,6 +322,9 @@ tests_bench_bench_roofline_SOURCES = tests/bench/bench-roofline.c
 tests_bench_bench_roofline_LDADD = $(INTERNAL_LDADD)
 tests_bench_bench_threads_SOURCES = tests/bench/bench-threads.c
 tests_bench_bench_threads_LDADD = $(INTERNAL_LDADD)
+tests_bench_bench_shared_rows_SOURCES = tests/bench/bench-shared-rows.c
+tests_bench_bench_shared_rows_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
+tests_bench_bench_shared_rows_LDADD = $(OPENMP_CFLAGS)
 bench: tests/bench/bench-kernels$(EXEEXT) tests/bench/bench-roofline$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES += $(EXTRA_PROGRAMS) python/dsmc/_config.py

@@ -279,11 +279,6 @@ static uint64_t chunk_ordered(dsmc_window *w, dsmc_blocks *b, const block *bk, u
   dsmc_collide_job *job = w->job;
   const int d = w->d;
   uint64_t q = lo / DSMC_CHUNK;
-  for (uint64_t c = lo; c < hi; c++)
-    if (b->flags[c] & DSMC_CAND_DEFERRED) {
-      dsmc__prefetch_row(job->v + b->ci[c] * (size_t)d, d);
-      dsmc__prefetch_row(job->v + b->cj[c] * (size_t)d, d);
-    }
   for (uint64_t c = lo; c < hi; c++) {
     if (bk->first + c == w->next_poll && dsmc__window_poll(w, bk->first + c)) {
       w->t->gn2_sum += dsmc__chunk_sum(b->gn2 + lo, (unsigned)(c - lo));
@@ -311,12 +306,28 @@ static uint64_t chunk_ordered(dsmc_window *w, dsmc_blocks *b, const block *bk, u
   return hi;
 }
 
+/* Chunks fetched ahead by the ordered pass: the rows of their deferred
+ * candidates are in cache when it reaches them. */
+enum { ORDERED_AHEAD = 3 };
+
+static void prefetch_deferred(dsmc_window *w, const dsmc_blocks *b, const block *bk, uint64_t q) {
+  if (!b->chunk[q].ndef) return;
+  const uint64_t lo = q * DSMC_CHUNK, hi = lo + chunk_len(bk, q);
+  for (uint64_t c = lo; c < hi; c++)
+    if (b->flags[c] & DSMC_CAND_DEFERRED) {
+      dsmc__prefetch_row(w->job->v + b->ci[c] * (size_t)w->d, w->d);
+      dsmc__prefetch_row(w->job->v + b->cj[c] * (size_t)w->d, w->d);
+    }
+}
+
 /* The ordered pass: a chunk with nothing deferred, no broken bound, no
  * poll and room in the budget is booked from its tally; any other is
  * walked.  Returns the candidates used (nb when the window goes on). */
 static uint64_t block_ordered(dsmc_window *w, dsmc_blocks *b, const block *bk) {
   const uint64_t nq = (bk->nb + DSMC_CHUNK - 1) / DSMC_CHUNK;
+  for (uint64_t q = 0; q < nq && q < ORDERED_AHEAD; q++) prefetch_deferred(w, b, bk, q);
   for (uint64_t q = 0; q < nq; q++) {
+    if (q + ORDERED_AHEAD < nq) prefetch_deferred(w, b, bk, q + ORDERED_AHEAD);
     const dsmc_chunk_tally *ct = &b->chunk[q];
     const uint64_t lo = q * DSMC_CHUNK, hi = lo + chunk_len(bk, q);
     const int poll_in = w->next_poll < bk->first + hi;

@@ -64,14 +64,17 @@ static inline DSMC_ALWAYS_INLINE_ uint64_t dsmc__splitmix64(uint64_t *x) {
   return z ^ (z >> 31);
 }
 
-/* The kick generator of candidate r of a chunk: words 4r .. 4r + 3 of the
- * SplitMix64 sequence from the chunk's base, so no two candidates share one
- * (four plain words, which stay in registers). */
+/* The kick generator of candidate r of a chunk: two SplitMix64 words at
+ * its place (words 2r, 2r + 1 from the chunk's base), so no two candidates
+ * share one.  They fill the xoshiro256++ state as (a, b, a ^ K1, b ^ K2):
+ * its first output, rotl(a + (b ^ K2), 23) + a, is for each a a bijection
+ * of b, so uniform over independent SplitMix words; two words where four
+ * were drawn halve the cost that the kick adds to a Maxwell candidate. */
 static inline DSMC_ALWAYS_INLINE_ dsmc_xoshiro_state dsmc__kick_state(uint64_t kick_base,
                                                                      uint64_t r) {
-  uint64_t x = kick_base + r * 4 * 0x9e3779b97f4a7c15ULL;
-  uint64_t a = dsmc__splitmix64(&x), b = dsmc__splitmix64(&x), c = dsmc__splitmix64(&x);
-  return (dsmc_xoshiro_state){{a, b, c, dsmc__splitmix64(&x)}};
+  uint64_t x = kick_base + r * 2 * 0x9e3779b97f4a7c15ULL;
+  uint64_t a = dsmc__splitmix64(&x), b = dsmc__splitmix64(&x);
+  return (dsmc_xoshiro_state){{a, b, a ^ 0x6a09e667f3bcc908ULL, b ^ 0xbb67ae8584caa73bULL}};
 }
 
 /* Thinning with the candidate's own uniform u against the bound Mc (the

@@ -58,42 +58,47 @@ static int run(int argc, char **argv) {
   return st ? 1 : 0;
 }
 
-/* The schedule of collide-uniform.c on uniform random pairs: T ranges of a
- * block's chunks, a particle touched from two ranges shared, a candidate
- * on a shared particle deferred and its particles shared from then on. */
+/* The schedule of collide-blocks.c on uniform random pairs: the ranges of
+ * dsmc__block_range; a candidate of range th > 0 on a particle an earlier
+ * range touches, or a deferred candidate of its own range touched, is
+ * deferred and marks both its particles.  mark[p]: the last block and
+ * range (block * T + th + 1) that touched p, or that p is marked for
+ * range th (owner[p] == th + 1, same block). */
 static int schedule(size_t n, int T, int blocks) {
   gsl_rng *r = dsmc_rng_stream(7, 0);
-  uint64_t B = dsmc__block_size(n, T), deferred = 0, total = 0;
+  uint64_t B = dsmc__block_size(n, T), deferred = 0, total = 0, nq = B / DSMC_CHUNK;
   uint32_t *ci = malloc(B * sizeof *ci), *cj = malloc(B * sizeof *cj);
-  int *owner = malloc(n * sizeof *owner);
-  if (!r || !ci || !cj || !owner) return 1;
-  uint64_t nq = B / DSMC_CHUNK;
+  uint64_t *seen = calloc(n, sizeof *seen); /* block + 1 in which an earlier range touched p */
+  uint64_t *own = calloc(n, sizeof *own);   /* (block + 1) * T + th: p marked in range th */
+  if (!r || !ci || !cj || !seen || !own) return 1;
   for (int b = 0; b < blocks; b++) {
     for (uint64_t c = 0; c < B; c++) {
       size_t i = dsmc_rng_index(r, n), j = dsmc_rng_index(r, n - 1);
       ci[c] = (uint32_t)i;
       cj[c] = (uint32_t)(j + (j >= i));
-      owner[ci[c]] = owner[cj[c]] = -2; /* untouched in this block */
     }
-    for (int th = 0; th < T; th++)
-      for (uint64_t c = nq * th / T * DSMC_CHUNK; c < nq * (th + 1) / T * DSMC_CHUNK; c++)
-        for (int s = 0; s < 2; s++) {
-          uint32_t p = s ? cj[c] : ci[c];
-          owner[p] = owner[p] == -2 || owner[p] == th ? th : -1;
-        }
-    for (int th = 0; th < T; th++)
-      for (uint64_t c = nq * th / T * DSMC_CHUNK; c < nq * (th + 1) / T * DSMC_CHUNK; c++)
-        if (owner[ci[c]] != th || owner[cj[c]] != th) {
+    for (int th = 0; th < T; th++) {
+      uint64_t lo, hi, tag = ((uint64_t)b + 1) * (uint64_t)T + (uint64_t)th;
+      dsmc__block_range(nq, (uint64_t)T, (uint64_t)th, &lo, &hi);
+      for (uint64_t c = lo * DSMC_CHUNK; c < hi * DSMC_CHUNK; c++) {
+        uint32_t i = ci[c], j = cj[c];
+        if (seen[i] == (uint64_t)b + 1 || seen[j] == (uint64_t)b + 1 || own[i] == tag ||
+            own[j] == tag) {
           deferred++;
-          owner[ci[c]] = owner[cj[c]] = -1;
+          own[i] = own[j] = tag;
         }
+      }
+      for (uint64_t c = lo * DSMC_CHUNK; c < hi * DSMC_CHUNK; c++) /* for the later ranges */
+        seen[ci[c]] = seen[cj[c]] = (uint64_t)b + 1;
+    }
     total += B;
   }
   printf("%.3g\t%d\t%llu\t%.4f\n", (double)n, T, (unsigned long long)B,
          (double)deferred / (double)total);
   free(ci);
   free(cj);
-  free(owner);
+  free(seen);
+  free(own);
   gsl_rng_free(r);
   return 0;
 }
