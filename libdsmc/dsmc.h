@@ -139,8 +139,11 @@ int dsmc_sim_step_collisions(dsmc_sim *sim, double per_particle);
 /* The threads that run the sim's collision loop and observation passes
  * ([system] threads of its scene; 0: every core the process may use).  The
  * output is the same bytes for any count; a count above the cores is
- * allowed.  DSMC_EINVAL for a negative count and, in a library built
- * without threads, for a count above 1 (the sim's message says which).
+ * allowed.  A count above 1 needs the counter-based numbers ([system]
+ * numbers = counter, which giving [system] threads selects).  DSMC_EINVAL
+ * for a negative count, for a count above 1 on a sim with sequential
+ * numbers and, in a library built without threads, for a count above 1
+ * (the sim's message says which).
  * The sim still belongs to one host thread at a time. */
 int dsmc_sim_set_threads(dsmc_sim *sim, int threads);
 /* The count in use (0 for NULL). */

@@ -13,7 +13,9 @@
  * - A bad count in a scene (negative, a fraction, a word) is a scene error
  *   naming test:LINE; 0 means every core, which is at least 1; a count is
  *   read back; dsmc_sim_set_threads refuses -1 with a message; the
- *   effective scene has no threads line (scene.ini does not depend on it). */
+ *   effective scene has no threads line (scene.ini does not depend on it)
+ *   and says numbers = counter, which threads selects; a sim on sequential
+ *   numbers refuses two threads and runs a different sample path. */
 #include <dsmc.h>
 #include <string.h>
 
@@ -51,9 +53,35 @@ static void counts(void) {
   dsmc_scene_load_string(sc, HEAD "threads = 2\n[kernel hard]\nalpha = 0.9\n", "test");
   st = dsmc_scene_validate(sc);
   if (!st) st = dsmc_scene_format(sc, &text);
-  tap_ok(!st && text && !strstr(text, "threads"), "the effective scene has no threads line");
+  tap_ok(!st && text && !strstr(text, "threads") && strstr(text, "numbers = counter"),
+         "the effective scene has no threads line, and numbers = counter");
   free(text);
   dsmc_scene_free(sc);
+  sim = test_sim(HEAD "[kernel hard]\nalpha = 0.9\n");
+  st = dsmc_sim_set_threads(sim, 2);
+  tap_ok(st == DSMC_EINVAL && strstr(dsmc_sim_errmsg(sim), "numbers = sequential") &&
+             dsmc_sim_threads(sim) == 1 && dsmc_sim_set_threads(sim, 1) == 0,
+         "sequential numbers: set_threads(2) refused, 1 kept (%s)", dsmc_sim_errmsg(sim));
+  dsmc_sim_free(sim);
+}
+
+/* The key selects the loop: the same seed on sequential and on counter
+ * numbers gives two different (equally exact) sample paths. */
+static void numbers_select_the_loop(void) {
+  double *u[2];
+  for (int k = 0; k < 2; k++) {
+    dsmc_sim *sim = test_sim(k ? HEAD "numbers = counter\n[kernel hard]\nalpha = 0.9\n"
+                               : HEAD "numbers = sequential\n[kernel hard]\nalpha = 0.9\n");
+    u[k] = calloc(3 * 2000, sizeof(double));
+    double ls;
+    dsmc_sim_step_collisions(sim, 1);
+    dsmc_sim_velocities_internal(sim, u[k], 3 * 2000, &ls);
+    dsmc_sim_free(sim);
+  }
+  tap_ok(memcmp(u[0], u[1], 3 * 2000 * sizeof(double)) != 0,
+         "numbers = sequential and counter: different sample paths of one seed");
+  free(u[0]);
+  free(u[1]);
 }
 
 static const char *const scenes[] = {
@@ -76,7 +104,8 @@ typedef struct outcome {
 
 static outcome step_on(int scene, int threads) {
   char text[512];
-  snprintf(text, sizeof text, "[system]\ndim = %d\nparticles = %d\nseed = 11\n%s", dims[scene],
+  snprintf(text, sizeof text, "[system]\ndim = %d\nparticles = %d\nseed = 11\nnumbers = counter\n%s",
+           dims[scene],
            NP, scenes[scene]);
   dsmc_sim *sim = test_sim(text);
   outcome o = {.u = calloc((size_t)NP * dims[scene], sizeof(double))};
@@ -128,7 +157,7 @@ static void same_runs(void) {
   char dir[4][64], path[4400];
   for (int k = 0; k < 4; k++) {
     snprintf(dir[k], sizeof dir[k], "test-parallel-run-%d-%d", counts[k], (int)getpid());
-    dsmc_sim *sim = test_sim("[system]\ndim = 3\nparticles = 20000\nseed = 8\n"
+    dsmc_sim *sim = test_sim("[system]\ndim = 3\nparticles = 20000\nseed = 8\nnumbers = counter\n"
                              "[kernel hard]\nalpha = 0.8\n[run]\ncollisions = 4\n"
                              "checkpoint_every = 2\n[observe]\nevery = 1\na2 = yes\n"
                              "moments = 1 3\npair_moments = 1 3\npairs = 100000\n"
@@ -165,5 +194,6 @@ int main(void) {
   same_runs();
   scene_errors();
   counts();
+  numbers_select_the_loop();
   return tap_done();
 }

@@ -83,7 +83,7 @@ static void check_round_trip(const char *name, const char *text, int by_collisio
 
 int main(void) {
   static const char *const free_keys[] = {
-      "[system]\ndim = 2\nparticles = 300\nseed = 1\nstream = 0\ninit = maxwell\n",
+      "[system]\ndim = 2\nparticles = 300\nseed = 1\nstream = 0\nnumbers = sequential\ninit = maxwell\n",
       "[kernel hard]\nalpha = 0.8\n",
       "[run]\ncollisions = 3\nflows = exact\nforce = 0\ncheckpoint_every = 0\n"
       "cell_memory = 4000000000\n",
@@ -99,7 +99,7 @@ int main(void) {
   /* a plugin with parameters (custom: nu, sigma, gcut defaults), two
    * forcings in scene order, a physical dt and every observable */
   static const char *const forced_keys[] = {
-      "[system]\ndim = 3\nparticles = 200\nseed = 7\nstream = 0\ninit = shell\n",
+      "[system]\ndim = 3\nparticles = 200\nseed = 7\nstream = 0\nnumbers = sequential\ninit = shell\n",
       "[kernel custom]\nalpha = 0.3333333333333333\nnu = 0.5\nsigma = 1\n"
       "gcut = 0.05\n",
       "\n[forcing wn]\nD = 0.30000000000000004\n",

@@ -306,6 +306,39 @@ static uint64_t chunk_ordered(dsmc_window *w, dsmc_blocks *b, const block *bk, u
   return hi;
 }
 
+/* A chunk [lo, hi) in which only a deferred candidate can stop the window
+ * (no broken bound or poll in the first wave, room in the budget for every
+ * candidate): its deferred candidates run in order and the chunk is booked
+ * from its tally.  Returns hi, or the candidates used when a deferred
+ * collision breaks vmax. */
+static uint64_t chunk_deferred(dsmc_window *w, dsmc_blocks *b, const block *bk, uint64_t lo,
+                               uint64_t hi) {
+  dsmc_collide_job *job = w->job;
+  const int d = w->d;
+  const uint64_t q = lo / DSMC_CHUNK;
+  uint32_t acc = 0; /* accepted deferred candidates so far */
+  for (uint64_t c = lo; c < hi; c++) {
+    if (!(b->flags[c] & DSMC_CAND_DEFERRED)) continue;
+    b->deferred++;
+    int f = dsmc__chunk_candidate(job->v, d, w->nu, w->sigma, job->p, w->M, w->gcut2,
+                                  w->t->vmax, w->type, b->ci[c], b->cj[c], b->cu[c],
+                                  b->kick_base + q, c - lo, &b->gn2[c], &b->m2[c], NULL);
+    acc += (uint32_t)(f & DSMC_CAND_ACCEPTED);
+    if (!(f & DSMC_CAND_BROKE)) continue;
+    for (uint64_t e = lo; e < c; e++) /* the first wave's accepted before it */
+      acc += (b->flags[e] & (DSMC_CAND_DEFERRED | DSMC_CAND_ACCEPTED)) == DSMC_CAND_ACCEPTED;
+    w->t->ncoll += acc;
+    w->t->vmax = sqrt(b->m2[c]);
+    w->stop = 1;
+    w->t->gn2_sum += dsmc__chunk_sum(b->gn2 + lo, (unsigned)(c + 1 - lo));
+    block_undo(b, job->v, d, c + 1, bk->nb);
+    return c + 1;
+  }
+  w->t->ncoll += b->chunk[q].acc + acc;
+  w->t->gn2_sum += dsmc__chunk_sum(b->gn2 + lo, (unsigned)(hi - lo));
+  return hi;
+}
+
 /* Chunks fetched ahead by the ordered pass: the rows of their deferred
  * candidates are in cache when it reaches them. */
 enum { ORDERED_AHEAD = 3 };
@@ -321,8 +354,9 @@ static void prefetch_deferred(dsmc_window *w, const dsmc_blocks *b, const block 
 }
 
 /* The ordered pass: a chunk with nothing deferred, no broken bound, no
- * poll and room in the budget is booked from its tally; any other is
- * walked.  Returns the candidates used (nb when the window goes on). */
+ * poll and room in the budget is booked from its tally; one where only a
+ * deferred candidate can stop the window runs those; any other is walked
+ * candidate by candidate.  Returns the candidates used (nb when the window goes on). */
 static uint64_t block_ordered(dsmc_window *w, dsmc_blocks *b, const block *bk) {
   const uint64_t nq = (bk->nb + DSMC_CHUNK - 1) / DSMC_CHUNK;
   for (uint64_t q = 0; q < nq && q < ORDERED_AHEAD; q++) prefetch_deferred(w, b, bk, q);
@@ -336,7 +370,10 @@ static uint64_t block_ordered(dsmc_window *w, dsmc_blocks *b, const block *bk) {
       w->t->gn2_sum += ct->sum;
       continue;
     }
-    uint64_t used = chunk_ordered(w, b, bk, lo, hi);
+    const int no_stop_first = ct->broke < 0 && !poll_in &&
+                              w->t->ncoll + ct->acc + ct->ndef < w->job->max_coll;
+    uint64_t used = no_stop_first ? chunk_deferred(w, b, bk, lo, hi)
+                                  : chunk_ordered(w, b, bk, lo, hi);
     if (w->stop) return used;
   }
   return bk->nb;

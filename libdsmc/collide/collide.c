@@ -123,6 +123,90 @@ static inline DSMC_ALWAYS_INLINE_ void job_done(dsmc_collide_job *job, double ta
   job->vmax = t->vmax;
 }
 
+/* The uniform loop: the number of candidates in a window is Poisson, and a
+ * stopping candidate's time is drawn from its conditional law
+ * (dsmc__time_of_kth), so no exponential deviate is needed per candidate.
+ * nu, sigma are meant to be compile-time constants. */
+static inline DSMC_ALWAYS_INLINE_ int collide_uniform(dsmc_collide_job *job, const int d,
+                                                      const double nu, const double sigma,
+                                                      const double gcut, const double beta_sigma) {
+  gsl_rng *const shared = job->rng;
+  DSMC_RNG_LOCAL(r, shared);
+  double *restrict v = job->v;
+  const size_t n = job->n;
+  const double p = job->p, tau_max = job->tau_max;
+  const double gcut_v = gcut * job->v0, gcut2 = gcut_v * gcut_v; /* gcut: in units of v0 */
+  const uint64_t max_coll = job->max_coll;
+  double tau = job->tau; /* counters in locals: stores through job would alias v */
+  dsmc_cand_tally t = {.ncoll = job->ncoll, .gn2_sum = 0, .vmax = job->vmax};
+  uint64_t ncand = 0, over = 0;
+  uint32_t poll = DSMC_POLL_EVERY;
+  int halt = 0; /* DSMC_EINTERRUPTED or DSMC_ESTALLED (dsmc__cand_poll) */
+  size_t ring_i[DSMC_PREFETCH], ring_j[DSMC_PREFETCH];
+  unsigned slot = 0;
+  ring_fill(ring_i, ring_j, r, v, n, d);
+  while (tau < tau_max && t.ncoll < max_coll) {
+    double M = majorant(nu, t.vmax, gcut_v);
+    double rate = 0.5 * (double)n * beta_sigma * M; /* candidates per unit tau */
+    double remaining = tau_max - tau;
+    if (!(rate > 0)) { /* frozen gas (all v = 0): nothing can happen */
+      if (isinf(remaining)) {
+        dsmc__rng_give(shared, r);
+        return DSMC_ENUMERIC;
+      }
+      tau = tau_max;
+      break;
+    }
+    double w = 0.5 * (double)n / rate; /* about n/2 candidates, or the rest of the budget */
+    int last_window = 0, stop = 0;
+    if (w >= remaining) {
+      w = remaining;
+      last_window = 1;
+    }
+    dsmc__rng_give(shared, r);
+    uint64_t K = gsl_ran_poisson(shared, rate * w);
+    dsmc__rng_take(shared, r);
+    uint64_t k = 0;
+    while (k < K) {
+      if ((halt = dsmc__cand_due(job, &poll, ncand + k))) {
+        stop = 1;
+        break;
+      }
+      k++;
+      size_t i = ring_i[slot], j = ring_j[slot];
+      { /* a fresh pair takes its place (inline: behind a helper it costs more) */
+        size_t ni = dsmc_rng_index(r, n), nj = dsmc_rng_index(r, n - 1);
+        nj += (nj >= ni);
+        ring_i[slot] = ni;
+        ring_j[slot] = nj;
+        dsmc__prefetch_row(v + ni * (size_t)d, d);
+        dsmc__prefetch_row(v + nj * (size_t)d, d);
+        slot = (slot + 1) % DSMC_PREFETCH;
+      }
+      double *v1 = v + i * (size_t)d, *v2 = v + j * (size_t)d;
+      double g[DSMC_MAX_DIM], g2 = relative_velocity(v1, v2, d, g);
+      if (!accept_pair(r, nu, g2, M, gcut2, 0, &over)) continue;
+      double a2, b2;
+      if (dsmc__cand_collide(r, d, sigma, p, g, g2, v1, v2, &t, nu > 0, &a2, &b2)) stop = 1;
+      if (t.ncoll >= max_coll) stop = 1;
+      if (stop) break;
+    }
+    ncand += k;
+    if (stop) {
+      dsmc__rng_give(shared, r);
+      tau += dsmc__time_of_kth(shared, k, K, w);
+      dsmc__rng_take(shared, r);
+    } else {
+      tau += w;
+      if (last_window) tau = tau_max;
+    }
+    if (halt) break;
+  }
+  dsmc__rng_give(shared, r);
+  job_done(job, tau, &t, ncand);
+  return halt;
+}
+
 /* The lazy Brownian flow's thinning before the touch (nu != 0): a
  * candidate is first thinned against a bound B of its own rate from its
  * stale rows (dsmc__lazy_pair_bound; nu < 0: dsmc__lazy_pair_g_below);
@@ -368,10 +452,21 @@ static __attribute__((noinline)) int collide_lazy(dsmc_collide_job *job, const d
 
 int dsmc__collide_powerlaw(dsmc_collide_job *job, const dsmc_kernel_info *k, double beta_sigma,
                            dsmc_lazy *lz) {
+  const double nu = k->nu, sigma = k->sigma, gcut = k->gcut;
   if (job->n < 2) { /* no pair: the budget passes */
     job->tau += job->tau_max;
     return 0;
   }
   if (lz && lz->active) return collide_lazy(job, k, beta_sigma, lz);
-  return dsmc__collide_uniform(job, k, beta_sigma, NULL);
+#define DSMC_CASE_(D, NU, SIG) \
+  if (job->dim == D && nu == NU && sigma == SIG) \
+    return collide_uniform(job, D, NU, SIG, gcut, beta_sigma);
+  DSMC_CASE_(3, 1.0, 1.0) DSMC_CASE_(2, 1.0, 1.0) DSMC_CASE_(1, 1.0, 1.0)
+  DSMC_CASE_(3, 0.0, 0.0) DSMC_CASE_(2, 0.0, 0.0) DSMC_CASE_(1, 0.0, 0.0)
+  DSMC_CASE_(3, 0.0, 1.0) DSMC_CASE_(2, 0.0, 1.0)
+#undef DSMC_CASE_
+  if (job->dim == 1) return collide_uniform(job, 1, nu, 0.0, gcut, beta_sigma);
+  if (job->dim == 2) return collide_uniform(job, 2, nu, sigma, gcut, beta_sigma);
+  if (job->dim == 3) return collide_uniform(job, 3, nu, sigma, gcut, beta_sigma);
+  return collide_uniform(job, job->dim, nu, sigma, gcut, beta_sigma);
 }

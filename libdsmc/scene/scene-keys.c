@@ -38,8 +38,19 @@ const dsmc_key_spec dsmc__scene_keys[] = {
      NULL, "threads that run the sim (0: every core), default 1", "1", "integer 0..4096",
      "threads that run the sim's collisions and observations (0: every core the process may "
      "use); the output is the same bytes for any count, and a count above the cores is allowed "
-     "(run.tsv says so); not written to scene.ini, which depends only on what is computed",
+     "(run.tsv says so); not written to scene.ini, which depends only on what is computed; "
+     "giving it selects numbers = counter",
      1},
+    {"system", "numbers", DSMC_KEY_ENUM, 0, 0, 0, 0, "sequential|counter", DSMC_AS_INT,
+     AT(counter_numbers), NULL,
+     "how the uniform loop draws its random numbers: sequential (default, one stream) or "
+     "counter (per candidate, the same on any number of threads)",
+     "`sequential` (`counter` when `threads` is given)", "`sequential`, `counter`",
+     "`sequential`: the uniform loop draws every pair and kick from one stream in turn, the "
+     "fastest on one thread; `counter`: each candidate's numbers come from counter-based streams "
+     "by its index, so the output is the same bytes for any `threads` (it costs 13-37 % more "
+     "CPU on one thread: results.md, \"One sim on several threads\"); a sim with `sequential` "
+     "runs on one thread", 0},
     {"system", "init", DSMC_KEY_ENUM, DSMC_INIT_MAXWELL, 0, 0, 0, "maxwell|shell|cube",
      DSMC_AS_INT, AT(init_kind), NULL, "initial velocities: maxwell (default), shell, cube",
      "`maxwell`", "`maxwell`, `shell`, `cube`", "initial velocities", 0},

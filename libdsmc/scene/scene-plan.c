@@ -111,6 +111,9 @@ static int derive(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
 static int build_plan(const dsmc_scene *sc, dsmc_plan *pl, char *err) {
   int st = read_section(sc, "system", pl, err);
   if (st) return st;
+  /* threads promise the same output on any count: the counter-based numbers */
+  if (dsmc__scene_find(sc, "system", "threads") && !dsmc__scene_find(sc, "system", "numbers"))
+    pl->counter_numbers = 1;
   const dsmc_scene_plugin *k = dsmc__scene_nth_plugin(sc, "kernel", 0);
   if (!k)
     return dsmc__fail(err, DSMC_ESCENE,

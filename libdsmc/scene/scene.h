@@ -52,6 +52,7 @@ typedef struct dsmc_plan {
   uint64_t stream;    /* replica block of the random streams */
   int init_kind;      /* DSMC_INIT_* */
   int threads;        /* threads of the sim (0: every core) */
+  int counter_numbers; /* [system] numbers = counter: the uniform loop's numbers per candidate */
   double alpha;       /* the kernel section's restitution coefficient */
   /* [run] */
   int by_collisions;  /* run length unit: 1 collisions per particle, 0 time */

@@ -95,7 +95,9 @@ static int run_loop(dsmc_sim *sim, dsmc_collide_job *job, uint64_t max_coll, int
   *path = handled;
   if (!st && !handled) {
     job->max_cand = stall_cap(sim, 0, max_coll);
-    st = dsmc__collide_uniform(job, &sim->kinfo, sim->beta_sigma, &sim->blocks);
+    st = sim->counter_numbers
+             ? dsmc__collide_uniform(job, &sim->kinfo, sim->beta_sigma, &sim->blocks)
+             : dsmc__collide_powerlaw(job, &sim->kinfo, sim->beta_sigma, NULL);
   }
   return st;
 }

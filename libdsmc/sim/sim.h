@@ -49,6 +49,7 @@ struct dsmc_sim {
   gsl_rng *kernel_rng;
   dsmc_pairsel pairsel; /* the library loop's exact pair selection, kept across batches */
   dsmc_blocks blocks; /* the threads of the uniform loop and its block's scratch */
+  int counter_numbers; /* the uniform loop draws per candidate ([system] numbers) */
   /* forcings */
   dsmc_loaded_plugin *forcing_lp;
   dsmc_forcing_inst *forcings;

@@ -28,6 +28,12 @@ int dsmc_sim_set_threads(dsmc_sim *sim, int threads) {
                       "OpenMP), so it runs 1",
                       threads);
 #endif
+  if (t > 1 && !sim->counter_numbers)
+    return dsmc__fail(sim->err, DSMC_EINVAL,
+                      "threads = %d: this sim's uniform loop draws its numbers from one stream "
+                      "([system] numbers = sequential), which one thread must run; give [system] "
+                      "threads or numbers = counter in the scene",
+                      threads);
   sim->blocks.threads = t;
   return 0;
 }

@@ -218,7 +218,9 @@ class Sim(Handle):
     @threads.setter
     def threads(self, count):
         """Runs the sim on `count` threads (0: every core); the output is the
-        same bytes for any count."""
+        same bytes for any count.  Above 1 the scene must draw counter-based
+        numbers (system.numbers = counter, or system.threads given), else
+        InvalidArgument."""
         if isinstance(count, bool) or not isinstance(count, int):
             raise TypeError("threads must be an integer, not %r" % (count,))
         self._call("set_threads", _capi.need("dsmc_sim_set_threads"), count)

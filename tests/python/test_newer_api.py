@@ -108,7 +108,7 @@ if __name__ == "__main__":
 class Threads(unittest.TestCase):
     @unittest.skipUnless(_capi.has("dsmc_sim_set_threads"), "libdsmc has no dsmc_sim_set_threads")
     def test_threads_change_nothing_computed(self):
-        scene = {"system": {"dim": 3, "particles": 4000, "seed": 3},
+        scene = {"system": {"dim": 3, "particles": 4000, "seed": 3, "numbers": "counter"},
                  "kernel hard": {"alpha": 0.8}}
         got = []
         for t in (1, 2, 3):
@@ -124,3 +124,9 @@ class Threads(unittest.TestCase):
                 sim.threads = -1
             with self.assertRaises(TypeError):
                 sim.threads = 1.5
+        sequential = {"system": {"dim": 3, "particles": 4000, "seed": 3},
+                      "kernel hard": {"alpha": 0.8}}
+        with dsmc.Sim(sequential) as sim:
+            with self.assertRaises(dsmc.InvalidArgument):
+                sim.threads = 2
+            self.assertEqual(sim.threads, 1)
