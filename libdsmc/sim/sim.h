@@ -7,6 +7,7 @@
 #include "flows/flows.h"
 #include "core/store.h"
 #include "theory/theory.h"
+#include <gsl/gsl_histogram.h>
 #include <signal.h>
 
 typedef struct dsmc_forcing_inst {
@@ -47,6 +48,8 @@ struct dsmc_sim {
   double beta_sigma;  /* <|g_hat.n|^sigma> over the sphere, for the library's loop */
   gsl_rng *kernel_rng;
   dsmc_pairsel pairsel; /* the library loop's exact pair selection, kept across batches */
+  dsmc_blocks blocks; /* the threads of the uniform loop and its block's scratch */
+  int counter_numbers; /* the uniform loop draws per candidate ([system] numbers) */
   /* forcings */
   dsmc_loaded_plugin *forcing_lp;
   dsmc_forcing_inst *forcings;
@@ -82,6 +85,9 @@ struct dsmc_sim {
 const dsmc_plan *dsmc__sim_plan(const dsmc_sim *sim);
 /* The host's stop flag the steps look at (NULL: none). */
 void dsmc__sim_set_stop(dsmc_sim *sim, const volatile sig_atomic_t *stop);
+
+/* The cores this process may run on (threads.c; 1 without OpenMP). */
+int dsmc__cores(void);
 
 /* Collisions per particle per unit time at ln v0 (Maxwellian estimate; splitting.c). */
 double dsmc__collision_rate(const dsmc_sim *sim, double log_v0);
@@ -133,7 +139,14 @@ void dsmc__flows_sync(dsmc_sim *sim);
 /* Moments <c^s[k]> into out (ns may be 0) and, if h, a histogram snapshot,
  * in one pass over the particles. */
 int dsmc__observe_pass(dsmc_sim *sim, const double *s, size_t ns, double *out, dsmc_hist *h);
-void dsmc__hist_add(dsmc_hist *h, double c);
+/* The pass itself on the sim's threads (observe-pass.c): sums of c^s[k]
+ * over the particles into out, counts into bins (NULL: none); the sums of
+ * g^s[k] and their squares over `pairs` pairs of the observation stream.
+ * The same bytes for any thread count; DSMC_ENOMEM when scratch is short. */
+int dsmc__observe_threads(dsmc_sim *sim, const double *s, size_t ns, double *out,
+                          gsl_histogram *bins);
+int dsmc__pair_sums_threads(dsmc_sim *sim, const double *s, size_t ns, size_t pairs, double *sum,
+                            double *sum2);
 void dsmc__hist_snapshot(dsmc_hist *h, double n);
 /* The accumulated counts (*bins of them), snapshots and samples, to read or
  * put back (the run's checkpoints). */
