@@ -17,7 +17,7 @@ noinst_LTLIBRARIES = libdsmc/libdsmc-internal.la
 CORE_SOURCES = libdsmc/core/core.h libdsmc/core/errors.c libdsmc/core/rng.c \
 	libdsmc/core/bigalloc.h libdsmc/core/bigalloc.c libdsmc/core/binio.h \
 	libdsmc/core/store.h libdsmc/core/store.c libdsmc/core/logmath.c libdsmc/core/copy-out.c \
-	libdsmc/core/random.h libdsmc/core/random.c
+	libdsmc/core/random.h libdsmc/core/random.c libdsmc/core/philox.h
 PLUGIN_SOURCES = libdsmc/plugin/plugin.h libdsmc/plugin/loader.c
 SCENE_SOURCES = libdsmc/scene/scene.h libdsmc/scene/scene.c libdsmc/scene/scene-keys.c \
 	libdsmc/scene/scene-values.c libdsmc/scene/scene-hints.c libdsmc/scene/scene-plugins.c \
@@ -26,7 +26,9 @@ SCENE_SOURCES = libdsmc/scene/scene.h libdsmc/scene/scene.c libdsmc/scene/scene-
 FLOWS_SOURCES = libdsmc/flows/flows.h libdsmc/flows/lazy-forcing.h libdsmc/flows/lazy-forcing.c \
 	libdsmc/flows/lazy-deviates.c libdsmc/flows/lazy-flow.c libdsmc/flows/source-flow.c \
 	libdsmc/flows/scale-flow.c
-COLLIDE_SOURCES = libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h \
+COLLIDE_SOURCES = libdsmc/collide/collide-block.h libdsmc/collide/collide-chunk.h \
+	libdsmc/collide/collide-window.h libdsmc/collide/collide-blocks.c \
+	libdsmc/collide/collide-uniform.c libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h \
 	libdsmc/collide/collide.c \
 	libdsmc/collide/pairsel.h libdsmc/collide/pairsel.c \
 	libdsmc/collide/pairsel-speedclass.h libdsmc/collide/pairsel-speedclass.c \
@@ -36,8 +38,9 @@ COLLIDE_SOURCES = libdsmc/collide/collide.h libdsmc/collide/collide-candidate.h 
 	libdsmc/collide/collide-cells.c
 SIM_SOURCES = libdsmc/sim/sim.h libdsmc/sim/create.c libdsmc/sim/step.c libdsmc/sim/batch.c \
 	libdsmc/sim/normalise.c libdsmc/sim/splitting.c libdsmc/sim/flows.c libdsmc/sim/observe.c \
+	libdsmc/sim/observe-pass.c \
 	libdsmc/sim/hist.c libdsmc/sim/velocities.c libdsmc/sim/model.c libdsmc/sim/monitor.c \
-	libdsmc/sim/snapshot.c \
+	libdsmc/sim/snapshot.c libdsmc/sim/threads.c \
 	libdsmc/sim/weighted.h libdsmc/sim/weighted.c libdsmc/sim/weighted-step.c \
 	libdsmc/sim/weighted-observe.c
 WEIGHTS_SOURCES = libdsmc/weights/weights.h libdsmc/weights/fenwick.c \
@@ -56,8 +59,9 @@ THEORY_SOURCES = libdsmc/theory/theory.h libdsmc/theory/theory.c \
 libdsmc_libdsmc_internal_la_SOURCES = $(CORE_SOURCES) $(PLUGIN_SOURCES) $(SCENE_SOURCES) \
 	$(FLOWS_SOURCES) $(COLLIDE_SOURCES) $(WEIGHTS_SOURCES) $(SIM_SOURCES) $(RUN_SOURCES) \
 	$(THEORY_SOURCES)
-libdsmc_libdsmc_internal_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) -pthread
-INTERNAL_LIBS = $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) -lpthread -lm
+libdsmc_libdsmc_internal_la_CFLAGS = $(AM_CFLAGS) $(INIH_CFLAGS) $(ZLIB_CFLAGS) $(OPENMP_CFLAGS) \
+	-pthread
+INTERNAL_LIBS = $(GSL_LIBS) $(INIH_LIBS) $(ZLIB_LIBS) $(LTDL_LIBS) $(OPENMP_CFLAGS) -lpthread -lm
 libdsmc_libdsmc_internal_la_LIBADD = $(INTERNAL_LIBS)
 libdsmc_libdsmc_la_SOURCES =
 libdsmc_libdsmc_la_LIBADD = libdsmc/libdsmc-internal.la
@@ -186,8 +190,8 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
 	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
 	tests/test-pairsel tests/test-pairsel-save tests/test-pairsel-cost tests/test-stall \
-	tests/test-scene-keys \
-	tests/test-plugin-share tests/test-tiny-gas
+	tests/test-scene-keys tests/test-plugin-share tests/test-tiny-gas tests/test-philox \
+	tests/test-parallel
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \
 	tests/test-forcing-cauchy-1d tests/test-forcing-stability tests/test-forcing-source-tail \
@@ -208,6 +212,7 @@ tests_test_pairsel_save_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_merge_LDADD = $(INTERNAL_LDADD)
 tests_test_weights_speed_LDADD = $(INTERNAL_LDADD)
 tests_test_stall_LDADD = $(INTERNAL_LDADD)
+tests_test_parallel_LDADD = $(INTERNAL_LDADD)
 tests_test_tiny_gas_LDADD = $(INTERNAL_LDADD)
 tests_test_scene_keys_LDADD = $(INTERNAL_LDADD)
 tests_test_plugin_share_LDADD = $(INTERNAL_LDADD)
@@ -306,6 +311,7 @@ endif
 # ---- benchmarks (make bench; not part of check) ----
 EXTRA_PROGRAMS = examples/benchmarks/cauchy-quantiles tests/bench/bench-forced \
 	tests/bench/bench-kernels tests/bench/bench-pairsel tests/bench/bench-roofline \
+	tests/bench/bench-threads tests/bench/bench-shared-rows \
 	examples/weights/tail-cost examples/weights/reduction-step
 examples_benchmarks_cauchy_quantiles_SOURCES = examples/benchmarks/cauchy-quantiles.c
 examples_weights_tail_cost_SOURCES = examples/weights/tail-cost.c
@@ -317,6 +323,11 @@ tests_bench_bench_pairsel_SOURCES = tests/bench/bench-pairsel.c
 # the library's own allocator (its symbols are not exported), for the same pages
 tests_bench_bench_roofline_SOURCES = tests/bench/bench-roofline.c
 tests_bench_bench_roofline_LDADD = $(INTERNAL_LDADD)
+tests_bench_bench_threads_SOURCES = tests/bench/bench-threads.c
+tests_bench_bench_threads_LDADD = $(INTERNAL_LDADD)
+tests_bench_bench_shared_rows_SOURCES = tests/bench/bench-shared-rows.c
+tests_bench_bench_shared_rows_CFLAGS = $(AM_CFLAGS) $(OPENMP_CFLAGS)
+tests_bench_bench_shared_rows_LDADD = $(OPENMP_CFLAGS)
 bench: tests/bench/bench-kernels$(EXEEXT) tests/bench/bench-roofline$(EXEEXT) $(BUILTIN_PLUGINS)
 	DSMC_PLUGIN_PATH='$(abs_top_builddir)/plugins' ./tests/bench/bench-kernels$(EXEEXT)
 CLEANFILES += $(EXTRA_PROGRAMS) python/dsmc/_config.py

@@ -94,6 +94,9 @@ static int sim_create(const dsmc_scene *sc, dsmc_sim *sim) {
   if (dsmc__plan_copy(&sim->run_plan, pl)) return DSMC_ENOMEM;
   if ((st = dsmc_scene_format(sc, &sim->scene_text)))
     return dsmc__fail(sim->err, st, "cannot keep the scene's text for snapshots and run records");
+  sim->counter_numbers = pl->counter_numbers;
+  sim->blocks.threads = 1;
+  if ((st = dsmc_sim_set_threads(sim, pl->threads))) return st;
   sim->dt = pl->dt;
   sim->dt_collisions = pl->dt_collisions;
   if (dsmc__store_init(&sim->store, sim->d, sim->n))
@@ -183,6 +186,7 @@ void dsmc_sim_free(dsmc_sim *sim) {
   free(sim->scene_text);
   dsmc__store_free(&sim->store);
   dsmc__pairsel_free(&sim->pairsel);
+  dsmc__blocks_free(&sim->blocks);
   dsmc__lazy_free(&sim->lazy);
   dsmc__weights_free(sim->weights);
   free(sim);
