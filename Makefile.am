@@ -176,7 +176,7 @@ DSMC_TESTS = \
 	$(WEIGHTS_TESTS)
 WEIGHTS_TESTS = tests/test-weights-merge tests/test-weights-speed tests/test-weights-kac tests/test-weights-scene \
 	tests/test-weights-moments tests/test-weights-energy tests/test-weights-cauchy \
-	tests/test-weights-exponent tests/test-weights-source
+	tests/test-weights-exponent tests/test-weights-source tests/test-weights-source-hard
 THEORY_TESTS = tests/test-theory tests/test-theory-chi tests/test-theory-sonine \
 	tests/test-theory-cooling
 CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-spheres \

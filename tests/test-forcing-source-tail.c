@@ -12,18 +12,6 @@
 #include "test-forcing-util.h"
 #include "testutil.h"
 
-static double fit_slope(const dsmc_hist *h, double cmin, double cmax) {
-  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (size_t k = 0; k < dsmc_hist_bins(h); k++) {
-    double lo, hi, f, e, n;
-    dsmc_hist_bin(h, k, &lo, &hi, &f, &e, &n);
-    if (lo < cmin || hi > cmax || n < 10) continue;
-    double x = 0.5 * (log(lo) + log(hi)), y = log(f), w = n; /* var(ln f) = 1/n */
-    sw += w, sx += w * x, sy += w * y, sxx += w * x * x, sxy += w * x * y;
-  }
-  return (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
-}
-
 int main(void) {
   dsmc_sim *sim = test_sim("[system]\ndim = 1\nparticles = 20000\nseed = 13\n"
                            "[kernel maxwell]\nalpha = 0.5\n"
@@ -41,7 +29,7 @@ int main(void) {
       dsmc_sim_state(sim, &s);
       tf_push(&lv0, s.log_v0);
     }
-    tf_push(&slopes, fit_slope(h, 0.1, 3.2));
+    tf_push(&slopes, tf_hist_slope(h, 0.1, 3.2));
     dsmc_hist_free(h);
   }
   tap_ok(st == 0, "run (%s)", st ? dsmc_sim_errmsg(sim) : "ok");

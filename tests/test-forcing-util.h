@@ -1,6 +1,8 @@
-/* Helpers shared by the forcing tests: exact rates and batch-mean errors. */
+/* Helpers shared by the forcing tests: exact rates, batch-mean errors and
+ * the slope of ln f against ln c. */
 #ifndef DSMC_TEST_FORCING_UTIL_H
 #define DSMC_TEST_FORCING_UTIL_H
+#include <dsmc.h>
 #include <math.h>
 #include <stdlib.h>
 
@@ -43,6 +45,26 @@ static inline double tf_batch_err(const tf_series *s, int nb) {
     v += (bm - m) * (bm - m);
   }
   return sqrt(v / (nb - 1) / nb);
+}
+/* Mean and its standard error from the sample spread (independent samples). */
+static inline double tf_mean_se(const tf_series *s, double *se) {
+  double m = tf_mean(s), e = 0;
+  for (size_t k = 0; k < s->n; k++) e += (s->x[k] - m) * (s->x[k] - m);
+  *se = sqrt(e / (double)(s->n - 1) / (double)s->n);
+  return m;
+}
+/* Least-squares slope of ln f on ln c over the bins inside [cmin, cmax]
+ * with at least 10 particles, each weighted by its count (var ln f ~ 1/n). */
+static inline double tf_hist_slope(const dsmc_hist *h, double cmin, double cmax) {
+  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t k = 0; k < dsmc_hist_bins(h); k++) {
+    double lo, hi, f, e, n;
+    dsmc_hist_bin(h, k, &lo, &hi, &f, &e, &n);
+    if (lo < cmin || hi > cmax || n < 10) continue;
+    double x = 0.5 * (log(lo) + log(hi)), y = log(f), w = n;
+    sw += w, sx += w * x, sy += w * y, sxx += w * x * x, sxy += w * x * y;
+  }
+  return (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
 }
 static inline void tf_free(tf_series *s) {
   free(s->x);

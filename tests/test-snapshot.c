@@ -70,6 +70,10 @@ static const struct {
     {"weighted: energy source (events in the loop, its own stream), Maxwell d = 2",
      "[system]\ndim = 2\nparticles = 300\nseed = 13\n[kernel maxwell]\nalpha = 0.5\n"
      "[forcing source]\nrate = 0.01\nV = 20\n[run]\ndt = 0.1\n[weights]\nparticles = 600\n"},
+    {"weighted: energy source with pieces of 0.1 / N, hard disks",
+     "[system]\ndim = 2\nparticles = 300\nseed = 14\n[kernel hard]\nalpha = 0.5\n"
+     "[forcing source]\nrate = 0.01\nV = 20\n[run]\ndt = 0.1\n[weights]\nparticles = 600\n"
+     "source_piece = 0.1\n"},
 };
 #define FIRST_WEIGHTED 7
 

@@ -6,8 +6,8 @@
  *   energy_lost to rounding (1e-9 of the larger) after 30 collisions per
  *   particle, with splits and reductions running, for free cooling (no
  *   injection), the Gaussian thermostat, friction nf (theta = 1, the scale
- *   flow), white noise and the energy source (its events inside the loop),
- *   in d = 1, 2, 3 and for Maxwell, hard and soft
+ *   flow), white noise and the energy source (its events inside the loop,
+ *   whole jumps and pieces), in d = 1, 2, 3 and for Maxwell, hard and soft
  *   (nu = -0.5, gcut 0.1) kernels;
  * - the thermostat holds T at its start to rounding;
  * - the collisional loss rate: d<v^2>/dt|coll = -(lambda_2 / 2) <<g^2>> =
@@ -45,18 +45,6 @@ static void identity(const char *label, const char *body) {
     tap_ok(fabs(b.temperature / a.temperature - 1) < 1e-12, "%s: T held at %.15g (start %.15g)",
            label, b.temperature, a.temperature);
   dsmc_sim_free(sim);
-}
-
-/* The energy source with nu != 0 is refused in the weighted mode (its
- * cascade exponent comes out biased), in one line naming the forcing. */
-static void source_refused_for_hard(void) {
-  char msg[512];
-  int st = test_scene_error("[system]\ndim = 2\nparticles = 3000\n[kernel hard]\nalpha = 0.5\n"
-                            "[forcing source]\nrate = 1e-3\nV = 20\n[run]\ncollisions = 30\n"
-                            "dt = 0.1\n" W, msg, sizeof msg);
-  tap_ok(st == DSMC_ESCENE && strstr(msg, "energy source is served for Maxwell molecules") &&
-             strstr(msg, "nu = 1") && !strchr(msg, '\n'),
-         "source with hard disks in the weighted mode refused: %s", msg);
 }
 
 /* Free cooling of Maxwell molecules with unequal weights: E[<v^2>(t+T) |
@@ -115,7 +103,12 @@ int main(void) {
   identity("energy source, d = 2 Maxwell",
            "dim = 2\n[kernel maxwell]\nalpha = 0.5\n[forcing source]\nrate = 1e-3\nV = 20\n"
            "[run]\ncollisions = 30\ndt = 0.1\n");
-  source_refused_for_hard();
+  identity("energy source, d = 2 hard disks",
+           "dim = 2\n[kernel hard]\nalpha = 0.5\n[forcing source]\nrate = 1e-3\nV = 20\n"
+           "[run]\ncollisions = 30\ndt = 0.1\n");
+  identity("energy source, d = 3 hard spheres, pieces of 1 / N",
+           "dim = 3\n[kernel hard]\nalpha = 0.5\n[forcing source]\nrate = 1e-3\nV = 20\n"
+           "[run]\ncollisions = 30\ndt = 0.1\n[weights]\nsource_piece = 1\n");
   identity("energy source, d = 3 Maxwell",
            "dim = 3\n[kernel maxwell]\nalpha = 0.5\n[forcing source]\nrate = 1e-3\nV = 20\n"
            "[run]\ncollisions = 30\ndt = 0.1\n");

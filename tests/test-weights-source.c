@@ -1,6 +1,13 @@
 /* The energy source at infinity in the weighted mode, d = 1, Maxwell
  * molecules (alpha = 0.5), rate = 2e-4 per particle, V = 100 (physical),
- * N = 5000 at the start, split_to = 100 (V ~ 30 v0 in the steady state):
+ * N = 5000 at the start, split_to = 100 (V ~ 30 v0 in the steady state),
+ * source_piece = 1: events of at most one starting particle's weight, the
+ * plain gas's source law at N = 5000 (epsilon = V^2 / (N <v^2>) = 0.38).
+ * (At epsilon -> 0 the d = 1 cascade carries a modulation of period ln 4 in
+ * ln c from the factor q = 1/4 a fast particle keeps of its speed in a
+ * collision, which the plain gas shows too: at N = 5e5 its local exponent
+ * over octaves of c = 0.1-6.4 swings from 1.2 to 3.2.  Finite epsilon
+ * smears it; the power law of this window is that smeared one.)
  * - the energy identity physical <v^2>(t) - <v^2>(0) = energy_injected -
  *   energy_lost to 1e-9 of the larger, over 450 time units of events,
  *   splits and reductions;
@@ -21,31 +28,12 @@
 #define RATE 2e-4
 #define V 100.0
 
-static double fit_slope(const dsmc_hist *h, double cmin, double cmax) {
-  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
-  for (size_t k = 0; k < dsmc_hist_bins(h); k++) {
-    double lo, hi, f, e, n;
-    dsmc_hist_bin(h, k, &lo, &hi, &f, &e, &n);
-    if (lo < cmin || hi > cmax || n < 10) continue;
-    double x = 0.5 * (log(lo) + log(hi)), y = log(f), w = n; /* particles that landed */
-    sw += w, sx += w * x, sy += w * y, sxx += w * x * x, sxy += w * x * y;
-  }
-  return (sw * sxy - sx * sy) / (sw * sxx - sx * sx);
-}
-
-static double mean_se(const tf_series *s, double *se) {
-  double m = tf_mean(s), e = 0;
-  for (size_t k = 0; k < s->n; k++) e += pow(s->x[k] - m, 2);
-  *se = sqrt(e / (s->n - 1) / s->n);
-  return m;
-}
-
 int main(void) {
   dsmc_sim *sim = test_sim("[system]\ndim = 1\nparticles = 5000\nseed = 13\n"
                            "[kernel maxwell]\nalpha = 0.5\n"
                            "[forcing source]\nrate = 2e-4\nV = 100\n"
                            "[run]\nduration = 1\ndt = 0.1\n[weights]\ntail_from = 0.1\nsplit_to = 100\n"
-                           "merge_cell = 0.002\n");
+                           "merge_cell = 0.002\nsource_piece = 1\n");
   dsmc_state a, b;
   dsmc_sim_state(sim, &a);
   int st = dsmc_sim_step(sim, 50);
@@ -62,7 +50,7 @@ int main(void) {
       sum += s.temperature; /* <v^2> = d T, d = 1 */
     }
     tf_push(&v2, sum / 80);
-    tf_push(&slopes, fit_slope(h, 0.1, 3.2));
+    tf_push(&slopes, tf_hist_slope(h, 0.1, 3.2));
     dsmc_hist_free(h);
   }
   dsmc_sim_state(sim, &b);
@@ -80,11 +68,11 @@ int main(void) {
   dsmc_theory_maxwell mx;
   dsmc_theory_root root;
   int tst = dsmc_theory_maxwell_moments(1, 0, 0.5, &mx) || dsmc_theory_root_source(1, 0, 0.5, 0, &root);
-  double se, m = mean_se(&v2, &se), want = RATE * V * V / (RATE + mx.lambda2);
+  double se, m = tf_mean_se(&v2, &se), want = RATE * V * V / (RATE + mx.lambda2);
   tap_ok(!tst && fabs(m - want) < 4 * se,
          "steady <v^2> = %.4f +- %.4f, rate V^2 / (rate + lambda_2) = %.4f (lambda_2 = %.6g)", m,
          se, want, mx.lambda2);
-  m = mean_se(&slopes, &se);
+  m = tf_mean_se(&slopes, &se);
   tap_ok(!tst && fabs(m + root.a) < 4 * se && se < 0.05,
          "f(c) ~ c^%.4f +- %.4f over c in [0.1, 3.2] (10 blocks), theory -a = -%.6g", m, se,
          root.a);

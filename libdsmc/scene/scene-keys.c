@@ -149,6 +149,13 @@ const dsmc_key_spec dsmc__scene_keys[] = {
     {"weights", "split_max", DSMC_KEY_INT, 64, 0, 2, 65536, NULL, DSMC_AS_INT,
      AT(weights.split_max), NULL, "most copies one split makes, default 64", "64",
      "integer 2..65536", "most copies one split makes"},
+    {"weights", "source_piece", DSMC_KEY_REAL, 0.01, 0, 1e-6, 1e6, NULL, DSMC_AS_DOUBLE,
+     AT(weights.source_piece), NULL,
+     "most weight one event of the energy source moves, in units of 1 / system.particles, "
+     "default 0.01",
+     "0.01", "[1e-6, 1e6]",
+     "most weight one event of the energy source moves, in units of a starting particle's "
+     "1 / system.particles (the source's finite-N parameter is epsilon x source_piece)"},
     {NULL, NULL, 0, 0, 0, 0, 0, NULL, 0, 0, NULL, NULL, NULL, NULL, NULL}};
 
 const dsmc_key_spec *dsmc__scene_key(const char *section, const char *key) {

@@ -113,6 +113,7 @@ static int batch(dsmc_sim *sim, double dt_phys, double max_coll, double *used) {
     w->source.rate = w->source_rate * exp(-sim->kinfo.nu * ls0);
     for (int k = 0; k < DSMC_MAX_DIM; k++) w->source.P[k] = 0;
     w->source.de2 = 0;
+    w->source.piece = w->plan.source_piece * s->W / (double)sim->n;
     job.source = &w->source;
   }
   job.err = sim->err;

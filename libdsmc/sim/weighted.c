@@ -38,16 +38,6 @@ static int choose_flow(dsmc_sim *sim, dsmc_weights *w, const char *where) {
     return 0;
   case DSMC_FLOW_SOURCE:
     if (!(info.a > 0) || !isfinite(info.a) || !(info.b > 0)) break;
-    /* measured: hard disks and spheres come out 3-10 % steeper than the
-     * theory's cascade exponent (doc/results.md 12b), Maxwell molecules within
-     * 0.2-0.9 %: served for nu = 0 only until the cause is found */
-    if (sim->kinfo.nu != 0)
-      return dsmc__fail(sim->err, DSMC_ESCENE,
-                        "%s: [weights]: the energy source is served for Maxwell molecules "
-                        "(nu = 0) only: with nu = %g the weighted cascade exponent is biased "
-                        "(3-10 %% for hard spheres; doc/results.md section 12b); run it without "
-                        "[weights]",
-                        where, sim->kinfo.nu);
     w->source_rate = info.a;
     w->source = (dsmc_wsource){.V = info.b, .relative = info.c != 0, .rng = f->rng};
     return 0;

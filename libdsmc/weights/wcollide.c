@@ -119,13 +119,13 @@ static void refresh(dsmc_wstore *s, dsmc_wjob *job, size_t i, size_t j, size_t n
   for (size_t k = n0; k < s->n; k++) dsmc__wspeed_refresh(job->speed, s, k, 1);
 }
 
-/* An event of the energy source: the particle's jump, its split. */
+/* An event of the energy source: the particle at V, its split, the trees. */
 static int source_event(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job, double inv_v0) {
-  size_t i, n0 = s->n;
-  int st = dsmc__wsource_event(job->source, s, &i, job->err);
-  if (st) return st;
+  size_t i, changed, n0 = s->n;
+  int st = dsmc__wsource_event(job->source, s, &i, &changed, job->err);
+  if (st || i == SIZE_MAX) return st;
   after_collision(s, t, &i, 1, inv_v0, job);
-  refresh(s, job, i, i, n0);
+  refresh(s, job, changed, changed, n0);
   return 0;
 }
 
@@ -144,7 +144,7 @@ int dsmc__wcollide(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job) {
       job->interrupted = 1;
       break;
     }
-    double rc = candidate_rate(s, job, M), re = job->source ? job->source->rate * s->n : 0;
+    double rc = candidate_rate(s, job, M), re = job->source ? dsmc__wsource_rate(job->source, s) : 0;
     tau += -log(dsmc_rng_u01_pos(job->rng)) / (rc + re);
     if (tau >= job->tau_max) {
       tau = job->tau_max;

@@ -27,6 +27,7 @@ typedef struct dsmc_wplan {
   int group;           /* weights.group: particles merged into two at a time */
   double reduce_to;    /* weights.reduce_to: a reduction stops at this fraction of cap */
   int split_max;       /* weights.split_max: most copies one split makes */
+  double source_piece; /* weights.source_piece: most weight an energy-source event moves, x N */
 } dsmc_wplan;
 
 /* Bytes one particle of the cap takes (velocities, weight, selection
@@ -155,10 +156,16 @@ typedef struct dsmc_wsource {
   double P[DSMC_MAX_DIM]; /* internal momentum the events added */
   double de2;      /* sum w dv^2 the events added (internal) */
   uint64_t events;
+  double piece;    /* the most weight one event moves (> 0) */
 } dsmc_wsource;
-/* One event at the store's state; *moved gets the particle it moved.
- * DSMC_EINVAL (message in err) once the bulk's thermal speed reaches V. */
-int dsmc__wsource_event(dsmc_wsource *src, dsmc_wstore *s, size_t *moved, char *err);
+/* The events' candidate rate per unit internal time. */
+double dsmc__wsource_rate(const dsmc_wsource *src, const dsmc_wstore *s);
+/* One event candidate at the store's state: *moved gets the particle now
+ * at V, *changed the one whose weight or velocity changed (the same for a
+ * whole jump; both SIZE_MAX for a candidate thinned away).  DSMC_EINVAL
+ * (message in err) once the bulk's thermal speed reaches V. */
+int dsmc__wsource_event(dsmc_wsource *src, dsmc_wstore *s, size_t *moved, size_t *changed,
+                        char *err);
 
 /* ---- the pair loop (wcollide.c) ---- */
 typedef struct dsmc_wjob {

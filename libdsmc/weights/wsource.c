@@ -1,18 +1,50 @@
 /* The energy source at infinity inside the weighted loop.  Its events are
  * a Poisson process of `rate` per particle per unit time, each putting one
  * particle at speed V in a random direction (plus the centre-of-mass
- * velocity the events so far left, as in the plain engine).  For weighted
- * particles each particle jumps wholly at that rate, whatever its weight:
- * the mass leaving dv is then rate f(v) dv and lands on the sphere of
- * radius V, the same law for the measure sum w delta(v - v_i) as for the
- * plain gas, and with equal weights it is the plain process itself.  The
- * loop draws the events as candidates competing with the collisions' at
- * rate n x rate (internal time), so they come at their exact times. */
+ * velocity the events so far left, as in the plain engine).  The law for
+ * the measure sum w delta(v - v_i) is that the mass leaving dv is
+ * rate f(v) dv and lands on the sphere |v| = V.
+ *
+ * One event moves at most `piece` of weight: a particle no heavier jumps
+ * wholly at `rate`; a heavier one i sends a piece of that weight to V at
+ * rate rate w_i / piece and keeps the rest, which is the same mass rate
+ * rate w_i.  Why the cap: the energy one event brings is its weight times
+ * V^2, and it is the source's own finite-N parameter (epsilon = V^2 /
+ * (N <v^2>) for the plain gas).  Whole particles picked by count would
+ * make it the weight of the heavy bulk particles the reduction leaves
+ * under hard kernels (8.5 / N at a cap of 12 N), and the cascade that of a
+ * plain gas that many times smaller (3-10 % too steep, doc/results.md
+ * 12b).  With equal weights 1/N and piece 1/N every particle jumps
+ * wholly: the plain process.  The loop draws the events as candidates
+ * competing with the collisions' at the total rate rate (n + W / piece),
+ * each stream thinned to its particles:
+ *   by count, rate per particle: moves i wholly when w_i <= piece;
+ *   by weight, rate W / piece in all: moves a piece of i when w_i > piece. */
 #include "weights.h"
 
 #include "dsmc.h"
 
-int dsmc__wsource_event(dsmc_wsource *src, dsmc_wstore *s, size_t *moved, char *err) {
+double dsmc__wsource_rate(const dsmc_wsource *src, const dsmc_wstore *s) {
+  return src->rate * ((double)s->n + s->W / src->piece);
+}
+
+/* The particle an event takes (SIZE_MAX: the stream's draw is thinned
+ * away) and whether it moves wholly. */
+static size_t pick(dsmc_wsource *src, const dsmc_wstore *s, int *whole) {
+  double by_count = (double)s->n, total = by_count + s->W / src->piece;
+  if (dsmc_rng_u01(src->rng) * total < by_count) {
+    size_t i = dsmc_rng_index(src->rng, s->n);
+    *whole = 1;
+    return s->w[i] <= src->piece ? i : SIZE_MAX;
+  }
+  size_t i = dsmc__fenwick_find(&s->fw, dsmc_rng_u01(src->rng) * dsmc__fenwick_total(&s->fw));
+  if (i >= s->n) i = s->n - 1;
+  *whole = 0;
+  return s->w[i] > src->piece ? i : SIZE_MAX;
+}
+
+int dsmc__wsource_event(dsmc_wsource *src, dsmc_wstore *s, size_t *moved, size_t *changed,
+                        char *err) {
   const int d = s->d;
   double cm[DSMC_MAX_DIM], c2 = 0;
   for (int k = 0; k < d; k++) {
@@ -27,20 +59,28 @@ int dsmc__wsource_event(dsmc_wsource *src, dsmc_wstore *s, size_t *moved, char *
                       "forcing 'source': the bulk thermal speed (%g) has reached the source speed "
                       "V = %g: the energy source is no longer 'at infinity'",
                       u0 * exp(s->log_scale), Vi * exp(s->log_scale));
-  size_t i = dsmc_rng_index(src->rng, s->n);
-  double dir[DSMC_MAX_DIM];
+  int whole;
+  size_t i = pick(src, s, &whole);
+  *moved = *changed = i;
+  if (i == SIZE_MAX) return 0;
+  double dir[DSMC_MAX_DIM], y[DSMC_MAX_DIM];
   if (d == 1) dir[0] = (dsmc_rng_u64(src->rng) >> 63) ? 1.0 : -1.0;
   else dsmc_unit(src->rng, d, dir);
-  double *vi = s->v + i * (size_t)d, de = 0;
+  double *vi = s->v + i * (size_t)d, m = whole ? s->w[i] : src->piece, de = 0;
   for (int k = 0; k < d; k++) {
-    double y = Vi * dir[k] + cm[k];
-    de += y * y - vi[k] * vi[k];
-    src->P[k] += s->w[i] * (y - vi[k]);
-    vi[k] = y;
+    y[k] = Vi * dir[k] + cm[k];
+    de += y[k] * y[k] - vi[k] * vi[k];
+    src->P[k] += m * (y[k] - vi[k]);
   }
-  s->e2 += s->w[i] * de;
-  src->de2 += s->w[i] * de;
+  if (whole) {
+    for (int k = 0; k < d; k++) vi[k] = y[k];
+  } else {
+    s->w[i] -= m;
+    dsmc__fenwick_add(&s->fw, i, -m);
+    *moved = dsmc__wstore_append(s, y, m); /* room: the loop stops short of alloc */
+  }
+  s->e2 += m * de;
+  src->de2 += m * de;
   src->events++;
-  *moved = i;
   return 0;
 }
