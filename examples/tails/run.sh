@@ -6,7 +6,7 @@
 # Usage: run.sh BUILD CAMPAIGNS RESULTS FIGURES [BLOCKS]   (BLOCKS default 2)
 # Cases: fig1l (Fig. 1 left, chi of the sub-leading series): about 40 CPU s
 # per replica, 5.5 CPU minutes per block; source (the energy source's
-# exponent, two scenes, one block of 8 each): about 2.5 CPU minutes.
+# exponent, four scenes, one block of 8 each): about 12 CPU minutes.
 set -e
 B=${1:?usage: run.sh BUILD CAMPAIGNS RESULTS FIGURES [BLOCKS]}
 C=${2:?campaigns folder}; R=${3:?results folder}; F=${4:?figures folder}; NB=${5:-2}
@@ -35,11 +35,11 @@ done
 "$PY" "$HERE/fig1l-series.py" "$R/fig1l-series.tsv" $points
 gnuplot -e "res='$R'; out='$F'" "$HERE/fig1l-series.gp"
 
-# the energy source's cascade tail, d = 2, 3, Maxwell molecules (the
-# weighted mode refuses the source with nu != 0): section 8's scenes at
-# N = 5000 with a [weights] section
+# the energy source's cascade tail, d = 2, 3, Maxwell molecules and hard
+# disks and spheres: section 8's scenes at N = 5000 with a [weights]
+# section (events of at most 1 % of a starting particle's weight)
 cases=
-for case in maxwell-2d maxwell-3d; do
+for case in maxwell-2d maxwell-3d hard-2d hard-3d; do
   mkdir -p "$C/source-$case"
   scene=$C/source-$case/scene-b00.ini
   [ -f "$scene" ] || { sed "s/^particles = 20000$/particles = 5000/" \
