@@ -144,7 +144,8 @@ int dsmc__wcollide(dsmc_wstore *s, const dsmc_wtarget *t, dsmc_wjob *job) {
       job->interrupted = 1;
       break;
     }
-    double rc = candidate_rate(s, job, M), re = job->source ? dsmc__wsource_rate(job->source, s) : 0;
+    double rc = candidate_rate(s, job, M);
+    double re = job->source ? dsmc__wsource_rate(job->source, s) : 0;
     tau += -log(dsmc_rng_u01_pos(job->rng)) / (rc + re);
     if (tau >= job->tau_max) {
       tau = job->tau_max;

@@ -29,18 +29,22 @@ double dsmc__wsource_rate(const dsmc_wsource *src, const dsmc_wstore *s) {
 }
 
 /* The particle an event takes (SIZE_MAX: the stream's draw is thinned
- * away) and whether it moves wholly. */
+ * away) and whether it moves wholly.  Both streams split the particles at
+ * the same line, a hair above the piece: equal weights 1/N and a piece
+ * W / N differ by rounding, and they must jump wholly, not leave a weight
+ * of 1e-20 behind. */
 static size_t pick(dsmc_wsource *src, const dsmc_wstore *s, int *whole) {
+  const double light = src->piece * (1 + 1e-9);
   double by_count = (double)s->n, total = by_count + s->W / src->piece;
   if (dsmc_rng_u01(src->rng) * total < by_count) {
     size_t i = dsmc_rng_index(src->rng, s->n);
     *whole = 1;
-    return s->w[i] <= src->piece ? i : SIZE_MAX;
+    return s->w[i] <= light ? i : SIZE_MAX;
   }
   size_t i = dsmc__fenwick_find(&s->fw, dsmc_rng_u01(src->rng) * dsmc__fenwick_total(&s->fw));
   if (i >= s->n) i = s->n - 1;
   *whole = 0;
-  return s->w[i] > src->piece ? i : SIZE_MAX;
+  return s->w[i] > light ? i : SIZE_MAX;
 }
 
 int dsmc__wsource_event(dsmc_wsource *src, dsmc_wstore *s, size_t *moved, size_t *changed,
