@@ -75,7 +75,7 @@ static int recount(dsmc_cell_level *lv, uint32_t rec, uint32_t from, uint32_t to
 }
 
 /* A shared record for members a, b (in that order); UINT32_MAX when out of memory. */
-static uint32_t new_shared(dsmc_cell_level *lv, uint32_t a, uint32_t b) {
+static uint32_t new_shared(dsmc_cell_level *lv, int G, uint32_t a, uint32_t b) {
   uint32_t r = lv->free_shared;
   if (r == UINT32_MAX) {
     uint32_t n = lv->nshared ? 2 * lv->nshared : 64;
@@ -90,7 +90,8 @@ static uint32_t new_shared(dsmc_cell_level *lv, uint32_t a, uint32_t b) {
   }
   dsmc_cell_shared *sh = &lv->shared[r];
   lv->free_shared = sh->bpos;
-  *sh = (dsmc_cell_shared){.count = 2, .cap = DSMC_CELL_INLINE, .m.in = {a, b}};
+  *sh = (dsmc_cell_shared){
+      .count = 2, .cap = DSMC_CELL_INLINE, .grid = (uint32_t)G, .m.in = {a, b}};
   if (bucket_push(lv, dsmc__cells_bucket(2), r)) {
     sh->bpos = lv->free_shared;
     lv->free_shared = r;
@@ -125,7 +126,7 @@ static int file_in(dsmc_cells *c, dsmc_cell_level *lv, int G, uint32_t i, uint64
   uint32_t *pos = lv->pos + G;
   const size_t g = c->grids;
   if (cl->count == 1) {
-    uint32_t other = cl->ref, r = new_shared(lv, other, i);
+    uint32_t other = cl->ref, r = new_shared(lv, G, other, i);
     if (r == UINT32_MAX) return DSMC_ENOMEM;
     pos[other * g] = 0;
     pos[i * g] = 1;
@@ -299,6 +300,17 @@ static int levels_for(double gcut_lo) {
 
 int dsmc__cells_levels(double gcut) { return levels_for(DSMC_CELLS_MARGIN * gcut); }
 
+/* Bits per coordinate in a key of d coordinates and the grid's d bits. */
+static int key_bits(int d) { return d == 1 ? 52 : d == 2 ? 31 : 20; }
+
+/* A build sees v0 down to sqrt(DSMC_CELLS_RENORMALISE) (the sim
+ * renormalises below it), one level deeper at most than at v0 = 1. */
+int dsmc__cells_fit(int d, double gcut) {
+  if (d < 1 || d > DSMC_CELLS_MAX_DIM) return 0;
+  int L = levels_for(DSMC_CELLS_MARGIN * gcut * sqrt(DSMC_CELLS_RENORMALISE)) - 1;
+  return L + 1 <= DSMC_CELLS_MAX_LEVELS && L <= key_bits(d) - 3;
+}
+
 /* Hash-table entries for `cells` cells: the build's size rule. */
 static size_t table_size(double cells) {
   size_t size = 64;
@@ -317,10 +329,11 @@ static int build(dsmc_cells *c, dsmc_cells *old, const double *v, size_t n, int 
   c->grids = 1 << d;
   c->nu = nu;
   c->gcut = gcut;
+  c->v0 = v0;
   /* the internal v0 drifts by up to a few per cent between rebuilds */
   c->gcut_lo = DSMC_CELLS_MARGIN * gcut * v0;
   int L = levels_for(c->gcut_lo) - 1;
-  c->bits = d == 1 ? 52 : d == 2 ? 31 : 20;
+  c->bits = key_bits(d);
   if (L + 1 > DSMC_CELLS_MAX_LEVELS || L > c->bits - 3) return DSMC_ERANGE;
   c->levels = L + 1;
   c->scale = ldexp(1, L);

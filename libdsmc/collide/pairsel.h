@@ -8,10 +8,16 @@
  *   otherwise, and N < 64:   the uniform candidate loop (nu = 0 accepts every
  *                            candidate already; for 0 < nu <= 1 and for
  *                            gcut > 0.012 it measured faster, doc/results/pairsel.tsv).
- * The state describes the velocities as the last batch left them: when they
- * change otherwise (renormalisation, which also follows every change by a
- * forcing or the host) the sim calls dsmc__pairsel_invalidate and the next
- * batch rebuilds it (O(N)). */
+ * The state describes the velocities as the last batch left them, and it
+ * carries over from batch to batch and step to step (observations only read
+ * the velocities).  Velocities change otherwise only by a renormalisation
+ * (the store's epoch moves; it also follows every change by a forcing under
+ * splitting, by dsmc_sim_set_velocities or a restore), by an exact flow that
+ * moved them (dsmc_flow_batch.moved), or by a cooling below the cells'
+ * deepest bound (gcut v0 < gcut_lo): then the sim calls
+ * dsmc__pairsel_invalidate and the next batch rebuilds it (O(N)).  A
+ * snapshot carries the state with its order (dsmc__pairsel_save), so that
+ * a restored sim draws the same candidates. */
 #ifndef DSMC_PAIRSEL_H
 #define DSMC_PAIRSEL_H
 
@@ -35,7 +41,7 @@ typedef struct dsmc_pairsel {
   uint64_t overbound; /* candidates whose rate exceeded their bound: stays 0 */
   uint64_t epoch;     /* the store's normalisation count at the state's build */
   double max_bytes;   /* run.cell_memory */
-  int fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT or _NO_MEMORY (dsmc.h) */
+  int fallback;       /* DSMC_CELLS_USED, _OVER_LIMIT, _NO_MEMORY or _TOO_DEEP (dsmc.h) */
   uint64_t fallback_batches; /* batches the uniform loop ran in place of the cells */
   uint64_t cell_updates;     /* table refilings by collisions, over all builds */
   uint64_t cell_builds;      /* times the cells' tables were built */
@@ -49,8 +55,9 @@ typedef struct dsmc_pairsel {
 int dsmc__pairsel_wanted(int d, size_t n, double nu, double gcut);
 /* The scheme a batch uses: the wanted one, unless the cells' estimated
  * tables exceed max_bytes (then *fallback = DSMC_CELLS_OVER_LIMIT and
- * the uniform loop); *bytes gets that estimate (0 without cells).  Both
- * outputs may be NULL. */
+ * the uniform loop) or gcut needs more levels than the tables hold
+ * (DSMC_CELLS_TOO_DEEP); *bytes gets the estimate (0 without cells).
+ * Both outputs may be NULL. */
 int dsmc__pairsel_choose(int d, size_t n, double nu, double gcut, double max_bytes,
                          double *bytes, int *fallback);
 
@@ -66,6 +73,15 @@ void dsmc__pairsel_fix(dsmc_pairsel *ps, int d, size_t n, double nu, double gcut
  * the cells are not tried again). */
 int dsmc__pairsel_collide(dsmc_pairsel *ps, dsmc_collide_job *job, double nu, double sigma,
                           double gcut, double beta_sigma, int *used);
+/* Snapshots (the tables' order is the process's state: pairsel-cells-save.c).
+ * save: the counters, and the tables when valid at the store's
+ * normalisation count `epoch`.  restore: the same into ps, whose scheme
+ * dsmc__pairsel_fix set, for the restored velocities v; returns 0,
+ * DSMC_ENOMEM, or DSMC_ERANGE when the saved state does not fit them. */
+struct reader;
+void dsmc__pairsel_save(FILE *fp, const dsmc_pairsel *ps, uint64_t epoch);
+int dsmc__pairsel_restore(dsmc_pairsel *ps, struct reader *r, const double *v, size_t n, int d,
+                          double nu, double gcut, uint64_t epoch);
 static inline void dsmc__pairsel_invalidate(dsmc_pairsel *ps) { ps->valid = 0; }
 void dsmc__pairsel_free(dsmc_pairsel *ps);
 
