@@ -32,6 +32,8 @@ terms = theory.tail_terms(2, -0.5, 0.5, -0.5, sum(gms) / 2)
 for i, (gm, chi) in enumerate(zip(gms, (-0.30, -0.40))):   # chi0 -0.35, delta 0.05
     r = os.path.join(tmp, "camp", "point-0000", "r%02d" % i)
     os.makedirs(r)
+    with open(os.path.join(r, "scene.ini"), "w") as f:   # <<g^1.5>> from hist_from on
+        f.write("[system]\ndim = 2\n\n[observe]\nhist_from = 60\n")
     with open(os.path.join(r, "timeseries.tsv"), "w") as f:
         f.write("t\tg^1.5\n")
         for t in (0, 50, 60, 100, 400):

@@ -20,14 +20,27 @@ import numpy as np
 from dsmc import theory
 from tailfit import ln_c_slope, mean_se, table, usable_bins, window
 
-D, SIGMA, NU, ALPHA, T_FROM = 2, -0.5, -0.5, 0.5, 60
+D, SIGMA, NU, ALPHA = 2, -0.5, -0.5, 0.5
 # windows end where most replicas still have bins of 50 % error or better
 WINDOWS = [(lo, hi) for lo in (2, 3, 4, 5, 6, 7) for hi in (8, 10, 12) if hi >= lo + 3]
 
 
+def hist_from(folder):
+    """The replica's observe.hist_from: <<g^1.5>> is averaged over the same times."""
+    section = None
+    with open(os.path.join(folder, "scene.ini")) as f:
+        for line in f:
+            line = line.split("#")[0].strip()
+            if line.startswith("["):
+                section = line.strip("[]").strip()
+            elif section == "observe" and line.replace(" ", "").startswith("hist_from="):
+                return float(line.split("=")[1])
+    sys.exit("fig1l-series.py: %s/scene.ini has no observe.hist_from" % folder)
+
+
 def g_moment(folder):
     head, ts = table(os.path.join(folder, "timeseries.tsv"))
-    return ts[ts[:, head.index("t")] >= T_FROM, head.index("g^1.5")].mean()
+    return ts[ts[:, head.index("t")] >= hist_from(folder), head.index("g^1.5")].mean()
 
 
 def residual(folder, terms):

@@ -5,7 +5,8 @@
 # it and raising BLOCKS adds replicas without touching the finished ones.
 # Usage: run.sh BUILD CAMPAIGNS RESULTS FIGURES [BLOCKS]   (BLOCKS default 2)
 # Cases: fig1l (Fig. 1 left, chi of the sub-leading series): about 40 CPU s
-# per replica, 5.5 CPU minutes per block; source (the energy source's
+# per replica, 5.5 CPU minutes per block; fig1l-late (the same, histogram
+# from t = 200 to 600): about 60 CPU s per replica, 8 CPU minutes per block; source (the energy source's
 # exponent, two scenes, one block of 8 each): about 2.5 CPU minutes.
 set -e
 B=${1:?usage: run.sh BUILD CAMPAIGNS RESULTS FIGURES [BLOCKS]}
@@ -34,6 +35,23 @@ while [ $b -lt "$NB" ]; do
 done
 "$PY" "$HERE/fig1l-series.py" "$R/fig1l-series.tsv" $points
 gnuplot -e "res='$R'; out='$F'" "$HERE/fig1l-series.gp"
+
+# the same case with the histogram from t = 200 to 600 (the early tail is
+# overpopulated: the start-up check of results.md 12a), its own streams
+mkdir -p "$C/fig1l-late"
+points=
+b=0
+while [ $b -lt "$NB" ]; do
+  name=$(printf b%02d $b)
+  scene=$C/fig1l-late/scene-$name.ini
+  [ -f "$scene" ] || sed -e "s/^seed = 3$/seed = 3\nstream = $((800 + 8 * b))/" \
+    -e "s/^duration = 400$/duration = 600/" -e "s/^hist_from = 60$/hist_from = 200/" \
+    "$HERE/fig1l-weighted-2d.ini" > "$scene"
+  (cd "$C/fig1l-late" && "$DSMC" ensemble "scene-$name.ini" -o "$name" --replicas 8 >/dev/null)
+  points="$points $C/fig1l-late/$name/point-0000"
+  b=$((b + 1))
+done
+"$PY" "$HERE/fig1l-series.py" "$R/fig1l-series-late.tsv" $points
 
 # the energy source's cascade tail, d = 2, 3, Maxwell molecules (the
 # weighted mode refuses the source with nu != 0): section 8's scenes at
