@@ -3,9 +3,9 @@
 # for the TSVs, figures/ for the PNGs, work/ for the raw runs), never over the
 # tracked doc/ unless OUTDIR is the doc folder itself (then the raw runs go to
 # BUILD_DIR/figures/work).  `make figures` runs it
-# with OUTDIR = BUILD/figures.  About 125 CPU minutes (measured, doc/results.md
+# with OUTDIR = BUILD/figures.  About 145 CPU minutes (measured, doc/results.md
 # "CPU used"): fig2 90 (its deep campaign 77 of them; FIG2_DEEP=no in the
-# environment skips it), tails 35, replicas 4, source 3, others about 3.  The
+# environment skips it), tails 36, weights 8, replicas 4, source 3, others about 3.  The
 # `dsmc ensemble` campaigns (fig2, hard, source) resume: rerun into the same
 # OUTDIR, finished ones cost nothing, so a stage cut off is continued by
 # running it again.
