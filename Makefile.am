@@ -190,7 +190,7 @@ CORE_TESTS = tests/test-angular-law tests/test-maxwell-cooling tests/test-hard-s
 	tests/test-pipeline tests/test-kernels-nu tests/test-own-collide tests/test-abi \
 	tests/test-host-api tests/test-threads tests/test-snapshot tests/test-resume-api \
 	tests/test-pairsel tests/test-pairsel-save tests/test-pairsel-cost tests/test-stall \
-	tests/test-scene-keys tests/test-plugin-share tests/test-tiny-gas tests/test-philox \
+	tests/test-scene-keys tests/test-plugin-share tests/test-tiny-gas tests/test-philox tests/test-pow-g \
 	tests/test-parallel
 FORCING_TESTS = tests/test-forcing-params tests/test-forcing-balance \
 	tests/test-forcing-maxwell-moments tests/test-forcing-nf-gaussian \

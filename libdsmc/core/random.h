@@ -57,13 +57,21 @@ static inline void dsmc__regs_store(gsl_rng *r, const dsmc_rng_regs *h) {
 }
 
 /* g^nu from g^2, with the cheap cases spelled out for a constant nu (the
- * loops are specialised per nu, so all but one branch fold away). */
+ * loops are specialised per nu, so all but one branch fold away; for a nu
+ * that is not, a few predictable compares).  The half-integer and
+ * quarter powers by sqrt: a pow per candidate costs the soft kernels
+ * (nu = 1/2, the seed's -1/2) about half their speed.  They may differ
+ * from pow in the last bit, as pow's own rounding does. */
 static inline DSMC_ALWAYS_INLINE_ double dsmc__pow_g(double g2, double nu) {
   if (nu == 0) return 1;
   if (nu == 1) return sqrt(g2);
   if (nu == 2) return g2;
   if (nu == -1) return 1 / sqrt(g2);
   if (nu == -2) return 1 / g2;
+  if (nu == 0.5) return sqrt(sqrt(g2));
+  if (nu == -0.5) return 1 / sqrt(sqrt(g2));
+  if (nu == 1.5) return sqrt(g2) * sqrt(sqrt(g2));
+  if (nu == 3) return g2 * sqrt(g2);
   return pow(g2, 0.5 * nu);
 }
 
