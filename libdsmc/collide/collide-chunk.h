@@ -40,6 +40,18 @@ static inline dsmc_chunk_seed dsmc__chunk_seed(uint64_t key, uint64_t q) {
   return s;
 }
 
+/* One candidate's numbers from its chunk's stream: a uniform distinct pair
+ * and, for nu != 0, its thinning uniform.  Every path that draws a chunk
+ * (the fill below, the one-thread ring of collide-uniform.c) draws through
+ * this, so they read the stream in the same order. */
+static inline DSMC_ALWAYS_INLINE_ void dsmc__chunk_draw(gsl_rng *local, size_t n, const double nu,
+                                                       uint32_t *ci, uint32_t *cj, double *cu) {
+  size_t i = dsmc_rng_index(local, n), j = dsmc_rng_index(local, n - 1);
+  *ci = (uint32_t)i;
+  *cj = (uint32_t)(j + (j >= i));
+  if (nu != 0) *cu = dsmc_rng_u01(local);
+}
+
 /* The pairs (and, for nu != 0, the thinning uniforms) of `len` candidates
  * of one chunk into ci, cj, cu, in the chunk's order. */
 static inline DSMC_ALWAYS_INLINE_ void dsmc__chunk_fill(const dsmc_chunk_seed *s,
@@ -48,12 +60,7 @@ static inline DSMC_ALWAYS_INLINE_ void dsmc__chunk_fill(const dsmc_chunk_seed *s
                                                        uint32_t *ci, uint32_t *cj, double *cu) {
   dsmc_xoshiro_state st = s->pairs;
   gsl_rng local = {.type = type, .state = &st};
-  for (unsigned r = 0; r < len; r++) {
-    size_t i = dsmc_rng_index(&local, n), j = dsmc_rng_index(&local, n - 1);
-    ci[r] = (uint32_t)i;
-    cj[r] = (uint32_t)(j + (j >= i));
-    if (nu != 0) cu[r] = dsmc_rng_u01(&local);
-  }
+  for (unsigned r = 0; r < len; r++) dsmc__chunk_draw(&local, n, nu, ci + r, cj + r, cu + r);
 }
 
 /* SplitMix64 (Steele, Lea and Flood), the step of rng.c's seeding. */

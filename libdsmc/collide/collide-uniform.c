@@ -55,10 +55,7 @@ static inline DSMC_ALWAYS_INLINE_ uint64_t window_sequential(window *w, const in
   gsl_rng local = {.type = type, .state = &st};
   kick[0] = s.kick_base;
   for (unsigned c = 0; c < K && c < DSMC_AHEAD; c++) {
-    size_t i = dsmc_rng_index(&local, n), j = dsmc_rng_index(&local, n - 1);
-    ri[c] = (uint32_t)i;
-    rj[c] = (uint32_t)(j + (j >= i));
-    if (nu != 0) ru[c] = dsmc_rng_u01(&local);
+    dsmc__chunk_draw(&local, n, nu, ri + c, rj + c, ru + c);
     dsmc__prefetch_row(v + ri[c] * (size_t)d, d);
     dsmc__prefetch_row(v + rj[c] * (size_t)d, d);
   }
@@ -82,10 +79,7 @@ static inline DSMC_ALWAYS_INLINE_ uint64_t window_sequential(window *w, const in
         st = s.pairs;
         kick[(ahead / DSMC_CHUNK) & 1] = s.kick_base;
       }
-      size_t ni = dsmc_rng_index(&local, n), nj = dsmc_rng_index(&local, n - 1);
-      ri[slot] = (uint32_t)ni;
-      rj[slot] = (uint32_t)(nj + (nj >= ni));
-      if (nu != 0) ru[slot] = dsmc_rng_u01(&local);
+      dsmc__chunk_draw(&local, n, nu, ri + slot, rj + slot, ru + slot);
       dsmc__prefetch_row(v + ri[slot] * (size_t)d, d);
       dsmc__prefetch_row(v + rj[slot] * (size_t)d, d);
     }
