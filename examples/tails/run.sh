@@ -20,38 +20,37 @@ export PYTHONPATH="$HERE/../../python${PYTHONPATH:+:$PYTHONPATH}"
 export DSMC_LIBRARY="$B/libdsmc/.libs/libdsmc.so"
 PY=/usr/bin/python3
 [ -x "$PY" ] || PY=python3
-mkdir -p "$C/fig1l" "$R" "$F"
-points=
-b=0
-while [ $b -lt "$NB" ]; do
-  name=$(printf b%02d $b)
-  scene=$C/fig1l/scene-$name.ini
-  # the block's scene: the case with its own stream (written once, so a
-  # resumed campaign finds the same text)
-  [ -f "$scene" ] || sed "s/^seed = 3$/seed = 3\nstream = $((8 * b))/" \
-    "$HERE/fig1l-weighted-2d.ini" > "$scene"
-  (cd "$C/fig1l" && "$DSMC" ensemble "scene-$name.ini" -o "$name" --replicas 8 >/dev/null)
-  points="$points $C/fig1l/$name/point-0000"
-  b=$((b + 1))
-done
+mkdir -p "$R" "$F"
+
+# fig1l_blocks CASE STREAM0 [SED_EXPRESSION ...]: NB blocks of 8 replicas of
+# the Fig. 1 left scene, edited by the sed expressions, in $C/CASE/bNN, block
+# b on system.stream STREAM0 + 8 b; leaves their points in $points.  A
+# block's scene is written once, so a resumed campaign finds the same text.
+fig1l_blocks() {
+  kind=$1 stream0=$2
+  shift 2
+  mkdir -p "$C/$kind"
+  points=
+  b=0
+  while [ $b -lt "$NB" ]; do
+    name=$(printf b%02d $b)
+    scene=$C/$kind/scene-$name.ini
+    [ -f "$scene" ] || sed -e "s/^seed = 3$/seed = 3\nstream = $((stream0 + 8 * b))/" "$@" \
+      "$HERE/fig1l-weighted-2d.ini" > "$scene"
+    (cd "$C/$kind" && "$DSMC" ensemble "scene-$name.ini" -o "$name" --replicas 8 >/dev/null)
+    points="$points $C/$kind/$name/point-0000"
+    b=$((b + 1))
+  done
+}
+
+fig1l_blocks fig1l 0
 "$PY" "$HERE/fig1l-series.py" "$R/fig1l-series.tsv" $points
 gnuplot -e "res='$R'; out='$F'" "$HERE/fig1l-series.gp"
 
 # the same case with the histogram from t = 200 to 600 (a check on the
 # start-up: results.md 12a), its own streams
-mkdir -p "$C/fig1l-late"
-points=
-b=0
-while [ $b -lt "$NB" ]; do
-  name=$(printf b%02d $b)
-  scene=$C/fig1l-late/scene-$name.ini
-  [ -f "$scene" ] || sed -e "s/^seed = 3$/seed = 3\nstream = $((800 + 8 * b))/" \
-    -e "s/^duration = 400$/duration = 600/" -e "s/^hist_from = 60$/hist_from = 200/" \
-    "$HERE/fig1l-weighted-2d.ini" > "$scene"
-  (cd "$C/fig1l-late" && "$DSMC" ensemble "scene-$name.ini" -o "$name" --replicas 8 >/dev/null)
-  points="$points $C/fig1l-late/$name/point-0000"
-  b=$((b + 1))
-done
+fig1l_blocks fig1l-late 800 -e "s/^duration = 400$/duration = 600/" \
+  -e "s/^hist_from = 60$/hist_from = 200/"
 "$PY" "$HERE/fig1l-series.py" "$R/fig1l-series-late.tsv" $points
 
 # the energy source's cascade tail, d = 2, 3, Maxwell molecules and hard
