@@ -108,6 +108,20 @@ static void fallback_is_exact(void) {
   }
 }
 
+/* 1 when run.tsv in dir has a pair_selection row naming the uniform loop
+ * and holding `why`. */
+static int pair_selection_says(const char *dir, const char *why) {
+  char path[4200], line[512];
+  int found = 0;
+  snprintf(path, sizeof path, "%s/run.tsv", dir);
+  FILE *fp = fopen(path, "r");
+  while (fp && fgets(line, sizeof line, fp))
+    if (!strncmp(line, "pair_selection\t", 15))
+      found = strstr(line, "uniform candidate loop") && strstr(line, why);
+  if (fp) fclose(fp);
+  return found;
+}
+
 /* the same scene over the limit through dsmc_sim_run: run.tsv says so */
 static void run_record_names_the_limit(void) {
   char dir[] = "/tmp/dsmc-cellcost-XXXXXX";
@@ -117,14 +131,7 @@ static void run_record_names_the_limit(void) {
   }
   dsmc_sim *sim = cell_sim(2, 500, -2, 0.01, 0.9, "1000", 3);
   int st = dsmc_sim_run(sim, dir, NULL, NULL);
-  char path[4200], line[512];
-  int found = 0;
-  snprintf(path, sizeof path, "%s/run.tsv", dir);
-  FILE *fp = fopen(path, "r");
-  while (fp && fgets(line, sizeof line, fp))
-    if (!strncmp(line, "pair_selection\t", 15))
-      found = strstr(line, "uniform candidate loop") && strstr(line, "over run.cell_memory = 1e+03");
-  if (fp) fclose(fp);
+  int found = pair_selection_says(dir, "over run.cell_memory = 1e+03");
   tap_ok(st == 0 && found, "run.tsv: pair_selection names the cells' limit (status %d)", st);
   dsmc_sim_free(sim);
   test_rm_run(dir);
@@ -143,14 +150,7 @@ static void too_deep(void) {
   dsmc_sim_work(sim, &w0);
   int st = dsmc_sim_run(sim, dir, NULL, NULL);
   dsmc_sim_work(sim, &w);
-  char path[4200], line[512];
-  int found = 0;
-  snprintf(path, sizeof path, "%s/run.tsv", dir);
-  FILE *fp = fopen(path, "r");
-  while (fp && fgets(line, sizeof line, fp))
-    if (!strncmp(line, "pair_selection\t", 15))
-      found = strstr(line, "uniform candidate loop") && strstr(line, "kernel.gcut = 1e-06");
-  if (fp) fclose(fp);
+  int found = pair_selection_says(dir, "kernel.gcut = 1e-06");
   tap_ok(st == 0 && w0.cell_fallback == DSMC_CELLS_TOO_DEEP && w.cell_fallback == DSMC_CELLS_TOO_DEEP &&
              w.cell_fallbacks == w.batches && w.batches > 0 && w.cell_builds == 0 && found,
          "gcut = 1e-6 in d = 3, too deep for the cell keys: the uniform loop, said before the "
