@@ -21,6 +21,7 @@
  *    2 d D (1 - 1/N) (4 sigma of its martingale fluctuation), and the
  *    steady <c^4> agrees with the split scheme at a small dt (4 combined
  *    standard errors). */
+#include "energy-identity.h"
 #include "tap.h"
 #include "test-forcing-util.h"
 #include "testutil.h"
@@ -134,11 +135,9 @@ static void balance(const char *scene, const char *what) {
   dsmc_sim_state(sim, &a);
   int st = dsmc_sim_step_collisions(sim, 20);
   dsmc_sim_state(sim, &b);
-  double dE = 0.5 * b.dim * (exp(2 * b.log_v0) - exp(2 * a.log_v0));
-  double bal = b.energy_injected - b.energy_lost;
-  double scale = fmax(b.energy_injected, b.energy_lost);
-  tap_ok(st == 0 && fabs(dE - bal) < 1e-9 * scale,
-         "%s: d<v^2> = %.12g, injected - lost = %.12g (injected %.6g)", what, dE, bal,
+  tf_energy e = tf_energy_sides(&a, &b);
+  tap_ok(st == 0 && tf_energy_holds(e),
+         "%s: d<v^2> = %.12g, injected - lost = %.12g (injected %.6g)", what, e.dE, e.bal,
          b.energy_injected);
   dsmc_sim_free(sim);
 }

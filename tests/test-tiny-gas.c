@@ -39,6 +39,7 @@
 
 #include "collide/pairsel.h"
 #include "sim/sim.h"
+#include "energy-identity.h"
 #include "tap.h"
 #include "testutil.h"
 
@@ -98,18 +99,17 @@ static void one_case(const flow_case *f, int k, int d, int n) {
   dsmc_sim_state(sim, &b);
   dsmc_work w;
   dsmc_sim_work(sim, &w);
-  double dE = 0.5 * d * (exp(2 * b.log_v0) - exp(2 * a.log_v0));
-  double bal = b.energy_injected - b.energy_lost;
-  double scale = fmax(1, fmax(b.energy_injected, b.energy_lost));
+  tf_energy e = tf_energy_sides(&a, &b);
+  double scale = fmax(1, e.scale); /* a tiny gas may inject almost nothing */
   double cm, Tv, v0 = exp(b.log_v0);
   velocity_sums(sim, d, n, &cm, &Tv);
   int lazy = strstr(f->section, "wn") != NULL;
   tap_ok(st == 0 && fabs(b.collisions - 40) <= 1.0 / n && isfinite(b.temperature) &&
-             b.temperature > 0 && fabs(dE - bal) <= 1e-9 * scale && cm <= 1e-12 * v0 &&
+             b.temperature > 0 && fabs(e.dE - e.bal) <= 1e-9 * scale && cm <= 1e-12 * v0 &&
              fabs(Tv / b.temperature - 1) < 1e-9 && (!lazy || w.forcing_calls == 0),
          "%s, %s, d = %d, N = %d: status %d, %.6g collisions per particle, T = %.4g, "
          "d<v^2>/2 - (injected - lost) = %.3g, |centre of mass| / v0 = %.3g, T from v / T = %.12g%s",
-         f->name, kernel_names[k], d, n, st, b.collisions, b.temperature, dE - bal, cm / v0,
+         f->name, kernel_names[k], d, n, st, b.collisions, b.temperature, e.dE - e.bal, cm / v0,
          Tv / b.temperature, st ? dsmc_sim_errmsg(sim) : "");
   dsmc_sim_free(sim);
 }

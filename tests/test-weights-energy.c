@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "cooling-windows.h"
+#include "energy-identity.h"
 #include "tap.h"
 #include "testutil.h"
 
@@ -32,14 +33,12 @@ static void identity(const char *label, const char *body) {
   dsmc_sim_state(sim, &b);
   dsmc_weights_info wi;
   dsmc_sim_weights_info(sim, &wi);
-  double dE = 0.5 * b.dim * (exp(2 * b.log_v0) - exp(2 * a.log_v0));
-  double bal = b.energy_injected - b.energy_lost;
-  double scale = fmax(b.energy_injected, b.energy_lost);
-  tap_ok(st == 0 && wi.splits > 0 && wi.reductions > 0 && fabs(dE - bal) < 1e-9 * scale &&
+  tf_energy e = tf_energy_sides(&a, &b);
+  tap_ok(st == 0 && wi.splits > 0 && wi.reductions > 0 && tf_energy_holds(e) &&
              fabs(b.collisions - 30) < 0.01,
          "%s: d<v^2> = %.12g, injected - lost = %.12g (lost %.6g), %llu splits, %llu "
          "reductions, %.4g collisions per particle %s",
-         label, dE, bal, b.energy_lost, (unsigned long long)wi.splits,
+         label, e.dE, e.bal, b.energy_lost, (unsigned long long)wi.splits,
          (unsigned long long)wi.reductions, b.collisions, st ? dsmc_sim_errmsg(sim) : "");
   if (strstr(body, "gaussian"))
     tap_ok(fabs(b.temperature / a.temperature - 1) < 1e-12, "%s: T held at %.15g (start %.15g)",

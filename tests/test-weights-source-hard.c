@@ -24,6 +24,7 @@
 #include <dsmc-theory.h>
 #include <stdlib.h>
 
+#include "energy-identity.h"
 #include "tap.h"
 #include "test-forcing-util.h"
 #include "testutil.h"
@@ -94,11 +95,9 @@ int main(void) {
   tap_ok(st == 0 && wi.splits > 0 && wi.reductions > 0,
          "run: %s; %llu splits, %llu reductions, %zu particles", st ? dsmc_sim_errmsg(sim) : "ok",
          (unsigned long long)wi.splits, (unsigned long long)wi.reductions, wi.particles);
-  double dE = 0.5 * b.dim * (exp(2 * b.log_v0) - exp(2 * a.log_v0));
-  double bal = b.energy_injected - b.energy_lost, scale = fmax(b.energy_injected, b.energy_lost);
-  tap_ok(fabs(dE - bal) < 1e-9 * scale,
-         "energy: d<v^2> = %.12g, injected - lost = %.12g (injected %.6g)", dE, bal,
-         b.energy_injected);
+  tf_energy e = tf_energy_sides(&a, &b);
+  tap_ok(tf_energy_holds(e), "energy: d<v^2> = %.12g, injected - lost = %.12g (injected %.6g)",
+         e.dE, e.bal, b.energy_injected);
 
   double se, m = tf_mean_se(&inj.de, &se), want = tf_mean(&inj.mean);
   tap_ok(inj.de.n == BLOCKS * STEPS && fabs(m - want) < 4 * se,
