@@ -271,6 +271,17 @@ static void block_undo(dsmc_blocks *b, double *v, int d, uint64_t from, uint64_t
   }
 }
 
+/* Deferred candidate c (place c - lo in chunk q) run now, on the rows the
+ * sequential order gives it; its DSMC_CAND_* bits (the flag itself keeps
+ * DEFERRED, so an undo passes it by). */
+static int run_deferred(dsmc_window *w, dsmc_blocks *b, uint64_t q, uint64_t lo, uint64_t c) {
+  dsmc_collide_job *job = w->job;
+  b->deferred++;
+  return dsmc__chunk_candidate(job->v, w->d, w->nu, w->sigma, job->p, w->M, w->gcut2,
+                               w->t->vmax, w->type, b->ci[c], b->cj[c], b->cu[c],
+                               b->kick_base + q, c - lo, &b->gn2[c], &b->m2[c], NULL);
+}
+
 /* A chunk [lo, hi) of the block in index order: its deferred candidates run
  * (their rows fetched first), every candidate booked.  Returns hi, or the
  * candidates used when the window stops in it. */
@@ -286,12 +297,7 @@ static uint64_t chunk_ordered(dsmc_window *w, dsmc_blocks *b, const block *bk, u
       return c;
     }
     int f = b->flags[c];
-    if (f & DSMC_CAND_DEFERRED) {
-      b->deferred++;
-      f = dsmc__chunk_candidate(job->v, d, w->nu, w->sigma, job->p, w->M, w->gcut2, w->t->vmax,
-                                w->type, b->ci[c], b->cj[c], b->cu[c], b->kick_base + q, c - lo,
-                                &b->gn2[c], &b->m2[c], NULL);
-    }
+    if (f & DSMC_CAND_DEFERRED) f = run_deferred(w, b, q, lo, c);
     if (!(f & DSMC_CAND_ACCEPTED)) continue;
     w->t->ncoll++;
     if (f & DSMC_CAND_BROKE) w->t->vmax = sqrt(b->m2[c]);
@@ -319,10 +325,7 @@ static uint64_t chunk_deferred(dsmc_window *w, dsmc_blocks *b, const block *bk, 
   uint32_t acc = 0; /* accepted deferred candidates so far */
   for (uint64_t c = lo; c < hi; c++) {
     if (!(b->flags[c] & DSMC_CAND_DEFERRED)) continue;
-    b->deferred++;
-    int f = dsmc__chunk_candidate(job->v, d, w->nu, w->sigma, job->p, w->M, w->gcut2,
-                                  w->t->vmax, w->type, b->ci[c], b->cj[c], b->cu[c],
-                                  b->kick_base + q, c - lo, &b->gn2[c], &b->m2[c], NULL);
+    int f = run_deferred(w, b, q, lo, c);
     acc += (uint32_t)(f & DSMC_CAND_ACCEPTED);
     if (!(f & DSMC_CAND_BROKE)) continue;
     for (uint64_t e = lo; e < c; e++) /* the first wave's accepted before it */

@@ -95,7 +95,6 @@ static int sim_create(const dsmc_scene *sc, dsmc_sim *sim) {
   if ((st = dsmc_scene_format(sc, &sim->scene_text)))
     return dsmc__fail(sim->err, st, "cannot keep the scene's text for snapshots and run records");
   sim->counter_numbers = pl->counter_numbers;
-  sim->blocks.threads = 1;
   if ((st = dsmc_sim_set_threads(sim, pl->threads))) return st;
   sim->dt = pl->dt;
   sim->dt_collisions = pl->dt_collisions;
